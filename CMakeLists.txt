@@ -1,0 +1,62 @@
+# Face Cloner Studio — top-level build.
+# C is enabled because Debian's VTK config pulls MPI::MPI_C (see docs/build-notes.md).
+cmake_minimum_required(VERSION 3.24)
+project(FaceClonerStudio VERSION 0.1.0 LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+find_program(CCACHE_PROGRAM ccache)
+if(CCACHE_PROGRAM)
+  set(CMAKE_C_COMPILER_LAUNCHER "${CCACHE_PROGRAM}")
+  set(CMAKE_CXX_COMPILER_LAUNCHER "${CCACHE_PROGRAM}")
+endif()
+
+option(FC_BUILD_STUDIO "Build the Qt6 studio (needs Qt6 + VTK)" ON)
+option(FC_BUILD_TESTS "Build the tests" ON)
+option(FC_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
+
+# Where the built-in assets live at run time when running from the build tree.
+set(FC_RESOURCE_DIR "${CMAKE_CURRENT_SOURCE_DIR}/resources")
+
+# --- Third-party packages (all from Debian 12) ------------------------------
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+# Only the OpenCV modules we use: never highgui (it links Qt5).
+find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs video videoio calib3d objdetect features2d dnn)
+find_package(OpenMesh REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(Threads REQUIRED)
+
+if(FC_BUILD_STUDIO)
+  # Explicit components so VTK's Qt5 module (GUISupportQt) is never searched for.
+  find_package(VTK 9.1 REQUIRED COMPONENTS
+    CommonCore CommonDataModel CommonTransforms CommonExecutionModel
+    RenderingCore RenderingOpenGL2 RenderingUI RenderingFreeType RenderingAnnotation
+    InteractionStyle FiltersCore FiltersSources FiltersGeneral IOImage)
+  find_package(Qt6 6.2 REQUIRED COMPONENTS Core Gui Widgets OpenGL OpenGLWidgets LinguistTools)
+  if(FC_BUILD_TESTS)
+    find_package(Qt6 6.2 REQUIRED COMPONENTS Test)
+  endif()
+endif()
+
+add_subdirectory(core)
+if(FC_BUILD_STUDIO)
+  add_subdirectory(ui)
+endif()
+add_subdirectory(app)
+
+if(FC_BUILD_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  include(GoogleTest)
+  add_subdirectory(tests)
+endif()
+if(FC_BUILD_BENCHMARKS AND EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/bench/CMakeLists.txt")
+  find_package(benchmark REQUIRED)
+  add_subdirectory(bench)
+endif()

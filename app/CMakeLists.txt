@@ -1,0 +1,23 @@
+# app/: the executables, thin layers over core/ (and ui/ for the studio).
+
+# --- facecloner (CLI): every app/cli/cmd_*.cpp is a sub-command that registers itself.
+file(GLOB FC_CLI_COMMANDS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/cmd_*.cpp)
+add_executable(facecloner cli/main.cpp cli/args.cpp ${FC_CLI_COMMANDS})
+target_include_directories(facecloner PRIVATE ${PROJECT_SOURCE_DIR})
+target_compile_definitions(facecloner PRIVATE FC_VERSION="${PROJECT_VERSION}")
+# Link every core module that exists (modules arrive one issue at a time).
+foreach(module mesh rig detect track clone)
+  if(TARGET fc_${module})
+    target_link_libraries(facecloner PRIVATE fc_${module})
+  endif()
+endforeach()
+# Optional VTK-backed pieces (synthetic renderer) live in ui/ and are linked when built.
+if(TARGET fc_render)
+  target_link_libraries(facecloner PRIVATE fc_render)
+  target_compile_definitions(facecloner PRIVATE FC_HAVE_RENDER=1)
+  vtk_module_autoinit(TARGETS facecloner MODULES ${VTK_LIBRARIES})
+endif()
+
+if(FC_BUILD_STUDIO)
+  add_subdirectory(studio)
+endif()
