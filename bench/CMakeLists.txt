@@ -1,0 +1,15 @@
+# bench/: Google Benchmark programs, one per area (bench/<area>_bench.cpp). Figures, not tests:
+# run them by hand (or `facecloner bench`), never asserted as wall-clock limits.
+file(GLOB FC_BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_bench.cpp)
+foreach(src ${FC_BENCH_SOURCES})
+  get_filename_component(name ${src} NAME_WE)
+  add_executable(fc_${name} ${src})
+  target_include_directories(fc_${name} PRIVATE ${PROJECT_SOURCE_DIR})
+  target_compile_definitions(fc_${name} PRIVATE FC_SOURCE_RESOURCE_DIR="${FC_RESOURCE_DIR}")
+  target_link_libraries(fc_${name} PRIVATE benchmark::benchmark)
+  foreach(module mesh pose rig detect synth track clone)
+    if(TARGET fc_${module})
+      target_link_libraries(fc_${name} PRIVATE fc_${module})
+    endif()
+  endforeach()
+endforeach()
