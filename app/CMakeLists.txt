@@ -6,7 +6,7 @@ add_executable(facecloner cli/main.cpp cli/args.cpp ${FC_CLI_COMMANDS})
 target_include_directories(facecloner PRIVATE ${PROJECT_SOURCE_DIR})
 target_compile_definitions(facecloner PRIVATE FC_VERSION="${PROJECT_VERSION}")
 # Link every core module that exists (modules arrive one issue at a time).
-foreach(module mesh pose rig detect synth track clone)
+foreach(module mesh pose features rig detect synth track clone)
   if(TARGET fc_${module})
     target_link_libraries(facecloner PRIVATE fc_${module})
   endif()

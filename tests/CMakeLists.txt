@@ -13,7 +13,7 @@ function(fc_add_gtest name)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "${name}")
 endfunction()
 
-foreach(module mesh pose rig detect synth track clone render cli ui deps)
+foreach(module mesh pose features rig detect synth track clone render cli ui deps)
   if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/${module}/CMakeLists.txt")
     add_subdirectory(${module})
   endif()

@@ -1,0 +1,1 @@
+fc_core_module(features feature_points.cpp)

@@ -1,0 +1,1 @@
+fc_add_gtest(fc_features_tests SOURCES feature_points_test.cpp LIBS fc_features)
