@@ -18,6 +18,7 @@ if(TARGET fc_render)
   vtk_module_autoinit(TARGETS facecloner MODULES ${VTK_LIBRARIES})
 endif()
 
-if(FC_BUILD_STUDIO)
+# Guarded on the folder so the studio's CMakeLists can land after the rest of the tree.
+if(FC_BUILD_STUDIO AND EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/studio/CMakeLists.txt")
   add_subdirectory(studio)
 endif()
