@@ -21,6 +21,11 @@ option(FC_BUILD_STUDIO "Build the Qt6 studio (needs Qt6 + VTK)" ON)
 option(FC_BUILD_TESTS "Build the tests" ON)
 option(FC_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
 
+# The core modules, in dependency order. A developer may build a subset
+# (-DFC_CORE_MODULES="mesh;pose") while another module is in progress.
+set(FC_ALL_CORE_MODULES mesh pose features rig detect synth track clone)
+set(FC_CORE_MODULES "${FC_ALL_CORE_MODULES}" CACHE STRING "core/ modules to build")
+
 # Where the built-in assets live at run time when running from the build tree.
 set(FC_RESOURCE_DIR "${CMAKE_CURRENT_SOURCE_DIR}/resources")
 
@@ -38,7 +43,7 @@ if(FC_BUILD_STUDIO)
     CommonCore CommonDataModel CommonTransforms CommonExecutionModel
     RenderingCore RenderingOpenGL2 RenderingUI RenderingFreeType RenderingAnnotation
     InteractionStyle FiltersCore FiltersSources FiltersGeneral IOImage)
-  find_package(Qt6 6.2 REQUIRED COMPONENTS Core Gui Widgets OpenGL OpenGLWidgets LinguistTools)
+  find_package(Qt6 6.2 REQUIRED COMPONENTS Core Gui Widgets OpenGL OpenGLWidgets Concurrent LinguistTools)
   if(FC_BUILD_TESTS)
     find_package(Qt6 6.2 REQUIRED COMPONENTS Test)
   endif()

@@ -1,12 +1,21 @@
 # app/: the executables, thin layers over core/ (and ui/ for the studio).
 
 # --- facecloner (CLI): every app/cli/cmd_*.cpp is a sub-command that registers itself.
-file(GLOB FC_CLI_COMMANDS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/cmd_*.cpp)
+file(GLOB FC_CLI_COMMAND_FILES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/cmd_*.cpp)
+# cmd_<module>.cpp is built only when its core module is (see FC_CORE_MODULES).
+set(FC_CLI_COMMANDS "")
+foreach(f ${FC_CLI_COMMAND_FILES})
+  get_filename_component(n ${f} NAME_WE)
+  string(REPLACE "cmd_" "" n ${n})
+  if(NOT n IN_LIST FC_ALL_CORE_MODULES OR TARGET fc_${n})
+    list(APPEND FC_CLI_COMMANDS ${f})
+  endif()
+endforeach()
 add_executable(facecloner cli/main.cpp cli/args.cpp ${FC_CLI_COMMANDS})
 target_include_directories(facecloner PRIVATE ${PROJECT_SOURCE_DIR})
 target_compile_definitions(facecloner PRIVATE FC_VERSION="${PROJECT_VERSION}")
 # Link every core module that exists (modules arrive one issue at a time).
-foreach(module mesh pose features rig detect synth track clone)
+foreach(module ${FC_CORE_MODULES})
   if(TARGET fc_${module})
     target_link_libraries(facecloner PRIVATE fc_${module})
   endif()

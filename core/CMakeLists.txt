@@ -9,7 +9,7 @@ function(fc_core_module name)
   add_library(fc::${name} ALIAS fc_${name})
 endfunction()
 
-foreach(module mesh pose features rig detect synth track clone)
+foreach(module ${FC_CORE_MODULES})
   if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/${module}/CMakeLists.txt")
     add_subdirectory(${module})
   endif()

@@ -1,0 +1,5 @@
+add_executable(facecloner-studio main.cpp)
+target_include_directories(facecloner-studio PRIVATE ${PROJECT_SOURCE_DIR})
+target_compile_definitions(facecloner-studio PRIVATE FC_VERSION="${PROJECT_VERSION}")
+target_link_libraries(facecloner-studio PRIVATE fc_studio)
+vtk_module_autoinit(TARGETS facecloner-studio MODULES ${VTK_LIBRARIES})

@@ -1,0 +1,72 @@
+#include "ui/studio/avatar_view.h"
+
+#include "ui/studio/avatar_polydata.h"
+
+#include <vtkActor.h>
+#include <vtkCamera.h>
+#include <vtkPolyData.h>
+#include <vtkPolyDataMapper.h>
+#include <vtkProperty.h>
+#include <vtkRenderer.h>
+#include <vtkTexture.h>
+
+namespace fc::ui {
+
+AvatarView::AvatarView(QWidget* parent) : VtkOpenGLWidget(parent) {
+  const QColor bg = backgroundColor();
+  renderer()->SetBackground(bg.redF(), bg.greenF(), bg.blueF());
+  renderer()->SetUseFXAA(true);
+}
+
+AvatarView::~AvatarView() = default;
+
+void AvatarView::setAvatar(const AvatarMesh& mesh) {
+  if (actor_) renderer()->RemoveActor(actor_);
+  poly_ = makeAvatarPolyData(mesh);
+  auto mapper = vtkSmartPointer<vtkPolyDataMapper>::New();
+  mapper->SetInputData(poly_);
+  actor_ = vtkSmartPointer<vtkActor>::New();
+  actor_->SetMapper(mapper);
+  if (auto tex = loadAvatarTexture(mesh)) {
+    actor_->SetTexture(tex);
+    actor_->GetProperty()->SetColor(1, 1, 1);
+    actor_->GetProperty()->SetAmbient(0.35);
+    actor_->GetProperty()->SetDiffuse(0.7);
+  } else {
+    actor_->GetProperty()->SetColor(0.78, 0.72, 0.66);  // neutral clay for untextured avatars
+    actor_->GetProperty()->SetSpecular(0.2);
+    actor_->GetProperty()->SetSpecularPower(20);
+  }
+  renderer()->AddActor(actor_);
+  resetCamera();
+}
+
+void AvatarView::updateAvatarPositions(const AvatarMesh& mesh) {
+  if (!poly_) return;
+  updateAvatarPoints(poly_, mesh);
+  poly_->Modified();
+  requestRender();
+}
+
+void AvatarView::resetCamera() {
+  // Avatars face +Z with +Y up (the default avatar's convention): look at them from the front.
+  vtkCamera* cam = renderer()->GetActiveCamera();
+  cam->SetFocalPoint(0, 0, 0);
+  cam->SetPosition(0, 0, 1);
+  cam->SetViewUp(0, 1, 0);
+  renderer()->ResetCamera();
+  cam->Zoom(1.15);
+  renderer()->ResetCameraClippingRange();
+  requestRender();
+}
+
+void AvatarView::setWireframe(bool on) {
+  if (!actor_) return;
+  if (on)
+    actor_->GetProperty()->SetRepresentationToWireframe();
+  else
+    actor_->GetProperty()->SetRepresentationToSurface();
+  requestRender();
+}
+
+}  // namespace fc::ui
