@@ -33,7 +33,7 @@ void AvatarView::setAvatar(const AvatarMesh& mesh) {
     actor_->GetProperty()->SetAmbient(0.35);
     actor_->GetProperty()->SetDiffuse(0.7);
   } else {
-    actor_->GetProperty()->SetColor(0.78, 0.72, 0.66);  // neutral clay for untextured avatars
+    actor_->GetProperty()->SetColor(0.68, 0.71, 0.76);  // cool grey clay: never mistaken for skin texture
     actor_->GetProperty()->SetSpecular(0.2);
     actor_->GetProperty()->SetSpecularPower(20);
   }

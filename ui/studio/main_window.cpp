@@ -217,7 +217,14 @@ void MainWindow::onLoadFinished() {
   if (!r.mesh) {
     statusBar()->showMessage(r.error, 8000);
     emit avatarLoadFailed(r.path, r.error);
-    if (isVisible()) QMessageBox::warning(this, tr("Open Avatar"), r.error + "\n\n" + tr("The current avatar is kept."));
+    if (isVisible()) {
+      // Window-modal and non-blocking: the event loop (and any live preview) keeps running.
+      auto* box = new QMessageBox(QMessageBox::Warning, tr("Open Avatar"),
+                                  r.error + "\n\n" + tr("The current avatar is kept."), QMessageBox::Ok, this);
+      box->setObjectName("avatarLoadErrorBox");
+      box->setAttribute(Qt::WA_DeleteOnClose);
+      box->open();
+    }
     return;
   }
   avatar_ = r.mesh;

@@ -1,0 +1,15 @@
+# GUI tests: the real main window in a real X window (run under xvfb-run), pixels read back
+# from the VTK view's framebuffer.
+function(fc_add_gui_test name)
+  add_executable(${name} ${ARGN})
+  set_target_properties(${name} PROPERTIES AUTOMOC ON)
+  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR})
+  target_link_libraries(${name} PRIVATE fc_studio Qt6::Test)
+  target_compile_definitions(${name} PRIVATE FC_TEST_DATA_DIR="${FC_TEST_DATA_DIR}")
+  vtk_module_autoinit(TARGETS ${name} MODULES ${VTK_LIBRARIES})
+  add_test(NAME ${name} COMMAND ${name})
+  set_tests_properties(${name} PROPERTIES LABELS gui TIMEOUT 120
+    ENVIRONMENT "QT_QPA_PLATFORM=xcb;QT_XCB_GL_INTEGRATION=xcb_glx;XDG_CONFIG_HOME=${CMAKE_CURRENT_BINARY_DIR}/config-${name}")
+endfunction()
+
+fc_add_gui_test(fc_studio_window_test studio_window_test.cpp gui_test_util.cpp)
