@@ -1,0 +1,34 @@
+#include "core/synth/scripted_scene.h"
+
+#include "core/synth/cluttered_background.h"
+
+namespace fc {
+
+ScriptedScene::ScriptedScene(SyntheticRenderer& renderer, MotionScript script, SceneOptions base, std::uint64_t seed)
+    : renderer_(renderer), script_(std::move(script)), base_(std::move(base)) {
+  base_.background = clutteredBackground({base_.camera.width, base_.camera.height}, seed);
+  start_ = renderer_.head().frontalPose(base_.camera);
+}
+
+SynthFrame ScriptedScene::frame(int index, const Positions* deformed) const {
+  SynthFrame f;
+  f.index = index;
+  f.channels = script_.at(index);
+  f.pose = script_.pose(index, start_);
+  SceneOptions scene = base_;
+  scene.lightGain = f.channels.light;
+  scene.lightAzimuthDeg = f.channels.lightAzimuth;
+  f.image = renderer_.render(deformed, f.pose, scene);
+  if (f.channels.occluder > 0) {
+    const cv::Mat face = renderer_.head().silhouette(deformed, f.pose, scene.camera);
+    // Hand size in pixels at the head's depth, so it scales with the face.
+    const double z = f.pose.translation.z();
+    const cv::Size2d hand(scene.camera.fx * kHandWidthMm / z, scene.camera.fy * kHandHeightMm / z);
+    f.occluder = placeOccluder(face, hand, f.channels.occluder);
+    f.occludedFraction = occludedFraction(face, f.occluder);
+    drawOccluder(f.image, f.occluder);
+  }
+  return f;
+}
+
+}  // namespace fc
