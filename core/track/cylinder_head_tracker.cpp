@@ -1,0 +1,114 @@
+#include "core/track/cylinder_head_tracker.h"
+
+#include <stdexcept>
+
+namespace fc {
+
+CylinderHeadTracker::CylinderHeadTracker(const PinholeCamera& camera, ChmOptions options)
+    : camera_(camera), opt_(std::move(options)) {}
+
+void CylinderHeadTracker::adoptTemplate(const TrackingPyramid& pyr, const HeadPose& pose) {
+  current_ = sampleCylinderTemplate(pyr, cylinder_, pose, opt_.templ);
+  lastGood_ = current_;
+}
+
+void CylinderHeadTracker::initialise(const cv::Mat& frame, const cv::Rect& faceBox) {
+  if (frame.empty() || faceBox.area() <= 0) throw std::invalid_argument("CHM: empty frame or face box");
+  const CylinderFit fit = fitCylinderToFaceBox(faceBox, camera_, opt_.faceWidthMm);
+  cylinder_ = fit.cylinder;
+  pose_ = fit.pose;
+  const TrackingPyramid pyr =
+      buildTrackingPyramid(frame, camera_, opt_.pyramidLevels, projectedFaceRect(cylinder_, pose_, camera_, 4));
+  keyFrame_ = sampleCylinderTemplate(pyr, cylinder_, pose_, opt_.templ);
+  if (keyFrame_.empty()) throw std::invalid_argument("CHM: the face box gives no template (outside the image?)");
+  adoptTemplate(pyr, pose_);
+  lost_ = false;
+  initialised_ = true;
+  updates_ = rollbacks_ = 0;
+}
+
+TrackResult CylinderHeadTracker::track(const cv::Mat& frame) {
+  if (!initialised_) throw std::logic_error("CHM: track() before initialise()");
+  if (lost_) return tryRecover(frame);
+
+  const TrackingPyramid pyr = buildTrackingPyramid(
+      frame, camera_, opt_.pyramidLevels, projectedFaceRect(cylinder_, pose_, camera_, opt_.searchMarginPx));
+  RegistrationResult reg = registerTemplate(current_, pyr, pose_, opt_.registration);
+
+  TrackResult out;
+  if (reg.quality < opt_.lostBelow || reg.visibleFraction < opt_.minVisible) {
+    lost_ = true;
+    out.pose = pose_;
+    out.status = TrackStatus::Lost;
+    out.quality = reg.quality;
+    return out;
+  }
+  out.status = TrackStatus::Tracked;
+  out.quality = reg.quality;
+  out.occluded = opt_.rollback && reg.quality < opt_.occludedBelow;
+
+  // Re-registration against the key frame: its appearance carries no accumulated error,
+  // so near its pose the pose is taken from it when it matches at least as well. Only the
+  // finer levels: the frame-to-frame result is already within a pixel or two.
+  if (opt_.reregister && rotationErrorDeg(reg.pose, keyFrame_.pose) < opt_.keyFrameMaxAngleDeg) {
+    RegistrationOptions ro = opt_.registration;
+    ro.coarsestLevel = 1;
+    const RegistrationResult key = registerTemplate(keyFrame_, pyr, reg.pose, ro);
+    if (key.visibleFraction >= opt_.minVisible && key.quality >= std::max(reg.quality - 0.05, opt_.lostBelow)) {
+      reg.pose = key.pose;
+      out.reregistered = true;
+    }
+  }
+  pose_ = reg.pose;
+  out.pose = pose_;
+
+  if (out.occluded) {
+    current_ = lastGood_;  // the paper's rollback: this frame's region contains the occluder
+    ++rollbacks_;
+  } else if (opt_.dynamicTemplate) {
+    adoptTemplate(pyr, pose_);
+    ++updates_;
+  }
+  return out;
+}
+
+TrackResult CylinderHeadTracker::tryRecover(const cv::Mat& frame) {
+  // Seeds: the last good pose, and when a re-detector finds the face, its box's position
+  // with the last good rotation and with the frontal one.
+  std::vector<HeadPose> seeds{pose_};
+  cv::Rect searchBox = projectedFaceRect(cylinder_, pose_, camera_, 3 * opt_.searchMarginPx);
+  if (redetect_) {
+    if (const auto box = redetect_(frame)) {
+      const CylinderFit fit = fitCylinderToFaceBox(*box, camera_, opt_.faceWidthMm);
+      HeadPose a = fit.pose;
+      HeadPose b = a;
+      b.rotation = pose_.rotation;
+      seeds.push_back(b);
+      seeds.push_back(a);
+      searchBox = cv::Rect(0, 0, camera_.width, camera_.height);
+    }
+  }
+  const TrackingPyramid pyr = buildTrackingPyramid(frame, camera_, opt_.pyramidLevels, searchBox);
+  RegistrationResult best;
+  for (const HeadPose& s : seeds) {
+    for (const CylinderTemplate* t : {&keyFrame_, &lastGood_}) {
+      const RegistrationResult r = registerTemplate(*t, pyr, s, opt_.registration);
+      if (r.visibleFraction >= opt_.minVisible && r.quality > best.quality) best = r;
+    }
+  }
+  TrackResult out;
+  out.quality = best.quality;
+  if (best.quality < opt_.recoverAbove) {
+    out.pose = pose_;
+    out.status = TrackStatus::Lost;
+    return out;
+  }
+  lost_ = false;
+  pose_ = best.pose;
+  adoptTemplate(pyr, pose_);
+  out.pose = pose_;
+  out.status = TrackStatus::Recovered;
+  return out;
+}
+
+}  // namespace fc

@@ -1,0 +1,72 @@
+#pragma once
+// The cylindrical head model tracker (paper §2): each frame, the template (the face region
+// of the previous frame mapped onto the cylinder) is registered to the new frame by
+// Gauss–Newton (template_registration.h). Around it, the robustness the paper and Xiao,
+// Kanade & Cohn (2002) describe:
+//   - dynamic template: after a good frame the template becomes that frame's face region;
+//   - occlusion rollback: when a frame matches badly (an occluder), its region is not taken
+//     and the last good template is kept;
+//   - re-registration: near the reference key frame (the first frame's template) the pose
+//     is refined against it, so frame-to-frame errors do not accumulate into drift;
+//   - loss detection and re-detection: when the match fails, the tracker says so and tries
+//     each frame to register the key frame again, seeded by the re-detector's box if any.
+// Hand-written: no library implements a cylinder-model tracker.
+
+#include "core/track/cylinder_template.h"
+#include "core/track/head_tracker.h"
+#include "core/track/template_registration.h"
+
+namespace fc {
+
+struct ChmOptions {
+  int pyramidLevels = 3;
+  double faceWidthMm = 150;     // assumed metric face width (sets the scale, see cylinder_model.h)
+  TemplateOptions templ;
+  RegistrationOptions registration;
+  double occludedBelow = 0.80;  // quality under which the frame is judged occluded (rollback)
+  double lostBelow = 0.45;      // quality under which tracking is lost
+  double minVisible = 0.35;     // visible fraction of the template under which tracking is lost
+  double recoverAbove = 0.75;   // key-frame match quality needed to recover after a loss
+  bool dynamicTemplate = true;  // false: always register the first frame's template
+  bool rollback = true;
+  bool reregister = true;
+  double keyFrameMaxAngleDeg = 30;  // re-register only this close to the key frame's rotation
+  int searchMarginPx = 40;          // level-0 pixels the head may move between frames
+};
+
+class CylinderHeadTracker : public HeadTracker {
+ public:
+  explicit CylinderHeadTracker(const PinholeCamera& camera, ChmOptions options = {});
+
+  void initialise(const cv::Mat& frame, const cv::Rect& faceBox) override;
+  TrackResult track(const cv::Mat& frame) override;
+  void setRedetector(FaceRedetector redetect) override { redetect_ = std::move(redetect); }
+  const CylinderModel& cylinder() const override { return cylinder_; }
+  const PinholeCamera& camera() const override { return camera_; }
+  std::string name() const override { return "chm"; }
+
+  const ChmOptions& options() const { return opt_; }
+  const HeadPose& referencePose() const { return keyFrame_.pose; }
+  // How many frames' regions became the template (dynamic updates) and how many times the
+  // last good template was restored instead (rollbacks): observable for tests and views.
+  int templateUpdates() const { return updates_; }
+  int rollbacks() const { return rollbacks_; }
+
+ private:
+  TrackResult tryRecover(const cv::Mat& frame);
+  void adoptTemplate(const TrackingPyramid& pyr, const HeadPose& pose);
+
+  PinholeCamera camera_;
+  ChmOptions opt_;
+  CylinderModel cylinder_;
+  CylinderTemplate keyFrame_;  // reference key frame (the first frame)
+  CylinderTemplate current_;   // the template the next frame is registered to
+  CylinderTemplate lastGood_;  // restored on occlusion
+  HeadPose pose_;              // last estimate (last good one while lost)
+  bool lost_ = true;
+  bool initialised_ = false;
+  int updates_ = 0, rollbacks_ = 0;
+  FaceRedetector redetect_;
+};
+
+}  // namespace fc

@@ -1,0 +1,45 @@
+#pragma once
+// The cylindrical head model (paper §2; La Cascia et al. 2000; Xiao, Kanade & Cohn 2002).
+// In the head frame (see head_pose.h) the cylinder's axis is the y axis (down), centred on
+// the origin; the face is the half facing the camera at the first frame (head -z).
+// A surface point is addressed by (theta, y): x = r sin(theta), z = -r cos(theta), so
+// theta = 0 is the face's vertical midline and positive theta is toward the image's right.
+
+#include "core/pose/head_pose.h"
+
+#include <Eigen/Core>
+#include <opencv2/core.hpp>
+
+#include <optional>
+
+namespace fc {
+
+struct CylinderModel {
+  double radius = 75;      // mm
+  double halfHeight = 90;  // mm, along the axis
+
+  Eigen::Vector3d surfacePoint(double theta, double y) const;
+  // Outward unit normal at a head-frame surface point.
+  Eigen::Vector3d normalAt(const Eigen::Vector3d& headPoint) const;
+  // The head-frame point of the cylinder's camera-facing side seen through pixel (u, v)
+  // with the head at `pose`, if the ray hits within the height. Front = nearest hit.
+  std::optional<Eigen::Vector3d> rayHit(const HeadPose& pose, const PinholeCamera& cam, double u,
+                                        double v) const;
+  // cos of the angle between the outward normal and the direction to the camera (1 = faces
+  // the camera, <= 0 = seen edge-on or from behind).
+  double facing(const HeadPose& pose, const Eigen::Vector3d& headPoint) const;
+};
+
+struct CylinderFit {
+  CylinderModel cylinder;
+  HeadPose pose;  // frontal (R = I), axis through the box centre's ray
+};
+
+// Fits the cylinder to a face box (paper §2): the face width is the cylinder's diameter,
+// which fixes the distance once a physical face width is assumed (faceWidthMm: the metric
+// scale cannot be seen from one image; 150 mm is an adult face's cheek-to-cheek width).
+// The projected silhouette of the cylinder then spans the box width exactly.
+CylinderFit fitCylinderToFaceBox(const cv::Rect2d& faceBox, const PinholeCamera& cam,
+                                 double faceWidthMm = 150);
+
+}  // namespace fc

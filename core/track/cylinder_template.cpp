@@ -1,0 +1,60 @@
+#include "core/track/cylinder_template.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace fc {
+
+cv::Rect projectedFaceRect(const CylinderModel& cyl, const HeadPose& pose, const PinholeCamera& cam,
+                           int margin) {
+  double x0 = 1e18, y0 = 1e18, x1 = -1e18, y1 = -1e18;
+  bool any = false;
+  for (int i = 0; i <= 12; ++i) {
+    const double theta = (-90 + 15.0 * i) * M_PI / 180;
+    for (double y : {-cyl.halfHeight, 0.0, cyl.halfHeight}) {
+      const Eigen::Vector3d X = pose.apply(cyl.surfacePoint(theta, y));
+      if (X.z() <= 1) continue;
+      const Eigen::Vector2d u = cam.project(X);
+      x0 = std::min(x0, u.x()), y0 = std::min(y0, u.y());
+      x1 = std::max(x1, u.x()), y1 = std::max(y1, u.y());
+      any = true;
+    }
+  }
+  if (!any) return {};
+  const cv::Rect r(int(std::floor(x0)) - margin, int(std::floor(y0)) - margin, int(x1 - x0) + 2 * margin + 2,
+                   int(y1 - y0) + 2 * margin + 2);
+  return r & cv::Rect(0, 0, cam.width, cam.height);
+}
+
+CylinderTemplate sampleCylinderTemplate(const TrackingPyramid& pyr, const CylinderModel& cyl,
+                                        const HeadPose& pose, const TemplateOptions& opt) {
+  CylinderTemplate tpl;
+  tpl.pose = pose;
+  tpl.levels.resize(pyr.levels.size());
+  const double thetaMax = opt.thetaMaxDeg * M_PI / 180;
+  for (size_t l = 0; l < pyr.levels.size(); ++l) {
+    const PyramidLevel& lv = pyr.levels[l];
+    const cv::Rect box = projectedFaceRect(cyl, pose, lv.camera, 0) & cv::Rect(1, 1, lv.gray.cols - 2, lv.gray.rows - 2);
+    if (box.area() <= 0) continue;
+    // The face oval covers about π/4 of its box; pick the stride that keeps the count bounded.
+    const double expected = 0.8 * box.area();
+    const int stride = std::max(1, int(std::ceil(std::sqrt(expected / opt.maxPointsPerLevel))));
+    TemplateLevel& tl = tpl.levels[l];
+    for (int v = box.y; v < box.y + box.height; v += stride) {
+      const float* row = lv.gray.ptr<float>(v);
+      for (int u = box.x; u < box.x + box.width; u += stride) {
+        const auto hit = cyl.rayHit(pose, lv.camera, u, v);
+        if (!hit) continue;
+        const double theta = std::atan2(hit->x(), -hit->z());
+        const double a = theta / thetaMax, b = hit->y() / cyl.halfHeight;
+        if (a * a + b * b > 1) continue;
+        if (cyl.facing(pose, *hit) < opt.minFacing) continue;
+        tl.points.push_back(*hit);
+        tl.intensity.push_back(row[u]);
+      }
+    }
+  }
+  return tpl;
+}
+
+}  // namespace fc

@@ -1,0 +1,42 @@
+#pragma once
+// The cylinder-mapped template (paper eq. 1, 5): the pixels of the face region at time t,
+// each tied to the cylinder surface point that projects to it, so that the template can be
+// re-projected under any head motion. One point set per pyramid level.
+
+#include "core/track/cylinder_model.h"
+#include "core/track/tracking_pyramid.h"
+
+#include <Eigen/Core>
+
+#include <vector>
+
+namespace fc {
+
+struct TemplateLevel {
+  std::vector<Eigen::Vector3d> points;  // head frame, on the cylinder
+  std::vector<float> intensity;         // grey level I(u, t) at the point's pixel
+};
+
+struct CylinderTemplate {
+  std::vector<TemplateLevel> levels;  // same indexing as TrackingPyramid::levels
+  HeadPose pose;                      // the pose it was sampled at
+  bool empty() const { return levels.empty() || levels[0].points.empty(); }
+};
+
+struct TemplateOptions {
+  int maxPointsPerLevel = 2000;  // pixel stride chosen per level to stay under this
+  double minFacing = 0.35;       // skip grazing surface (cos of normal vs view ray)
+  // The face is an oval on the cylinder: |theta|/thetaMax and |y|/halfHeight inside the
+  // unit circle. It keeps the box corners (background, hair) out of the template.
+  double thetaMaxDeg = 75;
+};
+
+CylinderTemplate sampleCylinderTemplate(const TrackingPyramid& pyr, const CylinderModel& cyl,
+                                        const HeadPose& pose, const TemplateOptions& opt = {});
+
+// Level-0 pixel box around the projection of the cylinder's face side at `pose`, grown by
+// `margin` pixels (where the head can be in the next frame).
+cv::Rect projectedFaceRect(const CylinderModel& cyl, const HeadPose& pose, const PinholeCamera& cam,
+                           int margin);
+
+}  // namespace fc

@@ -1,0 +1,54 @@
+#pragma once
+// The head tracker interface (paper §2, issue 5). Two implementations share it so any
+// comparison runs both in one process:
+//   - "chm": the cylindrical head model tracker (cylinder_head_tracker.h), the paper's method;
+//   - "features": the feature-based baseline (feature_head_tracker.h) of the paper's Fig. 8.
+// Poses follow core/pose/head_pose.h exactly: head → camera, OpenCV camera frame, mm. The
+// head frame is the camera frame at the first frame translated to the tracked head centre
+// (the cylinder's centre), so the rotation is the head's rotation relative to the first frame.
+
+#include "core/pose/head_pose.h"
+#include "core/track/cylinder_model.h"
+
+#include <opencv2/core.hpp>
+
+#include <functional>
+#include <memory>
+#include <optional>
+#include <string>
+
+namespace fc {
+
+enum class TrackStatus { Tracked, Lost, Recovered };
+const char* toString(TrackStatus s);  // "tracked" | "lost" | "recovered" (the poses.csv words)
+
+struct TrackResult {
+  HeadPose pose;          // last good pose when status == Lost
+  TrackStatus status = TrackStatus::Lost;
+  double quality = 0;     // 0..1: robust inlier fraction (CHM) or PnP inlier ratio (features)
+  bool occluded = false;  // CHM: frame judged occluded, template rolled back (still tracked)
+  bool reregistered = false;  // CHM: pose corrected against the reference key frame this frame
+};
+
+// Called on lost frames to find the face again (e.g. the core/detect detector). Returns a
+// face box in pixels, or nothing when no face is seen.
+using FaceRedetector = std::function<std::optional<cv::Rect>(const cv::Mat& frame)>;
+
+class HeadTracker {
+ public:
+  virtual ~HeadTracker() = default;
+  // Fits the head model to faceBox in the first frame; the pose there is frontal (R = I).
+  virtual void initialise(const cv::Mat& frame, const cv::Rect& faceBox) = 0;
+  // Estimates the pose in the next frame (BGR or grey, same size as the first frame).
+  virtual TrackResult track(const cv::Mat& frame) = 0;
+  virtual void setRedetector(FaceRedetector redetect) = 0;
+  // The head geometry the pose refers to (the cloning pipeline warps faces with it).
+  virtual const CylinderModel& cylinder() const = 0;
+  virtual const PinholeCamera& camera() const = 0;
+  virtual std::string name() const = 0;
+};
+
+// "chm" or "features"; throws std::invalid_argument for anything else.
+std::unique_ptr<HeadTracker> makeHeadTracker(const std::string& method, const PinholeCamera& camera);
+
+}  // namespace fc

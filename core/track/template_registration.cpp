@@ -1,0 +1,126 @@
+#include "core/track/template_registration.h"
+
+#include "core/track/motion_jacobian.h"
+#include "core/track/robust_weights.h"
+
+#include <Eigen/Cholesky>
+
+#include <algorithm>
+#include <cmath>
+
+namespace fc {
+namespace {
+
+// Points of one template level that are visible in the frame at the current pose, with
+// what one Gauss–Newton iteration needs from each.
+struct Samples {
+  std::vector<Eigen::Vector3d> X;  // camera frame
+  std::vector<float> I, gx, gy, T, facing;
+  void clear() { X.clear(), I.clear(), gx.clear(), gy.clear(), T.clear(), facing.clear(); }
+};
+
+void collect(const TemplateLevel& tl, const PyramidLevel& lv, const HeadPose& pose, double minFacing,
+             Samples& s) {
+  s.clear();
+  const Eigen::Matrix3d R = pose.R();
+  const Eigen::Vector3d& t = pose.translation;
+  const PinholeCamera& c = lv.camera;
+  const cv::Rect& g = lv.gradRoi;
+  const float umin = std::max(0, g.x), vmin = std::max(0, g.y);
+  const float umax = g.x + g.width - 1.001f, vmax = g.y + g.height - 1.001f;
+  for (size_t i = 0; i < tl.points.size(); ++i) {
+    const Eigen::Vector3d& p = tl.points[i];
+    const Eigen::Vector3d X = R * p + t;
+    if (X.z() <= 1) continue;
+    // Outward normal of the cylinder (x, 0, z)/r turned into the camera frame; the point
+    // faces the camera when the normal points back along the viewing ray.
+    const Eigen::Vector3d n = R * Eigen::Vector3d(p.x(), 0, p.z()).normalized();
+    const double facing = -n.dot(X) / X.norm();
+    if (facing < minFacing) continue;
+    const float u = float(c.fx * X.x() / X.z() + c.cx), v = float(c.fy * X.y() / X.z() + c.cy);
+    if (!(u >= umin && v >= vmin && u < umax && v < vmax)) continue;
+    s.X.push_back(X);
+    s.I.push_back(sampleBilinear(lv.gray, u, v));
+    s.gx.push_back(sampleBilinear(lv.gx, u - g.x, v - g.y));
+    s.gy.push_back(sampleBilinear(lv.gy, u - g.x, v - g.y));
+    s.T.push_back(tl.intensity[i]);
+    s.facing.push_back(float(facing));
+  }
+}
+
+// Residuals I − T after matching the frame samples' mean and spread to the template's
+// (closed-form gain/offset compensation of a global lighting change, held fixed within a
+// Gauss–Newton step). Returns the gain.
+double normalisedResiduals(const Samples& s, std::vector<float>& r) {
+  const size_t n = s.X.size();
+  double mi = 0, mt = 0, vi = 0, vt = 0;
+  for (size_t k = 0; k < n; ++k) mi += s.I[k], mt += s.T[k];
+  mi /= n, mt /= n;
+  for (size_t k = 0; k < n; ++k) vi += (s.I[k] - mi) * (s.I[k] - mi), vt += (s.T[k] - mt) * (s.T[k] - mt);
+  const double gain = vi > 1e-6 ? std::sqrt(vt / vi) : 1.0;
+  r.resize(n);
+  for (size_t k = 0; k < n; ++k) r[k] = float(gain * (s.I[k] - mi) + mt - s.T[k]);
+  return gain;
+}
+
+}  // namespace
+
+RegistrationResult registerTemplate(const CylinderTemplate& tpl, const TrackingPyramid& frame,
+                                    const HeadPose& start, const RegistrationOptions& opt) {
+  RegistrationResult res;
+  res.pose = start;
+  const int nLevels = int(std::min(tpl.levels.size(), frame.levels.size()));
+  if (nLevels == 0) return res;
+  const int top = std::min(opt.coarsestLevel, nLevels - 1);
+  const int bottom = std::clamp(opt.finestLevel, 0, top);
+  Samples s;
+  std::vector<float> r, w;
+  for (int l = top; l >= bottom; --l) {
+    const TemplateLevel& tl = tpl.levels[l];
+    const PyramidLevel& lv = frame.levels[l];
+    if (tl.points.size() < 20) continue;
+    for (int it = 0; it < opt.maxIterations; ++it) {
+      collect(tl, lv, res.pose, opt.minFacing, s);
+      const size_t n = s.X.size();
+      if (n < 20) break;
+      const double gain = normalisedResiduals(s, r);
+      const double sigma = robustScale(r, opt.sigmaFloor);
+      const double c = opt.tukeyC * sigma;
+      // Normal equations of eq. (2) with IRLS weights; the facing cosine also down-weights
+      // points seen obliquely, whose pixels are stretched and least reliable.
+      Eigen::Matrix<double, 6, 6> H = Eigen::Matrix<double, 6, 6>::Zero();
+      Eigen::Matrix<double, 6, 1> b = Eigen::Matrix<double, 6, 1>::Zero();
+      for (size_t k = 0; k < n; ++k) {
+        const double wk = tukeyWeight(r[k], c) * s.facing[k];
+        if (wk <= 0) continue;
+        const ProjectionJacobian Ju = projectionJacobian(s.X[k], lv.camera.fx, lv.camera.fy);
+        const Eigen::Matrix<double, 1, 6> J = gain * (s.gx[k] * Ju.row(0) + s.gy[k] * Ju.row(1));
+        H.selfadjointView<Eigen::Lower>().rankUpdate(J.transpose(), wk);
+        b.noalias() += (wk * r[k]) * J.transpose();
+      }
+      H = H.selfadjointView<Eigen::Lower>();
+      // A whisper of Levenberg damping keeps textureless templates from producing wild steps.
+      H.diagonal() *= 1.0 + 1e-6;
+      H.diagonal().array() += 1e-9;
+      const MotionParams mu = -H.ldlt().solve(b);
+      if (!mu.allFinite()) break;
+      res.pose = motionToPose(mu) * res.pose;
+      ++res.iterations;
+      if (mu.head<3>().norm() < opt.stepTolRad && mu.tail<3>().norm() < opt.stepTolMm) break;
+    }
+  }
+  // Quality at the final pose on the finest level used.
+  collect(tpl.levels[bottom], frame.levels[bottom], res.pose, opt.minFacing, s);
+  const size_t n = s.X.size();
+  res.visibleFraction = tpl.levels[bottom].points.empty() ? 0 : double(n) / tpl.levels[bottom].points.size();
+  if (n >= 20) {
+    normalisedResiduals(s, r);
+    size_t good = 0;
+    for (size_t k = 0; k < n; ++k) good += std::abs(r[k]) < opt.inlierResidual;
+    res.quality = double(good) / n;
+    res.robustSigma = robustScale(r, 0);
+  }
+  return res;
+}
+
+}  // namespace fc

@@ -1,0 +1,34 @@
+#pragma once
+// Gauss–Newton registration of a cylinder template to a new frame (paper eqs. 1, 2, 5):
+// find the head pose at which the template's cylinder points, projected into the frame,
+// look like the template. Coarse to fine over the pyramid; IRLS weights at every
+// iteration; a gain/offset normalisation so global lighting changes do not bias the pose.
+
+#include "core/track/cylinder_template.h"
+
+namespace fc {
+
+struct RegistrationOptions {
+  int maxIterations = 8;           // per level
+  double stepTolRad = 2e-4;        // converged when the rotation step is below this …
+  double stepTolMm = 0.05;         // … and the translation step below this
+  double minFacing = 0.2;          // points turned further from the camera are dropped
+  double tukeyC = 4.685;           // in units of the robust scale
+  double sigmaFloor = 2.0;         // grey levels
+  double inlierResidual = 16.0;    // grey levels: |r| below this counts toward quality
+  int finestLevel = 0;
+  int coarsestLevel = 99;          // clipped to the pyramid
+};
+
+struct RegistrationResult {
+  HeadPose pose;
+  double quality = 0;         // fraction of visible points with |r| < inlierResidual (finest level)
+  double visibleFraction = 0; // visible points / template points (finest level)
+  double robustSigma = 0;     // final robust residual scale, grey levels
+  int iterations = 0;         // over all levels
+};
+
+RegistrationResult registerTemplate(const CylinderTemplate& tpl, const TrackingPyramid& frame,
+                                    const HeadPose& start, const RegistrationOptions& opt = {});
+
+}  // namespace fc

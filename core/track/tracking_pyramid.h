@@ -1,0 +1,43 @@
+#pragma once
+// The image pyramid the Gauss–Newton registration runs on (coarse to fine, so that motions
+// of many pixels at full resolution are a pixel or two at the top). Built with OpenCV's
+// buildPyramid; gradients are computed only inside the region the head can be in, because
+// full-frame Sobel costs more than the whole registration at 640×480.
+
+#include "core/pose/head_pose.h"
+
+#include <opencv2/core.hpp>
+
+#include <vector>
+
+namespace fc {
+
+struct PyramidLevel {
+  cv::Mat gray;          // CV_32F, 0..255
+  cv::Mat gx, gy;        // CV_32F Sobel gradients (per pixel) of `gray` inside gradRoi only
+  cv::Rect gradRoi;      // where gx/gy are defined, in this level's pixels
+  PinholeCamera camera;  // intrinsics scaled to this level
+};
+
+struct TrackingPyramid {
+  std::vector<PyramidLevel> levels;  // [0] = full resolution
+};
+
+// frame: BGR/BGRA/grey 8-bit. roi: level-0 pixels where gradients are wanted (clipped).
+TrackingPyramid buildTrackingPyramid(const cv::Mat& frame, const PinholeCamera& cam, int levels,
+                                     const cv::Rect& roi);
+
+cv::Mat toGray8(const cv::Mat& frame);
+
+// Bilinear sample of a CV_32F image; (x, y) must lie in [0, cols-1) × [0, rows-1).
+// Hand-written because the registration samples three images at the same scattered
+// points every iteration: one pass here beats building map matrices for cv::remap.
+inline float sampleBilinear(const cv::Mat& img, float x, float y) {
+  const int x0 = static_cast<int>(x), y0 = static_cast<int>(y);
+  const float ax = x - x0, ay = y - y0;
+  const float* r0 = img.ptr<float>(y0) + x0;
+  const float* r1 = img.ptr<float>(y0 + 1) + x0;
+  return (1 - ay) * ((1 - ax) * r0[0] + ax * r0[1]) + ay * ((1 - ax) * r1[0] + ax * r1[1]);
+}
+
+}  // namespace fc
