@@ -130,7 +130,7 @@ MotionScript MotionScript::builtin(const std::string& name) {
             180};
   if (name == "lighting")  // the key light dims and swings across while the head turns a little
     return {name,
-            {withLight(key(0, 0, 0, 0), 1.0, -60), withLight(key(40, 10, 0, 0), 0.45, 0),
+            {withLight(key(0, 0, 0, 0), 1.0, -60), withLight(key(40, 10, 0, 0), 0.35, 10),
              withLight(key(80, -10, 0, 0), 1.2, 60), withLight(key(119, 0, 0, 0), 1.0, -60)},
             120};
   if (name == "occluder")  // a hand slides in to hide 30% of the face, holds, leaves
