@@ -2,12 +2,13 @@
 // Feature-point initialisation (paper §2): the 12 major MPEG-4 points (and the 4 eyelid
 // points) placed in a detected face box, so tracking starts without a click.
 //
-// Two stages: (1) a mean shape from standard face proportions, expressed in face-box units,
-// is laid into the box; (2) local image evidence refines it — the eyes found by OpenCV's eye
-// cascade fix the scale, rotation and position of the shape, then each corner is searched in
-// a small window. Each point carries a confidence saying which evidence placed it.
+// Two stages: (1) a mean shape (standard face proportions in face-box units, calibrated on
+// annotated faces: core/detect/mean_shape.h) is laid into the box; (2) local image evidence
+// refines it: the eyes found by OpenCV's eye cascade fix the scale, rotation and position of
+// the shape. Each point carries a confidence saying which evidence placed it.
 
-#include <array>
+#include <optional>
+#include <utility>
 #include <vector>
 
 #include <opencv2/core.hpp>
@@ -20,21 +21,25 @@ struct FeaturePoints2D {
   // Image positions in pixels, in fc::extendedFeaturePoints() order: the 12 major points
   // (indices 0..11) then the eyelid points 3.2, 3.1, 3.4, 3.3 (12..15).
   std::vector<cv::Point2f> points;
-  // Per point, in [0, 1]: ~0.3 from face proportions alone, ~0.6 when the eyes were found
-  // and aligned the shape, up to ~0.9 when a local corner search also agreed.
+  // Per point, in [0, 1]: 0.3 from face proportions alone; when the eyes were found and
+  // aligned the shape, 0.7 for eye and brow points and 0.5 for the mouth (further away).
   std::vector<float> confidence;
   bool eyesFound = false;  // the eye cascade found both eyes and they fixed the shape
 };
 
 struct FeatureInitOptions {
-  bool useEyeAlignment = true;  // stage 2a: eye cascade → similarity alignment
-  bool useCornerSearch = true;  // stage 2b: per-point local corner search
+  bool useEyeAlignment = true;  // stage 2: eye cascade → similarity alignment of the shape
 };
 
 // `box` as returned by FaceDetector::detect. Throws fc::DetectError if the eye cascade
 // cannot be read (only when useEyeAlignment is on).
 FeaturePoints2D initFeaturePoints(const cv::Mat& bgr, const cv::Rect2f& box,
                                   const FeatureInitOptions& options = {});
+
+// Stage 2's eye evidence: centres of the subject's right eye (image left) and left eye found
+// by the eye cascade in the upper face, if a plausible pair is there. Throws DetectError if
+// the eye cascade cannot be read. `grey` is the whole 8-bit grey image.
+std::optional<std::pair<cv::Point2f, cv::Point2f>> findEyeCentres(const cv::Mat& grey, const cv::Rect2f& box);
 
 // Inter-ocular distance of a point set (outer eye corners 3.12 – 3.7), for normalised errors.
 float interOcularDistance(const std::vector<cv::Point2f>& points);

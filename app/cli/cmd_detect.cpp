@@ -1,0 +1,193 @@
+// `facecloner detect`: find faces and place the 12 feature points (core/detect), train the
+// detector's resource files, and measure it on annotated faces.
+#include "app/cli/args.h"
+#include "app/cli/command.h"
+#include "core/detect/cascade_face_detector.h"
+#include "core/detect/face_detector.h"
+#include "core/detect/face_model_training.h"
+#include "core/detect/feature_point_init.h"
+#include "core/detect/landmark_evaluation.h"
+
+#include <chrono>
+#include <fstream>
+#include <iomanip>
+#include <iostream>
+
+#include <nlohmann/json.hpp>
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+#include <opencv2/videoio.hpp>
+
+namespace fc::cli {
+namespace {
+
+const char* kUsage =
+    "usage: facecloner detect <image|video> [--json out.json] [--draw out.png]\n"
+    "                         [--detector cascade|skin-pca] [--max-frames N] [--no-eyes]\n"
+    "                         [--cascade haarcascades/<file>.xml [--min-face FRACTION]]\n"
+    "       facecloner detect eval <annotations.xml> [--detector cascade|skin-pca] [--no-eyes]\n"
+    "       facecloner detect train [--out DIR] [--dlib-training training_with_face_landmarks.xml]\n\n"
+    "Find faces and place the 12 MPEG-4 feature points (+4 eyelid points) in each. Prints one\n"
+    "line per face: frame, box, score, then the points with their confidence. --draw writes the\n"
+    "first frame with boxes and points drawn; --json writes everything. For a video, every frame\n"
+    "is processed (up to --max-frames) and the number of frames with a face is reported.\n\n"
+    "eval measures on dlib-style annotations (68 iBUG points per face): detection rate and\n"
+    "point errors normalised by the inter-ocular distance.\n"
+    "train rebuilds resources/detect (skin model and average face from the astronaut photo; the\n"
+    "mean shape from dlib's training annotations, see scripts/fetch-test-data.sh).\n";
+
+std::unique_ptr<FaceDetector> makeDetector(const Args& a);
+
+DetectorKind parseKind(const Args& a) {
+  const std::string k = a.valueOr("--detector", toString(defaultDetectorKind()));
+  if (k == "cascade") return DetectorKind::Cascade;
+  if (k == "skin-pca") return DetectorKind::SkinPca;
+  throw UsageError("--detector must be cascade or skin-pca");
+}
+
+// --cascade picks another OpenCV cascade file (relative to opencvDataDir()) for comparisons.
+std::unique_ptr<FaceDetector> makeDetector(const Args& a) {
+  if (auto c = a.value("--cascade")) {
+    auto d = std::make_unique<CascadeFaceDetector>(*c);
+    d->minFaceFraction = a.number("--min-face", d->minFaceFraction);
+    return d;
+  }
+  return makeFaceDetector(parseKind(a));
+}
+
+nlohmann::json faceJson(int frame, const FaceCandidate& c, const FeaturePoints2D& fp) {
+  nlohmann::json pts = nlohmann::json::array();
+  const auto& defs = extendedFeaturePoints();
+  for (size_t i = 0; i < fp.points.size(); ++i)
+    pts.push_back({{"name", defs[i].name}, {"mpeg4", defs[i].mpeg4Id}, {"x", fp.points[i].x},
+                   {"y", fp.points[i].y}, {"confidence", fp.confidence[i]}});
+  return {{"frame", frame}, {"box", {c.box.x, c.box.y, c.box.width, c.box.height}}, {"score", c.score},
+          {"eyes_found", fp.eyesFound}, {"points", pts}};
+}
+
+void draw(cv::Mat& img, const FaceCandidate& c, const FeaturePoints2D& fp) {
+  cv::rectangle(img, cv::Rect(c.box), cv::Scalar(0, 255, 0), 2);
+  for (size_t i = 0; i < fp.points.size(); ++i) {
+    const cv::Scalar colour = i < size_t(kMajorFeatureCount) ? cv::Scalar(0, 0, 255) : cv::Scalar(255, 128, 0);
+    cv::circle(img, fp.points[i], std::max(2, int(c.box.width / 60)), colour, -1);
+  }
+}
+
+int runDetectFile(const Args& args) {
+  const std::string input = args.positional()[0];
+  const int maxFrames = int(args.number("--max-frames", 1e9));
+  FeatureInitOptions opts;
+  opts.useEyeAlignment = !args.has("--no-eyes");
+  auto detector = makeDetector(args);
+
+  cv::Mat first = cv::imread(input, cv::IMREAD_COLOR);
+  cv::VideoCapture video;
+  if (first.empty()) {
+    if (!video.open(input)) throw std::runtime_error("cannot read image or video: " + input);
+  }
+  nlohmann::json faces = nlohmann::json::array();
+  cv::Mat drawn;
+  int frames = 0, framesWithFace = 0;
+  double ms = 0;
+  for (cv::Mat frame = first; frames < maxFrames; ++frames) {
+    if (video.isOpened() && !video.read(frame)) break;
+    if (frame.empty()) break;
+    const auto t0 = std::chrono::steady_clock::now();
+    const auto cands = detector->detect(frame);
+    std::vector<FeaturePoints2D> fps;
+    for (const auto& c : cands) fps.push_back(initFeaturePoints(frame, c.box, opts));
+    ms += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+    if (!cands.empty()) ++framesWithFace;
+    if (frames == 0) drawn = frame.clone();
+    for (size_t i = 0; i < cands.size(); ++i) {
+      const auto& c = cands[i];
+      std::cout << "frame " << frames << " face " << i << " box " << int(c.box.x) << " " << int(c.box.y) << " "
+                << int(c.box.width) << " " << int(c.box.height) << " score " << std::setprecision(3) << c.score
+                << (fps[i].eyesFound ? " eyes" : " no-eyes") << "\n";
+      for (size_t k = 0; k < size_t(kMajorFeatureCount); ++k)
+        std::cout << "  " << std::left << std::setw(24) << extendedFeaturePoints()[k].name << std::right << std::fixed
+                  << std::setprecision(1) << std::setw(7) << fps[i].points[k].x << std::setw(7) << fps[i].points[k].y
+                  << "  conf " << std::setprecision(2) << fps[i].confidence[k] << std::defaultfloat << "\n";
+      faces.push_back(faceJson(frames, c, fps[i]));
+      if (frames == 0) draw(drawn, c, fps[i]);
+    }
+    if (!video.isOpened()) {
+      ++frames;
+      break;
+    }
+  }
+  if (frames == 0) throw std::runtime_error("no frames in " + input);
+  std::cout << "frames " << frames << ", with a face " << framesWithFace << ", detector " << toString(detector->kind())
+            << ", " << std::fixed << std::setprecision(2) << ms / frames << " ms/frame\n";
+  if (auto j = args.value("--json")) {
+    std::ofstream out(*j);
+    out << nlohmann::json{{"input", input}, {"detector", toString(detector->kind())}, {"frames", frames},
+                          {"frames_with_face", framesWithFace}, {"faces", faces}}
+               .dump(1)
+        << "\n";
+    if (!out) throw std::runtime_error("cannot write " + *j);
+  }
+  if (auto d = args.value("--draw"))
+    if (!cv::imwrite(*d, drawn)) throw std::runtime_error("cannot write " + *d);
+  return framesWithFace > 0 ? kExitOk : kExitFailure;
+}
+
+int runEval(const Args& args) {
+  if (args.positional().size() < 2) throw UsageError("eval needs an annotations file");
+  auto detector = makeDetector(args);
+  FeatureInitOptions opts;
+  opts.useEyeAlignment = !args.has("--no-eyes");
+  const auto images = readDlibLandmarksXml(args.positional()[1]);
+  const auto t0 = std::chrono::steady_clock::now();
+  const auto ev = evaluateLandmarks(images, *detector, opts);
+  const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  int frontal = 0, eyes = 0;
+  for (const auto& f : ev.faces) frontal += f.frontal, eyes += f.eyesFound;
+  std::cout << std::fixed << std::setprecision(1) << "detector " << toString(detector->kind()) << ": detected "
+            << ev.detectedCount() << "/" << ev.faces.size() << " faces (" << 100 * ev.detectionRate() << "%), "
+            << ev.falsePositives << " false positives in " << ev.images << " images, eyes aligned on " << eyes
+            << "\n";
+  for (bool fr : {false, true}) {
+    const auto per = ev.meanErrorPerPoint(fr);
+    std::cout << (fr ? "frontal" : "all") << " (" << (fr ? frontal : int(ev.faces.size())) << " faces): mean "
+              << 100 * ev.meanError(fr) << "% IOD, worst single point " << 100 * ev.worstError(fr) << "%\n";
+    for (size_t k = 0; k < per.size(); ++k)
+      std::cout << "  " << std::left << std::setw(24) << extendedFeaturePoints()[k].name << std::right << std::setw(6)
+                << 100 * per[k] << "%\n";
+  }
+  std::cout << "time " << ms / std::max(1, ev.images) << " ms/image (incl. decoding)\n";
+  return kExitOk;
+}
+
+int runTrain(const Args& args) {
+  const std::filesystem::path out = args.valueOr("--out", detectResourceDir().string());
+  std::filesystem::create_directories(out);
+  const LabelledFacePhoto astronaut = astronautTrainingPhoto();
+  trainSkinModel({astronaut}).save(out / "skin_model.yml");
+  std::cout << "wrote " << (out / "skin_model.yml").string() << "\n";
+  const AverageFace face = trainAverageFace(astronaut);
+  face.save(out / "average_face.yml");
+  std::cout << "wrote " << (out / "average_face.yml").string() << " (" << face.components()
+            << " components, reject threshold " << face.rejectThreshold << ")\n";
+  if (auto xml = args.value("--dlib-training")) {
+    auto detector = makeFaceDetector(DetectorKind::Cascade);
+    const MeanShape m = calibrateMeanShape(readDlibLandmarksXml(*xml), *detector);
+    m.save(out / "mean_shape.yml");
+    std::cout << "wrote " << (out / "mean_shape.yml").string() << " (" << m.faces << " faces)\n";
+  }
+  return kExitOk;
+}
+
+int runDetect(const std::vector<std::string>& argv) {
+  Args args(argv, {"--json", "--draw", "--detector", "--max-frames", "--out", "--dlib-training", "--cascade", "--min-face"}, {"--no-eyes"});
+  if (args.positional().empty()) throw UsageError("expected an image or video, 'eval' or 'train'");
+  const std::string& first = args.positional()[0];
+  if (first == "train") return runTrain(args);
+  if (first == "eval") return runEval(args);
+  return runDetectFile(args);
+}
+
+RegisterCommand reg{{"detect", "find faces and their 12 feature points", kUsage, runDetect}};
+
+}  // namespace
+}  // namespace fc::cli

@@ -1,0 +1,104 @@
+#include "core/detect/feature_point_init.h"
+
+#include <cmath>
+#include <complex>
+
+#include <opencv2/imgproc.hpp>
+#include <opencv2/objdetect.hpp>
+
+#include "core/detect/cascade_face_detector.h"
+#include "core/detect/image_utils.h"
+#include "core/detect/mean_shape.h"
+
+namespace fc {
+
+namespace {
+
+cv::CascadeClassifier& eyeCascade() {
+  // One per thread: CascadeClassifier keeps per-call scratch state.
+  thread_local cv::CascadeClassifier c = loadOpenCvCascade("haarcascades/haarcascade_eye.xml");
+  return c;
+}
+
+cv::Point2f centre(const cv::Rect2f& r) { return {r.x + r.width / 2, r.y + r.height / 2}; }
+
+}  // namespace
+
+std::optional<std::pair<cv::Point2f, cv::Point2f>> findEyeCentres(const cv::Mat& grey, const cv::Rect2f& box) {
+  // Search the band where eyes can be (top 15%..62% of the face box), slightly wider than the box.
+  const cv::Rect image(0, 0, grey.cols, grey.rows);
+  const cv::Rect band = cv::Rect(int(box.x - 0.05f * box.width), int(box.y + 0.15f * box.height),
+                                 int(1.1f * box.width), int(0.47f * box.height)) & image;
+  if (band.width < 20 || band.height < 10) return std::nullopt;
+  // The eye cascade's window is 20 px: resample the band so the face box is kEyeSearchFace
+  // px wide, which puts eyes (~0.22 of the box) at ~30 px whatever the face size. Small
+  // faces are magnified (they would otherwise never be found), large ones reduced (speed).
+  constexpr float kEyeSearchFace = 140.f;
+  const float k = kEyeSearchFace / box.width;
+  cv::Mat roi;
+  cv::resize(grey(band), roi, cv::Size(), k, k, k > 1 ? cv::INTER_LINEAR : cv::INTER_AREA);
+  cv::equalizeHist(roi, roi);
+  std::vector<cv::Rect> found;
+  eyeCascade().detectMultiScale(roi, found, 1.05, 2, 0, cv::Size(int(0.12f * kEyeSearchFace), int(0.12f * kEyeSearchFace)),
+                                cv::Size(int(0.42f * kEyeSearchFace), int(0.42f * kEyeSearchFace)));
+  std::vector<cv::Rect2f> eyes;
+  for (const auto& e : found) eyes.emplace_back(e.x / k, e.y / k, e.width / k, e.height / k);
+  // The best pair: one eye on each half of the box, similar size, about level, at a
+  // plausible distance. Scored by how close the pair is to the textbook geometry.
+  const float midX = box.x + box.width / 2;
+  double bestCost = 1e9;
+  std::optional<std::pair<cv::Point2f, cv::Point2f>> best;
+  for (const auto& a : eyes)
+    for (const auto& b : eyes) {
+      const cv::Point2f ca = centre(a) + cv::Point2f(band.tl()), cb = centre(b) + cv::Point2f(band.tl());
+      if (!(ca.x < midX && cb.x > midX)) continue;
+      const float d = float(cv::norm(cb - ca));
+      const float size = float(a.width + b.width) / 2;
+      if (d < 0.25f * box.width || d > 0.65f * box.width) continue;
+      if (std::abs(cb.y - ca.y) > 0.25f * d) continue;
+      if (std::max(a.width, b.width) > 1.6f * std::min(a.width, b.width)) continue;
+      const double cost = std::abs(d / box.width - 0.38) + std::abs((ca.x + cb.x) / 2 - midX) / box.width +
+                          std::abs(size / box.width - 0.22) + std::abs(cb.y - ca.y) / d;
+      if (cost < bestCost) bestCost = cost, best = std::make_pair(ca, cb);
+    }
+  return best;
+}
+
+FeaturePoints2D initFeaturePoints(const cv::Mat& image, const cv::Rect2f& box, const FeatureInitOptions& options) {
+  const MeanShape& shape = MeanShape::current();
+  auto toImage = [&](const cv::Point2f& u) { return cv::Point2f(box.x + u.x * box.width, box.y + u.y * box.height); };
+  FeaturePoints2D fp;
+  for (const auto& p : shape.points) fp.points.push_back(toImage(p));
+  fp.confidence.assign(fp.points.size(), 0.3f);
+  if (!options.useEyeAlignment) return fp;
+
+  const auto eyes = findEyeCentres(detail::toGrey(image), box);
+  if (!eyes) return fp;
+  // The similarity transform taking the mean shape's eye centres onto the found ones.
+  // Two correspondences fix a similarity exactly; in complex numbers z' = a·z + b, so this
+  // is two lines rather than a least-squares call (cv::estimateAffinePartial2D wants ≥ 2
+  // points too but adds RANSAC we do not need).
+  using C = std::complex<double>;
+  const cv::Point2f m0 = toImage(shape.eyeRight), m1 = toImage(shape.eyeLeft);
+  const C z0(m0.x, m0.y), z1(m1.x, m1.y), w0(eyes->first.x, eyes->first.y), w1(eyes->second.x, eyes->second.y);
+  const C a = (w1 - w0) / (z1 - z0), b = w0 - a * z0;
+  // Trust the eyes only if they do not tear the shape away from the box: a cascade hit on a
+  // brow or a nostril gives an implausible scale or tilt.
+  const double s = std::abs(a), angle = std::abs(std::arg(a)) * 180 / CV_PI;
+  if (s < 0.7 || s > 1.4 || angle > 25) return fp;
+  for (size_t i = 0; i < fp.points.size(); ++i) {
+    const C w = a * C(fp.points[i].x, fp.points[i].y) + b;
+    fp.points[i] = cv::Point2f(float(w.real()), float(w.imag()));
+    const bool mouth = i >= 8 && i <= 11;
+    fp.confidence[i] = mouth ? 0.5f : 0.7f;
+  }
+  fp.eyesFound = true;
+  return fp;
+}
+
+float interOcularDistance(const std::vector<cv::Point2f>& points) {
+  CV_Assert(int(points.size()) > kLeftEyeOuter);
+  return float(cv::norm(points[kRightEyeOuter] - points[kLeftEyeOuter]));
+}
+
+}  // namespace fc

@@ -1,0 +1,44 @@
+#pragma once
+// Measuring detection and feature-point initialisation on annotated real faces (dlib's
+// examples): detection rate, false positives, and point errors normalised by the
+// ground-truth inter-ocular (outer eye corner) distance. Used by tests/detect, the
+// `facecloner detect eval` command and docs/detection.md, so all three report the same thing.
+
+#include <vector>
+
+#include "core/detect/dlib_landmarks_xml.h"
+#include "core/detect/face_detector.h"
+#include "core/detect/feature_point_init.h"
+
+namespace fc {
+
+struct FaceEvaluation {
+  cv::Rect truthBox;
+  bool detected = false;
+  bool frontal = false;            // nose tip within 10% of the IOD of the eyes' midpoint (x)
+  bool eyesFound = false;
+  std::vector<double> pointError;  // 16, normalised by IOD (only if detected)
+};
+
+struct LandmarkEvaluation {
+  std::vector<FaceEvaluation> faces;
+  int falsePositives = 0;  // detections matching no annotated face
+  int images = 0;
+
+  int detectedCount() const;
+  double detectionRate() const;
+  // Over detected faces (frontal only if `frontalOnly`): the mean of the 12 major points'
+  // errors, the per-point mean (16), and the worst single point error.
+  double meanError(bool frontalOnly = false) const;
+  std::vector<double> meanErrorPerPoint(bool frontalOnly = false) const;
+  double worstError(bool frontalOnly = false) const;
+};
+
+// A detection matches a truth box when its centre lies inside the truth box and the sizes
+// are within a factor of two (the detectors' box conventions differ from dlib's).
+bool matchesTruth(const cv::Rect2f& detection, const cv::Rect& truth);
+
+LandmarkEvaluation evaluateLandmarks(const std::vector<AnnotatedImage>& images, FaceDetector& detector,
+                                     const FeatureInitOptions& options = {});
+
+}  // namespace fc
