@@ -100,7 +100,11 @@ MotionScript MotionScript::resampled(int frameCount) const {
   if (frameCount < 2) throw MotionScriptError("a motion needs at least 2 frames");
   std::vector<MotionKey> keys = keys_;
   const double scale = frameCount_ > 1 ? double(frameCount - 1) / double(frameCount_ - 1) : 1.0;
-  for (MotionKey& k : keys) k.frame *= scale;
+  // Keys land on whole frames, so a stretched script still hits its extremes exactly.
+  for (MotionKey& k : keys) k.frame = std::round(k.frame * scale);
+  for (size_t i = 1; i < keys.size(); ++i)
+    if (keys[i].frame <= keys[i - 1].frame)
+      throw MotionScriptError("motion '" + name_ + "' has too many keys for " + std::to_string(frameCount) + " frames");
   return MotionScript(name_, keys, frameCount);
 }
 
@@ -136,7 +140,7 @@ MotionScript MotionScript::builtin(const std::string& name) {
   if (name == "occluder")  // a hand slides in to hide 30% of the face, holds, leaves
     return {name,
             {key(0, 0, 0, 0), key(20, 5, 0, 0), withOccluder(key(35, 8, 3, 0), 0.3), withOccluder(key(50, 5, 0, 0), 0.3),
-             key(65, 0, 0, 0), key(89, -5, 0, 0)},
+             key(65, -3, 0, 0), key(89, 0, 0, 0)},
             90};
   if (name == "drift")  // 1000 frames of slow motion that ends exactly frontal, at the start
     return {name,

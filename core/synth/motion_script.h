@@ -58,7 +58,8 @@ class MotionScript {
   MotionKey at(int frame) const;
   // The head pose at a frame, given the start pose (frontal, at the default distance).
   HeadPose pose(int frame, const HeadPose& start) const;
-  // The same motion stretched or squeezed onto frameCount frames (for --frames N).
+  // The same motion stretched or squeezed onto frameCount frames (for --frames N); key
+  // frames are rounded to whole frames. Throws if two keys would share a frame.
   MotionScript resampled(int frameCount) const;
 
   // The built-in cases: translation, yaw, pitch, roll, depth, combined, lighting, occluder, drift.

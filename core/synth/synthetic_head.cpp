@@ -12,7 +12,7 @@ Eigen::Vector3d HeadFrame::toHead(const Eigen::Vector3d& m) const {
   return mmPerUnit * Eigen::Vector3d(d.x(), -d.y(), -d.z());
 }
 
-Positions HeadFrame::toHead(const Positions& m) const {
+Positions HeadFrame::toHeadPositions(const Positions& m) const {
   Positions h(m.rows(), 3);
   for (Eigen::Index i = 0; i < m.rows(); ++i) h.row(i) = toHead(Eigen::Vector3d(m.row(i).transpose())).transpose();
   return h;
@@ -54,7 +54,7 @@ SyntheticHead::SyntheticHead(const AvatarMesh& avatar, double headWidthMm) {
 Positions SyntheticHead::headVertices(const Positions* deformed) const {
   if (deformed && deformed->rows() != rest_.rows())
     throw std::invalid_argument("SyntheticHead: deformed vertices have the wrong row count");
-  return frame_.toHead(deformed ? *deformed : rest_);
+  return frame_.toHeadPositions(deformed ? *deformed : rest_);
 }
 
 Positions SyntheticHead::cameraVertices(const Positions* deformed, const HeadPose& pose) const {

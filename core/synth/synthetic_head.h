@@ -34,7 +34,7 @@ struct HeadFrame {
   double mmPerUnit = 1.0;                                // s
 
   Eigen::Vector3d toHead(const Eigen::Vector3d& meshPoint) const;
-  Positions toHead(const Positions& meshPoints) const;
+  Positions toHeadPositions(const Positions& meshPoints) const;  // row-wise toHead
   Eigen::Vector3d toMesh(const Eigen::Vector3d& headPoint) const;
 };
 
