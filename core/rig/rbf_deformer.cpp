@@ -5,7 +5,12 @@
 #include <Eigen/LU>
 #include <Eigen/SVD>
 
+#if defined(__x86_64__) || defined(__i386__)
+#include <immintrin.h>
+#endif
+
 #include <cmath>
+#include <cstdlib>
 #include <limits>
 #include <stdexcept>
 
@@ -82,15 +87,94 @@ RbfDeformer::RbfDeformer(const Positions& rest, const RbfBasis& basis, const Rbf
   minvLeft_ = Eigen::FullPivLU<Eigen::MatrixXd>(m).inverse().leftCols(k);
 
   const int n = int(rest.rows());
-  weights_.resize(n, k);
+  vertexCount_ = n;
   restF_ = rest.cast<float>();
-  for (int v = 0; v < n; ++v) weights_.row(v) = (basisRow(rest.row(v)) * minvLeft_).cast<float>();
+  const size_t blocks = (size_t(n) + kBlock - 1) / kBlock;
+  blocked_.assign(blocks * size_t(k) * kBlock, 0.0f);
+  for (int v = 0; v < n; ++v) {
+    const Eigen::RowVectorXd w = basisRow(rest.row(v)) * minvLeft_;
+    for (int f = 0; f < k; ++f)
+      blocked_[(size_t(v / kBlock) * size_t(k) + size_t(f)) * kBlock + size_t(v % kBlock)] = float(w[f]);
+  }
 }
+
+RbfWeightsF RbfDeformer::weights() const {
+  RbfWeightsF w(vertexCount_, featureCount());
+  for (int v = 0; v < vertexCount_; ++v)
+    for (int f = 0; f < featureCount(); ++f) w(v, f) = weight(v, f);
+  return w;
+}
+
+namespace {
+
+// out[v] = rest[v] + Σ_f W[v,f]·d[f] over blocks of 8 vertices: the portable version.
+void deformKernelPortable(const float* blocked, const float* rest, const float* d, int n, int k, float* out) {
+  constexpr int B = 8;
+  const int blocks = (n + B - 1) / B;
+  for (int b = 0; b < blocks; ++b) {
+    float a[3][B] = {};
+    const float* w = blocked + size_t(b) * size_t(k) * B;
+    for (int f = 0; f < k; ++f)
+      for (int c = 0; c < 3; ++c)
+        for (int j = 0; j < B; ++j) a[c][j] += w[f * B + j] * d[3 * f + c];
+    const int v0 = b * B, count = n - v0 < B ? n - v0 : B;
+    for (int j = 0; j < count; ++j)
+      for (int c = 0; c < 3; ++c) out[size_t(v0 + j) * 3 + size_t(c)] = rest[size_t(v0 + j) * 3 + size_t(c)] + a[c][j];
+  }
+}
+
+#if defined(__x86_64__) || defined(__i386__)
+// The same with AVX2 + FMA intrinsics (GCC's auto-vectoriser spilled the accumulators):
+// per block and feature, one 8-wide load of W and three FMAs with the broadcast displacement.
+__attribute__((target("avx2,fma"))) void deformKernelAvx2(const float* blocked, const float* rest, const float* d,
+                                                          int n, int k, float* out) {
+  constexpr int B = 8;
+  const int full = n / B;
+  alignas(32) float t[3][B];
+  for (int b = 0; b < (n + B - 1) / B; ++b) {
+    __m256 ax = _mm256_setzero_ps(), ay = _mm256_setzero_ps(), az = _mm256_setzero_ps();
+    const float* w = blocked + size_t(b) * size_t(k) * B;
+    for (int f = 0; f < k; ++f) {
+      const __m256 wf = _mm256_loadu_ps(w + f * B);
+      ax = _mm256_fmadd_ps(wf, _mm256_set1_ps(d[3 * f]), ax);
+      ay = _mm256_fmadd_ps(wf, _mm256_set1_ps(d[3 * f + 1]), ay);
+      az = _mm256_fmadd_ps(wf, _mm256_set1_ps(d[3 * f + 2]), az);
+    }
+    _mm256_store_ps(t[0], ax);
+    _mm256_store_ps(t[1], ay);
+    _mm256_store_ps(t[2], az);
+    const size_t v0 = size_t(b) * B;
+    const int count = b < full ? B : n - int(v0);
+    const float* r = rest + v0 * 3;
+    float* o = out + v0 * 3;
+    for (int j = 0; j < count; ++j) {
+      o[3 * j] = r[3 * j] + t[0][j];
+      o[3 * j + 1] = r[3 * j + 1] + t[1][j];
+      o[3 * j + 2] = r[3 * j + 2] + t[2][j];
+    }
+  }
+}
+
+bool haveAvx2Fma() {
+  static const bool yes = __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma") &&
+                          !std::getenv("FC_RIG_PORTABLE_KERNEL");
+  return yes;
+}
+#endif
+
+void deformKernel(const float* blocked, const float* rest, const float* d, int n, int k, float* out) {
+#if defined(__x86_64__) || defined(__i386__)
+  if (haveAvx2Fma()) return deformKernelAvx2(blocked, rest, d, n, k, out);
+#endif
+  deformKernelPortable(blocked, rest, d, n, k, out);
+}
+
+}  // namespace
 
 void RbfDeformer::deform(const FeatureDisplacementsF& d, PositionsF& out) const {
   if (d.rows() != featureCount()) throw std::invalid_argument("RbfDeformer::deform: one displacement per feature point expected");
-  out = restF_;                      // no allocation when out already has the size
-  out.noalias() += weights_ * d;     // the per-frame work: (N×K)·(K×3)
+  if (out.rows() != vertexCount_) out.resize(vertexCount_, 3);
+  deformKernel(blocked_.data(), restF_.data(), d.data(), vertexCount_, featureCount(), out.data());
 }
 
 Positions RbfDeformer::deform(const FeatureDisplacements& d) const {

@@ -6,7 +6,8 @@
 //     d(v) = [Φ(v) P(v)] · M⁻¹ · [D; 0]  =  W(v) · D,   W = ([Φ P] M⁻¹)[:, :K]   (N_v×K)
 // and one frame is the product W·D ((N_v×K)·(K×3)), done in float because a frame is
 // memory-bound on W (4 bytes × N_v × K) and float halves that; the weights are computed in
-// double first.
+// double first. W is stored in blocks of 8 vertices (for each block, K runs of 8 weights) so
+// the frame kernel is 8-wide multiply-adds with the displacement broadcast; see deform().
 
 #include "core/mesh/avatar_mesh.h"
 #include "core/rig/rig.h"
@@ -44,13 +45,21 @@ class RbfDeformer {
   // a non-positive width or an unknown polynomial degree.
   RbfDeformer(const Positions& rest, const RbfBasis& basis, const RbfOptions& options = {});
 
-  int vertexCount() const { return int(weights_.rows()); }
+  int vertexCount() const { return vertexCount_; }
   int featureCount() const { return basis_.size(); }
   double conditionNumber() const { return cond_; }
-  const RbfWeightsF& weights() const { return weights_; }
+  // W as an N×K matrix (a copy, rebuilt from the blocked layout: for tools and tests).
+  RbfWeightsF weights() const;
+  float weight(int vertex, int feature) const {
+    return blocked_[(size_t(vertex / kBlock) * size_t(featureCount()) + size_t(feature)) * kBlock + size_t(vertex % kBlock)];
+  }
   const PositionsF& restF() const { return restF_; }
 
   // One frame: out = rest + W·d.   d: K×3 feature displacements   out: N×3 (resized if needed).
+  // Hand-written rather than Eigen's product: for an inner dimension of only K and 3
+  // output columns Eigen's GEMM ran at a third of the memory bandwidth (bench/rig_bench.cpp,
+  // BM_DeformFrameEigen); this kernel has an AVX2+FMA version, used when the CPU has them,
+  // and a portable one (FC_RIG_PORTABLE_KERNEL=1 in the environment forces it, for tests).
   void deform(const FeatureDisplacementsF& d, PositionsF& out) const;
   // The same in double, for tools and tests.
   Positions deform(const FeatureDisplacements& d) const;
@@ -63,7 +72,9 @@ class RbfDeformer {
   RbfBasis basis_;
   RbfOptions options_;
   Eigen::MatrixXd minvLeft_;  // (K+p)×K: the first K columns of M⁻¹
-  RbfWeightsF weights_;
+  static constexpr int kBlock = 8;
+  std::vector<float> blocked_;  // ceil(N/8) blocks × K × 8 weights, zero-padded
+  int vertexCount_ = 0;
   PositionsF restF_;
   double cond_ = 0;
 };

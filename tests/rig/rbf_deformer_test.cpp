@@ -141,6 +141,19 @@ TEST(RbfDeformer, IllConditionedSystemsAreReported) {
   EXPECT_LT(ok.conditionNumber(), 1e3);
 }
 
+TEST(RbfDeformer, FrameKernelMatchesTheMatrixProduct) {
+  // 467 vertices: not a multiple of the kernel's 8-vertex block, so the tail block is exercised.
+  const Positions rest = test::defaultAvatar().positions().topRows(467);
+  const Rig rig = test::defaultRig(WidthRule::Constant);
+  const RbfDeformer def(rest, rigBasis(rig, test::defaultAvatar().positions()));
+  const FeatureDisplacementsF d = randomDisplacements(rig.featureCount(), 5).cast<float>();
+  PositionsF out(3, 3);  // wrong size on purpose: deform resizes
+  def.deform(d, out);
+  ASSERT_EQ(out.rows(), 467);
+  const PositionsF want = def.restF() + def.weights() * d;
+  EXPECT_LT((out - want).cwiseAbs().maxCoeff(), 1e-4f);
+}
+
 TEST(RbfDeformer, RejectsBadInput) {
   Positions c(1, 3);
   c << 0, 0, 0;
