@@ -43,7 +43,7 @@ class StudioWindowTest : public QObject {
  private slots:
   void initTestCase() {
     w_ = new MainWindow;
-    w_->resize(1000, 750);
+    w_->resize(1500, 950);
     w_->show();
     QVERIFY(QTest::qWaitForWindowExposed(w_));
     QSignalSpy loaded(w_, &MainWindow::avatarLoaded);
@@ -121,6 +121,7 @@ class StudioWindowTest : public QObject {
     QCOMPARE(w_->avatar()->vertexCount(), 2012);
     const QImage img = grab();
     const double covered = fc::test::fractionDifferentFrom(img, AvatarView::backgroundColor());
+    qInfo("suzanne covers %.1f%%", 100 * covered);
     QVERIFY(covered > 0.1);
     // The control for the texture check above: untextured clay has no skin tones.
     QVERIFY2(fc::test::fractionSkinTone(img) < 0.1 * covered, "untextured avatars are drawn in grey clay");

@@ -27,8 +27,9 @@ void AvatarView::setAvatar(const AvatarMesh& mesh) {
   mapper->SetInputData(poly_);
   actor_ = vtkSmartPointer<vtkActor>::New();
   actor_->SetMapper(mapper);
-  if (auto tex = loadAvatarTexture(mesh)) {
-    actor_->SetTexture(tex);
+  texture_ = loadAvatarTexture(mesh);
+  if (texture_) {
+    actor_->SetTexture(texture_);
     actor_->GetProperty()->SetColor(1, 1, 1);
     actor_->GetProperty()->SetAmbient(0.35);
     actor_->GetProperty()->SetDiffuse(0.7);
@@ -54,9 +55,18 @@ void AvatarView::resetCamera() {
   cam->SetFocalPoint(0, 0, 0);
   cam->SetPosition(0, 0, 1);
   cam->SetViewUp(0, 1, 0);
-  renderer()->ResetCamera();
+  // Frame the avatar only: overlays (markers, labels) must not change the framing.
+  if (actor_) renderer()->ResetCamera(actor_->GetBounds());
+  else renderer()->ResetCamera();
   cam->Zoom(1.15);
   renderer()->ResetCameraClippingRange();
+  requestRender();
+}
+
+void AvatarView::showTexture(bool on) {
+  if (!actor_ || !texture_) return;
+  actor_->SetTexture(on ? texture_.Get() : nullptr);
+  // Without the texture the vertex colours are shown as they are (white material).
   requestRender();
 }
 

@@ -7,6 +7,7 @@
 
 #include <vtkActor.h>
 #include <vtkPolyData.h>
+#include <vtkTexture.h>
 
 namespace fc::ui {
 
@@ -30,7 +31,12 @@ class AvatarView : public VtkOpenGLWidget {
   void resetCamera();  // frontal view of the whole avatar
   void setWireframe(bool on);
 
+ protected:
+  // Colour overlays (clusters, heat maps) replace the texture while shown.
+  void showTexture(bool on);
+
  private:
+  vtkSmartPointer<vtkTexture> texture_;
   vtkSmartPointer<vtkActor> actor_;
   vtkSmartPointer<vtkPolyData> poly_;
 };

@@ -3,10 +3,12 @@
 // mesh files, remembered geometry and recent files. Later workspaces (rig authoring, live
 // preview) dock into it.
 #include "core/mesh/avatar_mesh.h"
+#include "core/rig/rig.h"
 
 #include <QFutureWatcher>
 #include <QMainWindow>
 
+#include <functional>
 #include <memory>
 
 class QAction;
@@ -17,12 +19,16 @@ class QProgressBar;
 namespace fc::ui {
 
 class AvatarView;
+class RigView;
+class RigWorkspace;
 
 // Result of loading a mesh off the GUI thread: a mesh or a message for people.
 struct AvatarLoadResult {
   std::shared_ptr<AvatarMesh> mesh;
   QString error;
-  QString path;
+  QString path;        // the mesh file
+  QString rigPath;     // set when a rig file was opened
+  std::shared_ptr<Rig> rig;
 };
 
 class MainWindow : public QMainWindow {
@@ -31,7 +37,9 @@ class MainWindow : public QMainWindow {
   explicit MainWindow(QWidget* parent = nullptr);
   ~MainWindow() override;
 
-  AvatarView* avatarView() const { return view_; }
+  AvatarView* avatarView() const;
+  RigView* rigView() const { return view_; }
+  RigWorkspace* rigWorkspace() const { return workspace_; }
   const AvatarMesh* avatar() const { return avatar_.get(); }
   bool isLoading() const { return watcher_.isRunning(); }
 
@@ -39,10 +47,19 @@ class MainWindow : public QMainWindow {
   // Load in the background; the current avatar stays until the new one is ready.
   void openAvatar(const QString& path);
   void openAvatarDialog();
+  // Rig files (core/rig JSON). Errors are shown and the open document is kept.
+  void openRig(const QString& path);
+  bool saveRig(const QString& path);   // atomic; returns false (and says why) on failure
+  bool saveRigDialog();                // Save As
+  bool exportConfiguration(const QString& path);
+  bool importConfiguration(const QString& path);
+  void newRig();                       // re-seed from the avatar's landmarks
 
  signals:
   void avatarLoaded(const QString& path);
   void avatarLoadFailed(const QString& path, const QString& message);
+  void rigLoaded(const QString& path);
+  void rigFileFailed(const QString& path, const QString& message);
 
  protected:
   void closeEvent(QCloseEvent* e) override;
@@ -59,8 +76,12 @@ class MainWindow : public QMainWindow {
   void onLoadFinished();
   void updateStatus();
   static bool isMeshFile(const QString& path);
+  bool maybeSave();                    // ask before losing rig edits; false = cancelled
+  void showError(const QString& title, const QString& text, const char* objectName);
+  void startLoad(const QString& what, std::function<AvatarLoadResult()> job);
 
-  AvatarView* view_ = nullptr;
+  RigView* view_ = nullptr;
+  RigWorkspace* workspace_ = nullptr;
   std::shared_ptr<AvatarMesh> avatar_;
   QFutureWatcher<AvatarLoadResult> watcher_;
   QString pendingPath_;
@@ -68,6 +89,7 @@ class MainWindow : public QMainWindow {
   QMenu* fileMenu_ = nullptr;
   QMenu* builtinMenu_ = nullptr;
   QMenu* recentMenu_ = nullptr;
+  QMenu* editMenu_ = nullptr;
   QMenu* viewMenu_ = nullptr;
   QMenu* settingsMenu_ = nullptr;
   QMenu* languageMenu_ = nullptr;
@@ -76,6 +98,14 @@ class MainWindow : public QMainWindow {
   QAction* astronautAct_ = nullptr;
   QAction* suzanneAct_ = nullptr;
   QAction* quitAct_ = nullptr;
+  QAction* newRigAct_ = nullptr;
+  QAction* openRigAct_ = nullptr;
+  QAction* saveRigAct_ = nullptr;
+  QAction* saveRigAsAct_ = nullptr;
+  QAction* exportAct_ = nullptr;
+  QAction* importAct_ = nullptr;
+  QAction* undoAct_ = nullptr;
+  QAction* redoAct_ = nullptr;
   QAction* resetCameraAct_ = nullptr;
   QAction* wireframeAct_ = nullptr;
   QAction* aboutAct_ = nullptr;

@@ -1,0 +1,245 @@
+#include "ui/studio/rig_view.h"
+
+#include <QMouseEvent>
+
+#include <vtkActor.h>
+#include <vtkBillboardTextActor3D.h>
+#include <vtkCellPicker.h>
+#include <vtkIdList.h>
+#include <vtkPointData.h>
+#include <vtkPolyData.h>
+#include <vtkPolyDataMapper.h>
+#include <vtkProperty.h>
+#include <vtkRenderer.h>
+#include <vtkSphereSource.h>
+#include <vtkTextProperty.h>
+#include <vtkUnsignedCharArray.h>
+
+namespace fc::ui {
+
+RigView::RigView(QWidget* parent) : AvatarView(parent) {
+  labelLayer_ = vtkSmartPointer<vtkRenderer>::New();
+  labelLayer_->SetLayer(1);
+  labelLayer_->InteractiveOff();
+  labelLayer_->SetActiveCamera(renderer()->GetActiveCamera());
+  renderWindow()->SetNumberOfLayers(2);
+  renderWindow()->AddRenderer(labelLayer_);
+}
+RigView::~RigView() = default;
+
+Eigen::Vector3d RigView::vertexPosition(int v) const {
+  double p[3];
+  avatarPolyData()->GetPoint(v, p);
+  return {p[0], p[1], p[2]};
+}
+
+void RigView::setFeatureMarkers(const std::vector<FeatureMarker>& markers) {
+  markers_ = markers;
+  updateMarkerActors();
+  requestRender();
+}
+
+void RigView::updateMarkerActors() {
+  for (auto& a : markerActors_) renderer()->RemoveActor(a);
+  for (auto& a : labelActors_) labelLayer_->RemoveActor(a);
+  markerActors_.clear();
+  labelActors_.clear();
+  if (!avatarPolyData()) return;
+  double b[6];
+  avatarPolyData()->GetBounds(b);
+  const double diag = std::sqrt((b[1] - b[0]) * (b[1] - b[0]) + (b[3] - b[2]) * (b[3] - b[2]) + (b[5] - b[4]) * (b[5] - b[4]));
+  for (const FeatureMarker& m : markers_) {
+    if (m.vertex < 0 || m.vertex >= avatarPolyData()->GetNumberOfPoints()) continue;
+    const Eigen::Vector3d p = vertexPosition(m.vertex);
+    vtkNew<vtkSphereSource> sphere;
+    sphere->SetCenter(p.data());
+    sphere->SetRadius(diag * (m.selected ? 0.014 : 0.009));
+    sphere->SetThetaResolution(16);
+    sphere->SetPhiResolution(12);
+    vtkNew<vtkPolyDataMapper> mapper;
+    mapper->SetInputConnection(sphere->GetOutputPort());
+    auto actor = vtkSmartPointer<vtkActor>::New();
+    actor->SetMapper(mapper);
+    actor->GetProperty()->SetColor(m.colour.redF(), m.colour.greenF(), m.colour.blueF());
+    actor->GetProperty()->SetAmbient(0.4);
+    actor->PickableOff();  // picking goes through markers to the surface
+    renderer()->AddActor(actor);
+    markerActors_.push_back(actor);
+
+    auto label = vtkSmartPointer<vtkBillboardTextActor3D>::New();
+    label->SetInput(m.label.toUtf8().constData());
+    label->SetPosition(p.x(), p.y() + diag * 0.018, p.z());
+    label->GetTextProperty()->SetFontSize(m.selected ? 18 : 13);
+    label->GetTextProperty()->SetBold(m.selected);
+    label->GetTextProperty()->SetColor(1, 1, 1);
+    label->GetTextProperty()->SetShadow(true);
+    label->GetTextProperty()->SetJustificationToCentered();
+    label->PickableOff();
+    labelLayer_->AddActor(label);
+    labelActors_.push_back(label);
+  }
+}
+
+void RigView::setVertexColours(const std::vector<QRgb>& colours) {
+  vtkPolyData* poly = avatarPolyData();
+  if (!poly) return;
+  auto* mapper = vtkPolyDataMapper::SafeDownCast(avatarActor()->GetMapper());
+  if (colours.empty() || int(colours.size()) != poly->GetNumberOfPoints()) {
+    poly->GetPointData()->RemoveArray("RigColours");
+    mapper->ScalarVisibilityOff();
+    showTexture(true);
+  } else {
+    vtkNew<vtkUnsignedCharArray> c;
+    c->SetName("RigColours");
+    c->SetNumberOfComponents(3);
+    c->SetNumberOfTuples(poly->GetNumberOfPoints());
+    for (vtkIdType i = 0; i < poly->GetNumberOfPoints(); ++i) {
+      const QRgb q = colours[size_t(i)];
+      const unsigned char rgb[3] = {static_cast<unsigned char>(qRed(q)), static_cast<unsigned char>(qGreen(q)),
+                                    static_cast<unsigned char>(qBlue(q))};
+      c->SetTypedTuple(i, rgb);
+    }
+    poly->GetPointData()->AddArray(c);
+    poly->GetPointData()->SetActiveScalars("RigColours");
+    mapper->SetScalarModeToUsePointData();
+    mapper->SetColorModeToDirectScalars();
+    mapper->ScalarVisibilityOn();
+    showTexture(false);
+  }
+  poly->Modified();
+  requestRender();
+}
+
+QPointF RigView::toDisplay(const QPoint& widgetPos) const {
+  const qreal dpr = devicePixelRatioF();
+  return {widgetPos.x() * dpr, (height() - 1 - widgetPos.y()) * dpr};
+}
+
+int RigView::pickVertex(const QPoint& widgetPos, Eigen::Vector3d* worldHit) {
+  if (!avatarActor()) return -1;
+  const QPointF d = toDisplay(widgetPos);
+  vtkNew<vtkCellPicker> picker;
+  picker->SetTolerance(0.0005);
+  picker->PickFromListOn();
+  picker->AddPickList(avatarActor());
+  if (!picker->Pick(d.x(), d.y(), 0, renderer()) || picker->GetCellId() < 0) return -1;
+  double hit[3];
+  picker->GetPickPosition(hit);
+  const Eigen::Vector3d h(hit[0], hit[1], hit[2]);
+  if (worldHit) *worldHit = h;
+  vtkNew<vtkIdList> ids;
+  avatarPolyData()->GetCellPoints(picker->GetCellId(), ids);
+  int best = -1;
+  double bestD = 1e300;
+  for (vtkIdType i = 0; i < ids->GetNumberOfIds(); ++i) {
+    const int v = int(ids->GetId(i));
+    const double dd = (vertexPosition(v) - h).squaredNorm();
+    if (dd < bestD) bestD = dd, best = v;
+  }
+  return best;
+}
+
+QPointF RigView::vertexToWidget(int vertex) const {
+  const Eigen::Vector3d p = vertexPosition(vertex);
+  renderer()->SetWorldPoint(p.x(), p.y(), p.z(), 1.0);
+  renderer()->WorldToDisplay();
+  double d[3];
+  renderer()->GetDisplayPoint(d);
+  const qreal dpr = devicePixelRatioF();
+  return {d[0] / dpr, height() - 1 - d[1] / dpr};
+}
+
+Eigen::Vector3d RigView::displayToWorld(double x, double y, double z) const {
+  renderer()->SetDisplayPoint(x, y, z);
+  renderer()->DisplayToWorld();
+  double w[4];
+  renderer()->GetWorldPoint(w);
+  return Eigen::Vector3d(w[0], w[1], w[2]) / (w[3] != 0 ? w[3] : 1.0);
+}
+
+std::vector<int> RigView::verticesNear(const Eigen::Vector3d& p, double radius) const {
+  std::vector<int> out;
+  vtkPolyData* poly = avatarPolyData();
+  const double r2 = radius * radius;
+  for (vtkIdType i = 0; i < poly->GetNumberOfPoints(); ++i)
+    if ((vertexPosition(int(i)) - p).squaredNorm() <= r2) out.push_back(int(i));
+  return out;
+}
+
+void RigView::mousePressEvent(QMouseEvent* e) {
+  pressPos_ = e->pos();
+  pressed_ = true;
+  forwarded_ = false;
+  painting_ = false;
+  draggedFeature_ = -1;
+  if (e->button() == Qt::LeftButton && gesture_ == Gesture::Brush && !(e->modifiers() & Qt::AltModifier)) {
+    Eigen::Vector3d hit;
+    if (pickVertex(e->pos(), &hit) >= 0) {
+      painting_ = true;
+      emit brushStroke(verticesNear(hit, brushRadius_));
+      return;
+    }
+  }
+  if (e->button() == Qt::LeftButton && gesture_ == Gesture::TestPose) {
+    // Grab the marker nearest the cursor within 12 px.
+    double best = 12.0;
+    for (const FeatureMarker& m : markers_) {
+      if (m.vertex < 0) continue;
+      const QPointF w = vertexToWidget(m.vertex);
+      const double d = std::hypot(w.x() - e->pos().x(), w.y() - e->pos().y());
+      if (d < best) best = d, draggedFeature_ = m.feature;
+    }
+    if (draggedFeature_ >= 0) {
+      int v = -1;
+      for (const FeatureMarker& m : markers_)
+        if (m.feature == draggedFeature_) v = m.vertex;
+      dragStartWorld_ = vertexPosition(v);
+      renderer()->SetWorldPoint(dragStartWorld_.x(), dragStartWorld_.y(), dragStartWorld_.z(), 1.0);
+      renderer()->WorldToDisplay();
+      double d[3];
+      renderer()->GetDisplayPoint(d);
+      dragDepth_ = d[2];
+      dragStartDisplay_ = toDisplay(e->pos());
+      return;
+    }
+  }
+  forwarded_ = true;
+  AvatarView::mousePressEvent(e);
+}
+
+void RigView::mouseMoveEvent(QMouseEvent* e) {
+  if (painting_) {
+    Eigen::Vector3d hit;
+    if (pickVertex(e->pos(), &hit) >= 0) emit brushStroke(verticesNear(hit, brushRadius_));
+    return;
+  }
+  if (draggedFeature_ >= 0) {
+    const QPointF d = toDisplay(e->pos());
+    const Eigen::Vector3d a = displayToWorld(dragStartDisplay_.x(), dragStartDisplay_.y(), dragDepth_);
+    const Eigen::Vector3d b = displayToWorld(d.x(), d.y(), dragDepth_);
+    emit featureDragged(draggedFeature_, b - a);
+    return;
+  }
+  AvatarView::mouseMoveEvent(e);
+}
+
+void RigView::mouseReleaseEvent(QMouseEvent* e) {
+  const bool click = pressed_ && (e->pos() - pressPos_).manhattanLength() <= 4;
+  pressed_ = false;
+  if (painting_) {
+    painting_ = false;
+    return;
+  }
+  if (draggedFeature_ >= 0) {
+    emit featureDragFinished(draggedFeature_);
+    draggedFeature_ = -1;
+    return;
+  }
+  if (forwarded_) AvatarView::mouseReleaseEvent(e);
+  if (click && e->button() == Qt::LeftButton && gesture_ == Gesture::Navigate) {
+    const int v = pickVertex(e->pos());
+    if (v >= 0) emit vertexClicked(v, e->modifiers());
+  }
+}
+
+}  // namespace fc::ui

@@ -1,0 +1,218 @@
+#include "ui/studio/rig_workspace.h"
+
+#include "core/features/feature_points.h"
+#include "core/rig/rig_error.h"
+#include "ui/studio/cluster_colours.h"
+#include "ui/studio/cluster_panel.h"
+#include "ui/studio/correspondence_panel.h"
+#include "ui/studio/rig_document.h"
+#include "ui/studio/rig_view.h"
+#include "ui/studio/width_panel.h"
+
+#include <QDockWidget>
+#include <QElapsedTimer>
+#include <QEvent>
+#include <QMainWindow>
+
+namespace fc::ui {
+
+RigWorkspace::RigWorkspace(QMainWindow* window, RigView* view) : QObject(window), view_(view) {
+  doc_ = new RigDocument(this);
+  correspondences_ = new CorrespondencePanel(doc_);
+  clusters_ = new ClusterPanel(doc_);
+  widths_ = new WidthPanel(doc_);
+  auto dock = [&](QWidget* w, const char* name, Qt::DockWidgetArea area) {
+    auto* d = new QDockWidget(window);
+    d->setObjectName(name);
+    d->setWidget(w);
+    window->addDockWidget(area, d);
+    docks_ << d;
+    return d;
+  };
+  dock(correspondences_, "correspondenceDock", Qt::LeftDockWidgetArea);
+  QDockWidget* c = dock(clusters_, "clusterDock", Qt::RightDockWidgetArea);
+  QDockWidget* w = dock(widths_, "widthDock", Qt::RightDockWidgetArea);
+  window->tabifyDockWidget(c, w);
+  c->raise();
+  retranslateDocks();
+  window->installEventFilter(this);
+
+  connect(doc_, &RigDocument::rigChanged, this, &RigWorkspace::onRigChanged);
+  connect(doc_, &RigDocument::editFailed, this, &RigWorkspace::message);
+  connect(correspondences_, &CorrespondencePanel::featureSelected, this, &RigWorkspace::selectFeature);
+  connect(clusters_, &ClusterPanel::clusterSelected, this, &RigWorkspace::onClusterSelected);
+  connect(widths_, &WidthPanel::clusterSelected, this, &RigWorkspace::onClusterSelected);
+  connect(clusters_, &ClusterPanel::colourByChanged, this, &RigWorkspace::updateColours);
+  connect(clusters_, &ClusterPanel::brushChanged, this, [this] {
+    view_->setGesture(clusters_->brushOn() ? RigView::Gesture::Brush
+                      : widths_->testPoseOn() ? RigView::Gesture::TestPose : RigView::Gesture::Navigate);
+    view_->setBrushRadius(clusters_->brushRadius());
+  });
+  connect(widths_, &WidthPanel::testPoseToggled, this, [this](bool on) {
+    view_->setGesture(on ? RigView::Gesture::TestPose : RigView::Gesture::Navigate);
+    if (!on) resetPose();
+  });
+  connect(widths_, &WidthPanel::resetPoseRequested, this, &RigWorkspace::resetPose);
+  connect(view_, &RigView::vertexClicked, this, [this](int v, Qt::KeyboardModifiers) { onVertexClicked(v); });
+  connect(view_, &RigView::brushStroke, this, [this](const std::vector<int>& vs) {
+    const int k = clusters_->selectedCluster();
+    if (k < 0) {
+      emit message(tr("Select a cluster to paint with first."));
+      return;
+    }
+    doc_->reassignVertices(vs, k);
+  });
+  connect(view_, &RigView::featureDragged, this, [this](int feature, const Eigen::Vector3d& d) {
+    const int k = doc_->correspondenceOf(feature);
+    if (k < 0 || !deformer_) return;
+    if (dragBase_.rows() != displacements_.rows()) dragBase_ = displacements_;
+    displacements_.row(k) = dragBase_.row(k) + d.cast<float>().transpose();
+    applyPose();
+  });
+  connect(view_, &RigView::featureDragFinished, this, [this](int) { dragBase_ = displacements_; });
+}
+
+RigWorkspace::~RigWorkspace() = default;
+
+bool RigWorkspace::eventFilter(QObject* o, QEvent* e) {
+  if (e->type() == QEvent::LanguageChange) retranslateDocks();
+  return QObject::eventFilter(o, e);
+}
+
+void RigWorkspace::retranslateDocks() {
+  docks_[0]->setWindowTitle(tr("Correspondences"));
+  docks_[1]->setWindowTitle(tr("Clusters"));
+  docks_[2]->setWindowTitle(tr("Widths"));
+}
+
+void RigWorkspace::onRigChanged() {
+  if (!doc_->hasAvatar()) return;
+  rebuildDeformer();
+  posed_.reset();
+  displacements_ = FeatureDisplacementsF::Zero(doc_->rig().featureCount(), 3);
+  dragBase_ = displacements_;
+  view_->updateAvatarPositions(doc_->mesh());
+  updateMarkers();
+  updateColours();
+}
+
+void RigWorkspace::rebuildDeformer() {
+  deformer_.reset();
+  const Rig& rig = doc_->rig();
+  if (rig.featureCount() == 0 || int(rig.widths.size()) != rig.featureCount()) return;
+  try {
+    deformer_ = std::make_unique<RbfDeformer>(doc_->rest(), rigBasis(rig, doc_->rest()), rig.rbf);
+  } catch (const RbfConditionError& e) {
+    emit message(tr("The RBF system is ill-conditioned (condition number %1): widen the clusters or move "
+                    "feature points apart.").arg(e.conditionNumber(), 0, 'g', 3));
+  } catch (const std::exception& e) {
+    emit message(QString::fromStdString(e.what()));
+  }
+}
+
+void RigWorkspace::selectFeature(int feature) {
+  selectedFeature_ = feature;
+  correspondences_->selectFeature(feature);
+  const int k = feature >= 0 ? doc_->correspondenceOf(feature) : -1;
+  if (k >= 0) {
+    clusters_->selectCluster(k);
+    widths_->selectCluster(k);
+  }
+  updateMarkers();
+  updateColours();
+  if (feature >= 0)
+    emit message(tr("%1 %2: click a vertex on the mesh to assign it.")
+                     .arg(QString::fromUtf8(extendedFeaturePoints()[size_t(feature)].mpeg4Id),
+                          QString::fromUtf8(extendedFeaturePoints()[size_t(feature)].label)));
+}
+
+void RigWorkspace::onClusterSelected(int k) {
+  if (k < 0 || k >= doc_->rig().featureCount()) return;
+  const int feature = doc_->rig().correspondences[size_t(k)].feature;
+  if (feature != selectedFeature_) selectFeature(feature);
+  clusters_->selectCluster(k);
+  widths_->selectCluster(k);
+  updateColours();
+}
+
+void RigWorkspace::onVertexClicked(int vertex) {
+  if (selectedFeature_ < 0) {
+    emit message(tr("Vertex %1 — select a feature point in the list to assign it.").arg(vertex));
+    return;
+  }
+  doc_->assignFeature(selectedFeature_, vertex);
+}
+
+void RigWorkspace::updateMarkers() {
+  std::vector<FeatureMarker> markers;
+  const Rig& rig = doc_->rig();
+  for (int k = 0; k < rig.featureCount(); ++k) {
+    const auto& c = rig.correspondences[size_t(k)];
+    FeatureMarker m;
+    m.feature = c.feature;
+    m.vertex = c.vertex;
+    m.colour = clusterColour(k);
+    m.label = QString::fromUtf8(extendedFeaturePoints()[size_t(c.feature)].mpeg4Id);
+    m.selected = c.feature == selectedFeature_;
+    markers.push_back(m);
+  }
+  view_->setFeatureMarkers(markers);
+}
+
+void RigWorkspace::updateColours() {
+  if (!doc_->hasAvatar()) return;
+  const Rig& rig = doc_->rig();
+  const int k = selectedFeature_ >= 0 ? doc_->correspondenceOf(selectedFeature_) : -1;
+  switch (clusters_->colourBy()) {
+    case ClusterPanel::Texture:
+      view_->setVertexColours({});
+      break;
+    case ClusterPanel::Clusters:
+      view_->setVertexColours(labelColours(rig.labels(), k >= 0 ? k : -2));
+      break;
+    case ClusterPanel::Influence: {
+      // Column k of W: how far each vertex moves per unit displacement of feature k.
+      std::vector<QRgb> c(size_t(doc_->mesh().vertexCount()), heatColour(0));
+      if (deformer_ && k >= 0)
+        for (int v = 0; v < deformer_->vertexCount(); ++v) c[size_t(v)] = heatColour(deformer_->weights()(v, k));
+      view_->setVertexColours(c);
+      break;
+    }
+  }
+}
+
+void RigWorkspace::setTestDisplacement(int feature, const Eigen::Vector3d& world) {
+  const int k = doc_->correspondenceOf(feature);
+  if (k < 0 || !deformer_) return;
+  displacements_.row(k) = world.cast<float>().transpose();
+  dragBase_ = displacements_;
+  applyPose();
+}
+
+void RigWorkspace::applyPose() {
+  if (!deformer_) return;
+  QElapsedTimer t;
+  t.start();
+  if (!posed_) posed_ = std::make_unique<AvatarMesh>(doc_->mesh());
+  deformer_->deform(displacements_, posedF_);
+  TriMesh& m = posed_->mesh;
+  for (auto v : m.vertices()) {
+    const int i = v.idx();
+    m.set_point(v, TriMesh::Point(posedF_(i, 0), posedF_(i, 1), posedF_(i, 2)));
+  }
+  m.update_normals();
+  view_->updateAvatarPositions(*posed_);
+  updateMarkers();
+  lastDeformMs_ = t.nsecsElapsed() / 1e6;
+}
+
+void RigWorkspace::resetPose() {
+  if (!doc_->hasAvatar()) return;
+  displacements_.setZero();
+  dragBase_ = displacements_;
+  posed_.reset();
+  view_->updateAvatarPositions(doc_->mesh());
+  updateMarkers();
+}
+
+}  // namespace fc::ui

@@ -1,0 +1,75 @@
+#pragma once
+// RigWorkspace: rig authoring (issue 7) — wires the RigDocument to the RigView and the three
+// panels (correspondences, clusters, widths), keeps their selections in step, colours the
+// mesh, and runs the live test pose: dragging a feature marker deforms the mesh through the
+// rig's Gaussian RBF (precomputed weights: one frame is a K-column matrix product).
+#include "core/rig/rbf_deformer.h"
+
+#include <QObject>
+
+#include <memory>
+
+class QMainWindow;
+class QDockWidget;
+
+namespace fc::ui {
+
+class ClusterPanel;
+class CorrespondencePanel;
+class RigDocument;
+class RigView;
+class WidthPanel;
+
+class RigWorkspace : public QObject {
+  Q_OBJECT
+ public:
+  RigWorkspace(QMainWindow* window, RigView* view);
+  ~RigWorkspace() override;
+
+  RigDocument* document() const { return doc_; }
+  CorrespondencePanel* correspondencePanel() const { return correspondences_; }
+  ClusterPanel* clusterPanel() const { return clusters_; }
+  WidthPanel* widthPanel() const { return widths_; }
+  QList<QDockWidget*> docks() const { return docks_; }
+  const RbfDeformer* deformer() const { return deformer_.get(); }
+  double lastDeformMs() const { return lastDeformMs_; }  // deformation + normals + upload of the last drag step
+
+  void selectFeature(int feature);
+  int selectedFeature() const { return selectedFeature_; }
+  // Test pose: feature displaced by `world` from its rest position (what a marker drag does).
+  void setTestDisplacement(int feature, const Eigen::Vector3d& world);
+  void resetPose();
+
+ signals:
+  void message(const QString& text);  // for the status bar
+
+ private:
+  void onRigChanged();
+  void onVertexClicked(int vertex);
+  void onClusterSelected(int k);
+  void updateColours();
+  void updateMarkers();
+  void rebuildDeformer();
+  void applyPose();
+  void retranslateDocks();
+
+  RigDocument* doc_;
+  RigView* view_;
+  CorrespondencePanel* correspondences_;
+  ClusterPanel* clusters_;
+  WidthPanel* widths_;
+  QList<QDockWidget*> docks_;
+  int selectedFeature_ = -1;
+  std::unique_ptr<RbfDeformer> deformer_;
+  FeatureDisplacementsF displacements_;  // K×3, test pose
+  FeatureDisplacementsF dragBase_;
+  std::unique_ptr<AvatarMesh> posed_;    // the deformed copy shown in test-pose mode
+  PositionsF posedF_;
+  double lastDeformMs_ = 0;
+  bool eventFilterInstalled_ = false;
+
+ protected:
+  bool eventFilter(QObject* o, QEvent* e) override;
+};
+
+}  // namespace fc::ui
