@@ -1,5 +1,8 @@
 #include "core/track/cylinder_head_tracker.h"
 
+#include <opencv2/imgproc.hpp>
+
+#include <cmath>
 #include <stdexcept>
 
 namespace fc {
@@ -7,12 +10,21 @@ namespace fc {
 CylinderHeadTracker::CylinderHeadTracker(const PinholeCamera& camera, ChmOptions options)
     : camera_(camera), opt_(std::move(options)) {}
 
-void CylinderHeadTracker::adoptTemplate(const TrackingPyramid& pyr, const HeadPose& pose) {
-  current_ = sampleCylinderTemplate(pyr, cylinder_, pose, opt_.templ);
+void CylinderHeadTracker::adoptTemplate(const TrackingPyramid& pyr, const HeadPose& pose,
+                                        const std::vector<cv::Point2f>& outliers) {
+  cv::Mat exclude;
+  if (!outliers.empty()) {
+    // Each outlier stands for the template point spacing around it: block that much.
+    exclude = cv::Mat::zeros(camera_.height, camera_.width, CV_8U);
+    const int radius = 1 + int(std::sqrt(0.8 * projectedFaceRect(cylinder_, pose, camera_, 0).area() /
+                                         std::max(1, opt_.templ.maxPointsPerLevel)));
+    for (const auto& p : outliers) cv::circle(exclude, p, radius, cv::Scalar(255), cv::FILLED);
+  }
+  current_ = sampleCylinderTemplate(pyr, cylinder_, pose, opt_.templ, exclude);
   lastGood_ = current_;
 }
 
-void CylinderHeadTracker::initialise(const cv::Mat& frame, const cv::Rect& faceBox) {
+TrackResult CylinderHeadTracker::initialise(const cv::Mat& frame, const cv::Rect& faceBox) {
   if (frame.empty() || faceBox.area() <= 0) throw std::invalid_argument("CHM: empty frame or face box");
   const CylinderFit fit = fitCylinderToFaceBox(faceBox, camera_, opt_.faceWidthMm);
   cylinder_ = fit.cylinder;
@@ -25,6 +37,11 @@ void CylinderHeadTracker::initialise(const cv::Mat& frame, const cv::Rect& faceB
   lost_ = false;
   initialised_ = true;
   updates_ = rollbacks_ = 0;
+  TrackResult first;
+  first.pose = pose_;
+  first.status = TrackStatus::Tracked;
+  first.quality = 1;
+  return first;
 }
 
 TrackResult CylinderHeadTracker::track(const cv::Mat& frame) {
@@ -35,6 +52,15 @@ TrackResult CylinderHeadTracker::track(const cv::Mat& frame) {
       frame, camera_, opt_.pyramidLevels, projectedFaceRect(cylinder_, pose_, camera_, opt_.searchMarginPx));
   RegistrationResult reg = registerTemplate(current_, pyr, pose_, opt_.registration);
 
+  if (reg.quality < opt_.occludedBelow) {
+    // A bad match: often an occluder, which blurred into its surroundings at the coarse
+    // levels pulls hardest there. Try again from the last pose on the fine levels only and
+    // keep the better match.
+    RegistrationOptions fine = opt_.registration;
+    fine.coarsestLevel = 1;
+    const RegistrationResult again = registerTemplate(current_, pyr, pose_, fine);
+    if (again.quality > reg.quality) reg = again;
+  }
   TrackResult out;
   if (reg.quality < opt_.lostBelow || reg.visibleFraction < opt_.minVisible) {
     lost_ = true;
@@ -54,7 +80,8 @@ TrackResult CylinderHeadTracker::track(const cv::Mat& frame) {
     RegistrationOptions ro = opt_.registration;
     ro.coarsestLevel = 1;
     const RegistrationResult key = registerTemplate(keyFrame_, pyr, reg.pose, ro);
-    if (key.visibleFraction >= opt_.minVisible && key.quality >= std::max(reg.quality - 0.05, opt_.lostBelow)) {
+    if (key.visibleFraction >= opt_.minVisible &&
+        key.quality >= std::max(opt_.keyFrameMinQuality, reg.quality - opt_.keyFrameMaxQualityDrop)) {
       reg.pose = key.pose;
       out.reregistered = true;
     }
@@ -66,7 +93,7 @@ TrackResult CylinderHeadTracker::track(const cv::Mat& frame) {
     current_ = lastGood_;  // the paper's rollback: this frame's region contains the occluder
     ++rollbacks_;
   } else if (opt_.dynamicTemplate) {
-    adoptTemplate(pyr, pose_);
+    adoptTemplate(pyr, pose_, opt_.excludeOutliers ? reg.outlierPixels : std::vector<cv::Point2f>{});
     ++updates_;
   }
   return out;

@@ -6,6 +6,9 @@
 //   - dynamic template: after a good frame the template becomes that frame's face region;
 //   - occlusion rollback: when a frame matches badly (an occluder), its region is not taken
 //     and the last good template is kept;
+//   - outlier exclusion: the pixels IRLS rejected in a frame do not enter the next template,
+//     so an occluder sliding in slowly (too little per frame to trigger the rollback) is not
+//     absorbed into the template either;
 //   - re-registration: near the reference key frame (the first frame's template) the pose
 //     is refined against it, so frame-to-frame errors do not accumulate into drift;
 //   - loss detection and re-detection: when the match fails, the tracker says so and tries
@@ -29,8 +32,13 @@ struct ChmOptions {
   double recoverAbove = 0.75;   // key-frame match quality needed to recover after a loss
   bool dynamicTemplate = true;  // false: always register the first frame's template
   bool rollback = true;
+  bool excludeOutliers = true;  // keep last frame's outlier pixels out of the new template
   bool reregister = true;
   double keyFrameMaxAngleDeg = 30;  // re-register only this close to the key frame's rotation
+  // The key frame's pose is taken when it matches this well, and not much worse than the
+  // previous frame's template (which, one frame old, nearly always matches better).
+  double keyFrameMinQuality = 0.7;
+  double keyFrameMaxQualityDrop = 0.15;
   int searchMarginPx = 40;          // level-0 pixels the head may move between frames
 };
 
@@ -38,7 +46,7 @@ class CylinderHeadTracker : public HeadTracker {
  public:
   explicit CylinderHeadTracker(const PinholeCamera& camera, ChmOptions options = {});
 
-  void initialise(const cv::Mat& frame, const cv::Rect& faceBox) override;
+  TrackResult initialise(const cv::Mat& frame, const cv::Rect& faceBox) override;
   TrackResult track(const cv::Mat& frame) override;
   void setRedetector(FaceRedetector redetect) override { redetect_ = std::move(redetect); }
   const CylinderModel& cylinder() const override { return cylinder_; }
@@ -54,7 +62,8 @@ class CylinderHeadTracker : public HeadTracker {
 
  private:
   TrackResult tryRecover(const cv::Mat& frame);
-  void adoptTemplate(const TrackingPyramid& pyr, const HeadPose& pose);
+  void adoptTemplate(const TrackingPyramid& pyr, const HeadPose& pose,
+                     const std::vector<cv::Point2f>& outliers = {});
 
   PinholeCamera camera_;
   ChmOptions opt_;

@@ -40,15 +40,18 @@ CylinderFit fitCylinderToFaceBox(const cv::Rect2d& box, const PinholeCamera& cam
   CylinderFit fit;
   const double r = faceWidthMm / 2;
   fit.cylinder.radius = r;
-  // The silhouette of a cylinder of radius r at distance D subtends 2·asin(r/D); make it
-  // subtend the box width.
-  const double halfAngle = std::atan(box.width / (2 * cam.fx));
-  const double distance = r / std::sin(halfAngle);
-  const double bu = box.x + box.width / 2, bv = box.y + box.height / 2;
-  const Eigen::Vector3d ray = Eigen::Vector3d((bu - cam.cx) / cam.fx, (bv - cam.cy) / cam.fy, 1).normalized();
-  fit.pose.translation = distance * ray;
-  // The box height measured at the face surface (the cylinder's front, D − r away).
-  fit.cylinder.halfHeight = 0.5 * box.height * (fit.pose.translation.z() - r) / cam.fy;
+  // The silhouette of a cylinder of radius r whose axis is D away subtends 2·asin(r/D) in
+  // the horizontal plane: make it the angle between the rays through the box's left and
+  // right edges, with the axis on their bisector (exact for a box off the optical axis too).
+  const double left = std::atan((box.x - cam.cx) / cam.fx);
+  const double right = std::atan((box.x + box.width - cam.cx) / cam.fx);
+  const double distance = r / std::sin(0.5 * (right - left));
+  const double bearing = 0.5 * (left + right);
+  const double z = distance * std::cos(bearing);
+  // Vertically, the box centre is the face's centre seen at the cylinder's front (z − r).
+  const double front = z - r;
+  fit.pose.translation = {distance * std::sin(bearing), (box.y + box.height / 2 - cam.cy) * front / cam.fy, z};
+  fit.cylinder.halfHeight = 0.5 * box.height * front / cam.fy;
   return fit;
 }
 

@@ -27,7 +27,8 @@ cv::Rect projectedFaceRect(const CylinderModel& cyl, const HeadPose& pose, const
 }
 
 CylinderTemplate sampleCylinderTemplate(const TrackingPyramid& pyr, const CylinderModel& cyl,
-                                        const HeadPose& pose, const TemplateOptions& opt) {
+                                        const HeadPose& pose, const TemplateOptions& opt,
+                                        const cv::Mat& exclude) {
   CylinderTemplate tpl;
   tpl.pose = pose;
   tpl.levels.resize(pyr.levels.size());
@@ -46,9 +47,13 @@ CylinderTemplate sampleCylinderTemplate(const TrackingPyramid& pyr, const Cylind
         const auto hit = cyl.rayHit(pose, lv.camera, u, v);
         if (!hit) continue;
         const double theta = std::atan2(hit->x(), -hit->z());
-        const double a = theta / thetaMax, b = hit->y() / cyl.halfHeight;
+        const double a = theta / thetaMax, b = hit->y() / (opt.heightFraction * cyl.halfHeight);
         if (a * a + b * b > 1) continue;
         if (cyl.facing(pose, *hit) < opt.minFacing) continue;
+        if (!exclude.empty()) {
+          const int x0 = std::min(exclude.cols - 1, u << l), y0 = std::min(exclude.rows - 1, v << l);
+          if (exclude.at<uchar>(y0, x0)) continue;
+        }
         tl.points.push_back(*hit);
         tl.intensity.push_back(row[u]);
       }

@@ -29,10 +29,17 @@ struct TemplateOptions {
   // The face is an oval on the cylinder: |theta|/thetaMax and |y|/halfHeight inside the
   // unit circle. It keeps the box corners (background, hair) out of the template.
   double thetaMaxDeg = 75;
+  // The oval's vertical half-axis as a share of the half height: the forehead top and the
+  // chin recede from any vertical cylinder, and leaving them out halved the yaw→pitch
+  // coupling on the astronaut face (measured, docs/head-pose.md).
+  double heightFraction = 0.8;
 };
 
+// exclude: optional level-0 CV_8U mask, non-zero where pixels must not enter the template
+// (outliers of the last registration: an occluder is kept out of the template this way).
 CylinderTemplate sampleCylinderTemplate(const TrackingPyramid& pyr, const CylinderModel& cyl,
-                                        const HeadPose& pose, const TemplateOptions& opt = {});
+                                        const HeadPose& pose, const TemplateOptions& opt = {},
+                                        const cv::Mat& exclude = cv::Mat());
 
 // Level-0 pixel box around the projection of the cylinder's face side at `pose`, grown by
 // `margin` pixels (where the head can be in the next frame).

@@ -55,7 +55,7 @@ void FeatureHeadTracker::seed(const cv::Mat& gray, int wanted) {
   }
 }
 
-void FeatureHeadTracker::initialise(const cv::Mat& frame, const cv::Rect& faceBox) {
+TrackResult FeatureHeadTracker::initialise(const cv::Mat& frame, const cv::Rect& faceBox) {
   if (frame.empty() || faceBox.area() <= 0) throw std::invalid_argument("features: empty frame or face box");
   const CylinderFit fit = fitCylinderToFaceBox(faceBox, camera_, opt_.faceWidthMm);
   cylinder_ = fit.cylinder;
@@ -66,6 +66,11 @@ void FeatureHeadTracker::initialise(const cv::Mat& frame, const cv::Rect& faceBo
   seed(prevGray_, opt_.maxCorners);
   lost_ = int(points_.size()) < opt_.minInliers;
   initialised_ = true;
+  TrackResult first;
+  first.pose = pose_;
+  first.status = lost_ ? TrackStatus::Lost : TrackStatus::Tracked;
+  first.quality = lost_ ? 0 : 1;
+  return first;
 }
 
 TrackResult FeatureHeadTracker::track(const cv::Mat& frame) {

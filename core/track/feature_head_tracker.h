@@ -27,7 +27,7 @@ class FeatureHeadTracker : public HeadTracker {
  public:
   explicit FeatureHeadTracker(const PinholeCamera& camera, FeatureOptions options = {});
 
-  void initialise(const cv::Mat& frame, const cv::Rect& faceBox) override;
+  TrackResult initialise(const cv::Mat& frame, const cv::Rect& faceBox) override;
   TrackResult track(const cv::Mat& frame) override;
   void setRedetector(FaceRedetector redetect) override { redetect_ = std::move(redetect); }
   const CylinderModel& cylinder() const override { return cylinder_; }

@@ -38,7 +38,8 @@ class HeadTracker {
  public:
   virtual ~HeadTracker() = default;
   // Fits the head model to faceBox in the first frame; the pose there is frontal (R = I).
-  virtual void initialise(const cv::Mat& frame, const cv::Rect& faceBox) = 0;
+  // Returns that first frame's result (status tracked), so a pose list can start at frame 0.
+  virtual TrackResult initialise(const cv::Mat& frame, const cv::Rect& faceBox) = 0;
   // Estimates the pose in the next frame (BGR or grey, same size as the first frame).
   virtual TrackResult track(const cv::Mat& frame) = 0;
   virtual void setRedetector(FaceRedetector redetect) = 0;

@@ -38,6 +38,28 @@ ProjectedFace makeProjectedFace(const AvatarMesh& mesh, double rotationCentreDep
   return f;
 }
 
+ProjectedFace makeProjectedCylinder(const cv::Mat& texture, double r, double h, double thetaMaxDeg) {
+  ProjectedFace f;
+  f.texture = texture;
+  const int nt = 40, ny = 30;
+  const double tmax = thetaMaxDeg * M_PI / 180;
+  for (int j = 0; j <= ny; ++j)
+    for (int i = 0; i <= nt; ++i) {
+      const double a = double(i) / nt, b = double(j) / ny;
+      const double theta = -tmax + 2 * tmax * a;
+      f.vertices.emplace_back(r * std::sin(theta), -h + 2 * h * b, -r * std::cos(theta));
+      f.uv.emplace_back(float(a * (texture.cols - 1)), float(b * (texture.rows - 1)));
+    }
+  for (int j = 0; j < ny; ++j)
+    for (int i = 0; i < nt; ++i) {
+      const int v00 = j * (nt + 1) + i, v01 = v00 + 1, v10 = v00 + nt + 1, v11 = v10 + 1;
+      // Wound so (b−a)×(c−a) points outward (−z at theta = 0).
+      f.triangles.emplace_back(v00, v10, v01);
+      f.triangles.emplace_back(v01, v10, v11);
+    }
+  return f;
+}
+
 cv::Rect faceBoxAt(const ProjectedFace& face, const HeadPose& pose, const PinholeCamera& cam) {
   std::vector<cv::Point2f> pts;
   for (const auto& v : face.vertices) {
@@ -85,7 +107,7 @@ void drawProjectedFace(const ProjectedFace& face, const HeadPose& pose, const Pi
   }
 }
 
-cv::Mat clutteredBackground(cv::Size size, unsigned seed) {
+cv::Mat trackingTestBackground(cv::Size size, unsigned seed) {
   cv::RNG rng(seed);
   cv::Mat bg(size, CV_8UC3, cv::Scalar(120, 130, 140));
   for (int i = 0; i < 60; ++i) {

@@ -27,6 +27,12 @@ struct ProjectedFace {
 // centre of rotation lies; the head frame origin is put there.
 ProjectedFace makeProjectedFace(const AvatarMesh& mesh, double rotationCentreDepthMm = 60);
 
+// A textured cylinder of the tracker's own model (axis = head y, the face on the −z side):
+// the case where the cylinder model is exact, so the tracker's own error can be isolated
+// from the model's. The texture is stretched over ±thetaMaxDeg and the full height.
+ProjectedFace makeProjectedCylinder(const cv::Mat& texture, double radiusMm, double halfHeightMm,
+                                    double thetaMaxDeg = 80);
+
 // Pixel bounding box of the face at `pose` (what a face detector would return).
 cv::Rect faceBoxAt(const ProjectedFace& face, const HeadPose& pose, const PinholeCamera& cam);
 
@@ -34,7 +40,7 @@ cv::Rect faceBoxAt(const ProjectedFace& face, const HeadPose& pose, const Pinhol
 void drawProjectedFace(const ProjectedFace& face, const HeadPose& pose, const PinholeCamera& cam, cv::Mat& frame);
 
 // A deterministic cluttered background (rectangles, discs, lines, noise).
-cv::Mat clutteredBackground(cv::Size size, unsigned seed = 7);
+cv::Mat trackingTestBackground(cv::Size size, unsigned seed = 7);
 
 // One scripted case: the true pose per frame and what else happens in it.
 struct SyntheticCase {

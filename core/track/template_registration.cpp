@@ -16,7 +16,11 @@ namespace {
 struct Samples {
   std::vector<Eigen::Vector3d> X;  // camera frame
   std::vector<float> I, gx, gy, T, facing;
-  void clear() { X.clear(), I.clear(), gx.clear(), gy.clear(), T.clear(), facing.clear(); }
+  std::vector<cv::Point2f> pixel;  // in the level's pixels
+  std::vector<int> index;          // template point index
+  void clear() {
+    X.clear(), I.clear(), gx.clear(), gy.clear(), T.clear(), facing.clear(), pixel.clear(), index.clear();
+  }
 };
 
 void collect(const TemplateLevel& tl, const PyramidLevel& lv, const HeadPose& pose, double minFacing,
@@ -45,22 +49,42 @@ void collect(const TemplateLevel& tl, const PyramidLevel& lv, const HeadPose& po
     s.gy.push_back(sampleBilinear(lv.gy, u - g.x, v - g.y));
     s.T.push_back(tl.intensity[i]);
     s.facing.push_back(float(facing));
+    s.pixel.emplace_back(u, v);
+    s.index.push_back(int(i));
   }
 }
 
 // Residuals I − T after matching the frame samples' mean and spread to the template's
 // (closed-form gain/offset compensation of a global lighting change, held fixed within a
-// Gauss–Newton step). Returns the gain.
-double normalisedResiduals(const Samples& s, std::vector<float>& r) {
+// Gauss–Newton step). The statistics are weighted by the previous iteration's robust
+// weights, so an occluder does not shift them. Returns the gain.
+double normalisedResiduals(const Samples& s, const std::vector<float>& pointWeight, std::vector<float>& r) {
   const size_t n = s.X.size();
-  double mi = 0, mt = 0, vi = 0, vt = 0;
-  for (size_t k = 0; k < n; ++k) mi += s.I[k], mt += s.T[k];
-  mi /= n, mt /= n;
-  for (size_t k = 0; k < n; ++k) vi += (s.I[k] - mi) * (s.I[k] - mi), vt += (s.T[k] - mt) * (s.T[k] - mt);
+  double sw = 0, mi = 0, mt = 0, vi = 0, vt = 0;
+  for (size_t k = 0; k < n; ++k) {
+    const double w = pointWeight.empty() ? 1.0 : pointWeight[s.index[k]];
+    sw += w, mi += w * s.I[k], mt += w * s.T[k];
+  }
+  if (sw < 1e-9) return normalisedResiduals(s, {}, r);
+  mi /= sw, mt /= sw;
+  for (size_t k = 0; k < n; ++k) {
+    const double w = pointWeight.empty() ? 1.0 : pointWeight[s.index[k]];
+    vi += w * (s.I[k] - mi) * (s.I[k] - mi), vt += w * (s.T[k] - mt) * (s.T[k] - mt);
+  }
   const double gain = vi > 1e-6 ? std::sqrt(vt / vi) : 1.0;
   r.resize(n);
   for (size_t k = 0; k < n; ++k) r[k] = float(gain * (s.I[k] - mi) + mt - s.T[k]);
   return gain;
+}
+
+// The robust scale: MAD, capped (see RegistrationOptions::sigmaCeiling).
+double cappedScale(const std::vector<float>& r, const RegistrationOptions& opt) {
+  const double mad = robustScale(r, opt.sigmaFloor);
+  if (mad <= opt.sigmaCeiling) return mad;
+  const double cut = opt.tukeyC * opt.sigmaCeiling;
+  size_t kept = 0;
+  for (float x : r) kept += std::abs(x) < cut;
+  return kept >= opt.minInlierShare * r.size() ? opt.sigmaCeiling : mad;
 }
 
 }  // namespace
@@ -74,24 +98,28 @@ RegistrationResult registerTemplate(const CylinderTemplate& tpl, const TrackingP
   const int top = std::min(opt.coarsestLevel, nLevels - 1);
   const int bottom = std::clamp(opt.finestLevel, 0, top);
   Samples s;
-  std::vector<float> r, w;
+  std::vector<float> r;
+  std::vector<float> pointWeight;  // last robust weight of each template point (this level)
   for (int l = top; l >= bottom; --l) {
     const TemplateLevel& tl = tpl.levels[l];
     const PyramidLevel& lv = frame.levels[l];
     if (tl.points.size() < 20) continue;
+    pointWeight.assign(tl.points.size(), 1.0f);
     for (int it = 0; it < opt.maxIterations; ++it) {
       collect(tl, lv, res.pose, opt.minFacing, s);
       const size_t n = s.X.size();
       if (n < 20) break;
-      const double gain = normalisedResiduals(s, r);
-      const double sigma = robustScale(r, opt.sigmaFloor);
+      const double gain = normalisedResiduals(s, pointWeight, r);
+      const double sigma = cappedScale(r, opt);
       const double c = opt.tukeyC * sigma;
       // Normal equations of eq. (2) with IRLS weights; the facing cosine also down-weights
       // points seen obliquely, whose pixels are stretched and least reliable.
       Eigen::Matrix<double, 6, 6> H = Eigen::Matrix<double, 6, 6>::Zero();
       Eigen::Matrix<double, 6, 1> b = Eigen::Matrix<double, 6, 1>::Zero();
       for (size_t k = 0; k < n; ++k) {
-        const double wk = tukeyWeight(r[k], c) * s.facing[k];
+        const double robust = tukeyWeight(r[k], c);
+        pointWeight[s.index[k]] = float(robust);
+        const double wk = robust * s.facing[k];
         if (wk <= 0) continue;
         const ProjectionJacobian Ju = projectionJacobian(s.X[k], lv.camera.fx, lv.camera.fy);
         const Eigen::Matrix<double, 1, 6> J = gain * (s.gx[k] * Ju.row(0) + s.gy[k] * Ju.row(1));
@@ -114,11 +142,15 @@ RegistrationResult registerTemplate(const CylinderTemplate& tpl, const TrackingP
   const size_t n = s.X.size();
   res.visibleFraction = tpl.levels[bottom].points.empty() ? 0 : double(n) / tpl.levels[bottom].points.size();
   if (n >= 20) {
-    normalisedResiduals(s, r);
+    normalisedResiduals(s, pointWeight.size() == tpl.levels[bottom].points.size() ? pointWeight : std::vector<float>{}, r);
     size_t good = 0;
     for (size_t k = 0; k < n; ++k) good += std::abs(r[k]) < opt.inlierResidual;
     res.quality = double(good) / n;
     res.robustSigma = robustScale(r, 0);
+    const double cut = std::max(opt.inlierResidual, opt.tukeyC * cappedScale(r, opt));
+    const float toLevel0 = float(1 << bottom);
+    for (size_t k = 0; k < n; ++k)
+      if (std::abs(r[k]) >= cut) res.outlierPixels.push_back(s.pixel[k] * toLevel0);
   }
   return res;
 }

@@ -15,6 +15,11 @@ struct RegistrationOptions {
   double minFacing = 0.2;          // points turned further from the camera are dropped
   double tukeyC = 4.685;           // in units of the robust scale
   double sigmaFloor = 2.0;         // grey levels
+  // The MAD breaks down when outliers approach half the points (a large occluder): the
+  // scale is then capped here, unless that would leave fewer than minInlierShare of the
+  // points with weight (a large motion at the start of a level, where all residuals are big).
+  double sigmaCeiling = 8.0;
+  double minInlierShare = 0.3;
   double inlierResidual = 16.0;    // grey levels: |r| below this counts toward quality
   int finestLevel = 0;
   int coarsestLevel = 99;          // clipped to the pyramid
@@ -26,6 +31,10 @@ struct RegistrationResult {
   double visibleFraction = 0; // visible points / template points (finest level)
   double robustSigma = 0;     // final robust residual scale, grey levels
   int iterations = 0;         // over all levels
+  // Level-0 pixels of the finest-level points judged outliers at the final pose (|r| above
+  // both inlierResidual and the Tukey cut-off): where an occluder is, so the next template
+  // can leave it out.
+  std::vector<cv::Point2f> outlierPixels;
 };
 
 RegistrationResult registerTemplate(const CylinderTemplate& tpl, const TrackingPyramid& frame,
