@@ -63,7 +63,8 @@ WidthRule asRule(const json& j, const std::string& field) {
 
 }  // namespace
 
-json rigToJson(const Rig& rig) {
+nlohmann::ordered_json rigToJson(const Rig& rig) {
+  using json = nlohmann::ordered_json;
   json j;
   j["format"] = kFormat;
   j["version"] = Rig::kFormatVersion;
@@ -200,8 +201,17 @@ Rig readRig(const std::filesystem::path& path) {
   }
 }
 
+std::string rigToText(const Rig& rig) {
+  auto j = rigToJson(rig);
+  const std::string labels = j["clusters"]["labels"].dump();
+  j["clusters"]["labels"] = "@labels@";
+  std::string text = j.dump(1) + "\n";
+  text.replace(text.find("\"@labels@\""), 10, labels);
+  return text;
+}
+
 void writeRig(const Rig& rig, const std::filesystem::path& path) {
-  const std::string text = rigToJson(rig).dump(1) + "\n";
+  const std::string text = rigToText(rig);
   std::random_device rd;
   const auto dir = path.parent_path();
   const auto tmp = dir / (".tmp-" + std::to_string(rd()) + "-" + path.filename().string());
@@ -237,7 +247,9 @@ std::string rigMeshPathFor(const std::filesystem::path& meshPath, const std::fil
   const auto dir = std::filesystem::weakly_canonical(std::filesystem::absolute(rigPath).parent_path(), ec);
   if (ec) return std::filesystem::absolute(meshPath).string();
   const auto rel = mesh.lexically_relative(dir);
-  return rel.empty() ? mesh.string() : rel.generic_string();
+  const bool onlyRootShared = mesh.begin() != mesh.end() && dir.begin() != dir.end() &&
+                              *std::next(mesh.begin()) != *std::next(dir.begin());
+  return rel.empty() || onlyRootShared ? mesh.generic_string() : rel.generic_string();
 }
 
 AvatarMesh loadRigMesh(const Rig& rig, const std::filesystem::path& rigPath) {

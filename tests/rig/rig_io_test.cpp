@@ -82,7 +82,7 @@ struct Malformed {
 };
 
 TEST(RigIo, MalformedFilesNameTheField) {
-  const json good = rigToJson(richRig());
+  const json good = json::parse(rigToJson(richRig()).dump());
   const std::vector<Malformed> cases{
       {"not an object", [](json& j) { j = json::array(); }, "(top level)"},
       {"other format", [](json& j) { j["format"] = "blender"; }, "format"},
@@ -135,7 +135,7 @@ TEST(RigIo, FileErrorsNameTheFile) {
     EXPECT_NE(std::string(e.what()).find("broken.json"), std::string::npos);
     EXPECT_NE(std::string(e.what()).find("JSON"), std::string::npos);
   }
-  json j = rigToJson(richRig());
+  json j = json::parse(rigToJson(richRig()).dump());
   j["version"] = 2;
   { std::ofstream(p) << j.dump(); }
   try {
@@ -180,6 +180,7 @@ TEST(RigIo, MeshPathIsRelativeToTheRigFile) {
   Rig rig;
   rig.mesh.path = "../meshes/face.obj";
   EXPECT_EQ(fs::weakly_canonical(resolveRigMeshPath(rig, rigFile)), fs::weakly_canonical(mesh));
+  EXPECT_EQ(rigMeshPathFor("/usr/share/face.obj", rigFile), "/usr/share/face.obj");  // only "/" in common
   rig.mesh.path = "/abs/face.obj";
   EXPECT_EQ(resolveRigMeshPath(rig, rigFile), fs::path("/abs/face.obj"));
 }
