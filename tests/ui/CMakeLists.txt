@@ -13,3 +13,4 @@ function(fc_add_gui_test name)
 endfunction()
 
 fc_add_gui_test(fc_studio_window_test studio_window_test.cpp gui_test_util.cpp)
+fc_add_gui_test(fc_rig_authoring_test rig_authoring_test.cpp gui_test_util.cpp)

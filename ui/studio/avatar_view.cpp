@@ -4,6 +4,11 @@
 
 #include <vtkActor.h>
 #include <vtkCamera.h>
+#include <vtkFloatArray.h>
+#include <vtkPointData.h>
+#include <vtkPoints.h>
+
+#include <algorithm>
 #include <vtkPolyData.h>
 #include <vtkPolyDataMapper.h>
 #include <vtkProperty.h>
@@ -45,6 +50,20 @@ void AvatarView::setAvatar(const AvatarMesh& mesh) {
 void AvatarView::updateAvatarPositions(const AvatarMesh& mesh) {
   if (!poly_) return;
   updateAvatarPoints(poly_, mesh);
+  poly_->Modified();
+  requestRender();
+}
+
+void AvatarView::updateAvatarPositions(const float* xyz, const float* normals, int n) {
+  if (!poly_ || poly_->GetNumberOfPoints() != n) return;
+  auto* pts = vtkFloatArray::SafeDownCast(poly_->GetPoints()->GetData());
+  auto* nrm = vtkFloatArray::SafeDownCast(poly_->GetPointData()->GetNormals());
+  if (!pts || !nrm) return;
+  std::copy(xyz, xyz + 3 * size_t(n), pts->GetPointer(0));
+  std::copy(normals, normals + 3 * size_t(n), nrm->GetPointer(0));
+  pts->Modified();
+  nrm->Modified();
+  poly_->GetPoints()->Modified();
   poly_->Modified();
   requestRender();
 }

@@ -20,6 +20,9 @@ class AvatarView : public VtkOpenGLWidget {
   void setAvatar(const AvatarMesh& mesh);
   // Same topology, new positions (deformation): updates points and normals only.
   void updateAvatarPositions(const AvatarMesh& mesh);
+  // The per-frame fast path: n×3 positions and normals, packed floats (row i = vertex i),
+  // copied straight into VTK's arrays.
+  void updateAvatarPositions(const float* xyz, const float* normals, int n);
   bool hasAvatar() const { return actor_ != nullptr; }
   vtkActor* avatarActor() const { return actor_; }
   vtkPolyData* avatarPolyData() const { return poly_; }

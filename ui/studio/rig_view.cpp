@@ -43,6 +43,7 @@ void RigView::updateMarkerActors() {
   for (auto& a : markerActors_) renderer()->RemoveActor(a);
   for (auto& a : labelActors_) labelLayer_->RemoveActor(a);
   markerActors_.clear();
+  markerSpheres_.clear();
   labelActors_.clear();
   if (!avatarPolyData()) return;
   double b[6];
@@ -51,7 +52,7 @@ void RigView::updateMarkerActors() {
   for (const FeatureMarker& m : markers_) {
     if (m.vertex < 0 || m.vertex >= avatarPolyData()->GetNumberOfPoints()) continue;
     const Eigen::Vector3d p = vertexPosition(m.vertex);
-    vtkNew<vtkSphereSource> sphere;
+    auto sphere = vtkSmartPointer<vtkSphereSource>::New();
     sphere->SetCenter(p.data());
     sphere->SetRadius(diag * (m.selected ? 0.014 : 0.009));
     sphere->SetThetaResolution(16);
@@ -65,6 +66,7 @@ void RigView::updateMarkerActors() {
     actor->PickableOff();  // picking goes through markers to the surface
     renderer()->AddActor(actor);
     markerActors_.push_back(actor);
+    markerSpheres_.push_back(sphere);
 
     auto label = vtkSmartPointer<vtkBillboardTextActor3D>::New();
     label->SetInput(m.label.toUtf8().constData());
@@ -78,6 +80,22 @@ void RigView::updateMarkerActors() {
     labelLayer_->AddActor(label);
     labelActors_.push_back(label);
   }
+}
+
+void RigView::moveFeatureMarkers() {
+  if (!avatarPolyData()) return;
+  double b[6];
+  avatarPolyData()->GetBounds(b);
+  const double dy = 0.018 * std::sqrt((b[1] - b[0]) * (b[1] - b[0]) + (b[3] - b[2]) * (b[3] - b[2]) + (b[5] - b[4]) * (b[5] - b[4]));
+  size_t i = 0;
+  for (const FeatureMarker& m : markers_) {
+    if (m.vertex < 0 || m.vertex >= avatarPolyData()->GetNumberOfPoints() || i >= markerSpheres_.size()) continue;
+    const Eigen::Vector3d p = vertexPosition(m.vertex);
+    markerSpheres_[i]->SetCenter(p.data());
+    labelActors_[i]->SetPosition(p.x(), p.y() + dy, p.z());
+    ++i;
+  }
+  requestRender();
 }
 
 void RigView::setVertexColours(const std::vector<QRgb>& colours) {

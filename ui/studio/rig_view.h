@@ -13,6 +13,7 @@
 
 class vtkActor;
 class vtkBillboardTextActor3D;
+class vtkSphereSource;
 
 namespace fc::ui {
 
@@ -34,6 +35,8 @@ class RigView : public AvatarView {
 
   // Markers sit on `positions` (the rest mesh, or the deformed one in test-pose mode).
   void setFeatureMarkers(const std::vector<FeatureMarker>& markers);
+  // Move the markers to where their vertices are now (after a deformation): no new actors.
+  void moveFeatureMarkers();
   // Per-vertex colours (one per vertex); empty = show the texture (or clay).
   void setVertexColours(const std::vector<QRgb>& colours);
   void setGesture(Gesture g) { gesture_ = g; }
@@ -70,6 +73,7 @@ class RigView : public AvatarView {
   double brushRadius_ = 6.0;
   std::vector<FeatureMarker> markers_;
   std::vector<vtkSmartPointer<vtkActor>> markerActors_;
+  std::vector<vtkSmartPointer<vtkSphereSource>> markerSpheres_;
   std::vector<vtkSmartPointer<vtkBillboardTextActor3D>> labelActors_;
 
   QPoint pressPos_;

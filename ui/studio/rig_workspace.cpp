@@ -194,15 +194,14 @@ void RigWorkspace::applyPose() {
   QElapsedTimer t;
   t.start();
   if (!posed_) posed_ = std::make_unique<AvatarMesh>(doc_->mesh());
-  deformer_->deform(displacements_, posedF_);
+  deformer_->deform(displacements_, posedF_);  // one (N×K)·(K×3) product
+  // OpenMesh keeps points as packed Vec3f: copy the frame in, let it recompute normals.
   TriMesh& m = posed_->mesh;
-  for (auto v : m.vertices()) {
-    const int i = v.idx();
-    m.set_point(v, TriMesh::Point(posedF_(i, 0), posedF_(i, 1), posedF_(i, 2)));
-  }
+  static_assert(sizeof(TriMesh::Point) == 3 * sizeof(float), "packed points");
+  std::copy(posedF_.data(), posedF_.data() + posedF_.size(), &m.point(TriMesh::VertexHandle(0))[0]);
   m.update_normals();
-  view_->updateAvatarPositions(*posed_);
-  updateMarkers();
+  view_->updateAvatarPositions(posedF_.data(), &m.normal(TriMesh::VertexHandle(0))[0], int(m.n_vertices()));
+  view_->moveFeatureMarkers();
   lastDeformMs_ = t.nsecsElapsed() / 1e6;
 }
 
@@ -212,7 +211,7 @@ void RigWorkspace::resetPose() {
   dragBase_ = displacements_;
   posed_.reset();
   view_->updateAvatarPositions(doc_->mesh());
-  updateMarkers();
+  view_->moveFeatureMarkers();
 }
 
 }  // namespace fc::ui
