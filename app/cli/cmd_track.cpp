@@ -1,0 +1,145 @@
+// `facecloner track`: head pose per frame of a video or image sequence (issue 5), written as
+// poses.csv; with --truth, the accuracy against a ground-truth poses.csv is printed too.
+#include "app/cli/args.h"
+#include "app/cli/command.h"
+#include "core/detect/face_detector.h"
+#include "core/synth/poses_csv.h"
+#include "core/track/cylinder_head_tracker.h"
+#include "core/track/feature_head_tracker.h"
+#include "core/track/pose_accuracy.h"
+
+#include <opencv2/videoio.hpp>
+
+#include <chrono>
+#include <cstdio>
+#include <iostream>
+
+namespace fc::cli {
+namespace {
+
+const char* kUsage =
+    "usage: facecloner track <video|image-pattern> --out poses.csv [--method chm|features]\n"
+    "                        [--focal PX] [--box x,y,w,h] [--face-width MM] [--truth poses.csv]\n\n"
+    "Track the head through a video file or an image sequence (a printf pattern such as\n"
+    "frames/frame_%05d.png) and write one row per frame:\n"
+    "  frame,qw,qx,qy,qz,tx,ty,tz,yaw_deg,pitch_deg,roll_deg,status\n"
+    "q: the head's rotation relative to the first frame (unit quaternion), t: the head centre\n"
+    "(the fitted cylinder's centre) in mm, both in OpenCV camera coordinates (x right, y down,\n"
+    "z forward); yaw/pitch/roll: R = Ry(yaw)·Rx(pitch)·Rz(roll) about the camera axes, for\n"
+    "reading only; status: tracked | lost | recovered (docs/head-pose.md).\n\n"
+    "  --method      chm (cylindrical head model, default) or features (LK + solvePnP baseline)\n"
+    "  --focal       focal length in pixels (default: the image width); principal point at\n"
+    "                the image centre\n"
+    "  --box         face box in the first frame; default: the face detector's best face\n"
+    "                (it also re-detects after a loss), else a centred box\n"
+    "  --face-width  the face's width in mm, which sets the metric scale (default 150)\n"
+    "  --truth       ground-truth poses.csv (e.g. from `facecloner synth`): print the errors\n";
+
+cv::Rect parseBox(const std::string& s) {
+  int x, y, w, h;
+  char extra;
+  if (std::sscanf(s.c_str(), "%d,%d,%d,%d%c", &x, &y, &w, &h, &extra) != 4 || w <= 0 || h <= 0)
+    throw UsageError("--box expects x,y,w,h in pixels, got '" + s + "'");
+  return {x, y, w, h};
+}
+
+int runTrack(const std::vector<std::string>& argv) {
+  Args args(argv, {"--out", "-o", "--method", "--focal", "--box", "--face-width", "--truth"});
+  if (args.positional().size() != 1) throw UsageError("expected one video file or image pattern");
+  const auto out = args.value("--out") ? args.value("--out") : args.value("-o");
+  if (!out) throw UsageError("--out is required");
+  const std::string method = args.valueOr("--method", "chm");
+  if (method != "chm" && method != "features") throw UsageError("--method must be chm or features");
+  const double focal = args.number("--focal", 0);
+  const double faceWidth = args.number("--face-width", 150);
+  if (focal < 0 || faceWidth <= 0) throw UsageError("--focal and --face-width must be positive");
+
+  cv::VideoCapture cap(args.positional()[0]);
+  if (!cap.isOpened()) throw std::runtime_error("cannot open '" + args.positional()[0] + "'");
+  cv::Mat frame;
+  if (!cap.read(frame) || frame.empty()) throw std::runtime_error("no frames in '" + args.positional()[0] + "'");
+  const PinholeCamera cam = PinholeCamera::forImage(frame.cols, frame.rows, focal);
+
+  std::unique_ptr<HeadTracker> tracker;
+  if (method == "chm") {
+    ChmOptions o;
+    o.faceWidthMm = faceWidth;
+    tracker = std::make_unique<CylinderHeadTracker>(cam, o);
+  } else {
+    FeatureOptions o;
+    o.faceWidthMm = faceWidth;
+    tracker = std::make_unique<FeatureHeadTracker>(cam, o);
+  }
+
+  // The face box: given, else detected (the detector also serves re-detection), else centred.
+  std::unique_ptr<FaceDetector> detector;
+  try {
+    detector = makeFaceDetector();
+  } catch (const std::exception& e) {
+    std::cerr << "track: no face detector (" << e.what() << ")\n";
+  }
+  cv::Rect box;
+  if (const auto b = args.value("--box")) {
+    box = parseBox(*b);
+  } else if (detector) {
+    const auto faces = detector->detect(frame);
+    if (!faces.empty()) box = cv::Rect(faces[0].box);
+    else std::cerr << "track: the detector found no face in the first frame\n";
+  }
+  if (box.area() <= 0) {
+    box = cv::Rect(frame.cols * 3 / 8, frame.rows / 4, frame.cols / 4, frame.rows / 2);
+    std::cerr << "track: using a centred face box " << box.x << "," << box.y << "," << box.width << ","
+              << box.height << " (give --box x,y,w,h for a better start)\n";
+  }
+  if ((box & cv::Rect(0, 0, frame.cols, frame.rows)) != box) throw UsageError("--box lies outside the image");
+  if (detector) {
+    FaceDetector* d = detector.get();
+    tracker->setRedetector([d](const cv::Mat& f) -> std::optional<cv::Rect> {
+      const auto faces = d->detect(f);
+      if (faces.empty()) return std::nullopt;
+      return cv::Rect(faces[0].box);
+    });
+  }
+
+  std::vector<HeadPose> poses;
+  std::vector<std::string> status;
+  int lost = 0;
+  double trackSeconds = 0;
+  do {
+    const auto t0 = std::chrono::steady_clock::now();
+    const TrackResult r = poses.empty() ? tracker->initialise(frame, box) : tracker->track(frame);
+    trackSeconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    poses.push_back(r.pose);
+    status.push_back(toString(r.status));
+    lost += r.status == TrackStatus::Lost;
+  } while (cap.read(frame) && !frame.empty());
+
+  std::vector<PoseRecord> records = relativePoseRecords(poses);
+  for (size_t k = 0; k < records.size(); ++k) records[k].status = status[k];
+  writePosesCsv(std::filesystem::path(*out), records);
+  std::cout << "track: " << poses.size() << " frames, " << lost << " lost, method " << method << ", "
+            << (trackSeconds > 0 ? poses.size() / trackSeconds : 0) << " fps (tracking only) -> " << *out << "\n";
+
+  if (const auto truthFile = args.value("--truth")) {
+    const std::vector<PoseRecord> truth = readPosesCsv(std::filesystem::path(*truthFile));
+    if (truth.size() < records.size()) throw std::runtime_error("--truth has fewer rows than frames");
+    PoseErrorAccumulator acc;
+    for (size_t k = 0; k < records.size(); ++k) {
+      TrackResult r;
+      r.pose = poses[k];
+      r.status = status[k] == "lost" ? TrackStatus::Lost : TrackStatus::Tracked;
+      acc.add(truth[k].pose, r);
+    }
+    const PoseErrorStats s = acc.stats();
+    std::printf("error (mean/max): yaw %.2f/%.2f  pitch %.2f/%.2f  roll %.2f/%.2f deg  rotation %.2f/%.2f deg  "
+                "translation %.1f/%.1f mm  lost %d  final rotation %.2f deg\n",
+                s.meanYaw, s.maxYaw, s.meanPitch, s.maxPitch, s.meanRoll, s.maxRoll, s.meanRotation, s.maxRotation,
+                s.meanTranslation, s.maxTranslation, s.lostFrames, s.finalRotation);
+  }
+  return kExitOk;
+}
+
+RegisterCommand reg{{"track", "head pose per frame (cylinder model or feature baseline)", kUsage, runTrack}};
+
+}  // namespace
+}  // namespace fc::cli
