@@ -10,7 +10,9 @@
 #include "core/synth/sequence_writer.h"
 #include "ui/render/vtk_synthetic_renderer.h"
 
+#include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <iostream>
 
@@ -25,7 +27,8 @@ const char* kUsage =
     "astronaut face) over a seeded cluttered background, moved by a scripted 6-DoF motion.\n"
     "Writes <dir>/frames/frame_NNNNN.png, <dir>/video.avi (MJPG), <dir>/poses.csv (the\n"
     "`facecloner track` format: rotation relative to frame 0, translation of the head centre\n"
-    "in mm, OpenCV camera frame), <dir>/scene.csv and <dir>/sequence.json.\n\n"
+    "in mm, OpenCV camera frame), <dir>/scene.csv, <dir>/sequence.json and, when the avatar\n"
+    "has a landmarks.json, <dir>/features.csv (true feature-point pixels).\n\n"
     "motions: translation yaw pitch roll depth combined lighting occluder drift, or a motion\n"
     "file (format in docs/synthetic.md; --print-motion writes the chosen motion in it).\n"
     "--frames N stretches the motion onto N frames. Defaults: 640x480, focal = image width,\n"
@@ -86,20 +89,26 @@ int runSynth(const std::vector<std::string>& argv) {
   VtkSyntheticRenderer renderer(avatar);
   SceneOptions base;
   base.camera = PinholeCamera::forImage(size.width, size.height, focal);
-  const ScriptedScene scene(renderer, script, base, seed);
+  ScriptedScene scene(renderer, script, base, seed);
   SequenceWriter writer(*out, base.camera, wopt);
+  // True feature-point pixels when the avatar ships a landmarks.json (the astronaut does).
+  scene.setFeatures(featureVertices(meshPath.parent_path() / "landmarks.json", avatar.vertexCount()));
+  std::vector<std::string> names;
+  for (const FeatureVertex& fv : scene.features()) names.push_back(fv.name);
+  writer.setFeatureNames(names);
 
-  double renderMs = 0;
+  double firstMs = 0, restMs = 0;  // the first frame also creates the GL context: kept apart
   for (int i = 0; i < scene.frameCount(); ++i) {
     const auto t0 = std::chrono::steady_clock::now();
     const SynthFrame f = scene.frame(i);
-    renderMs += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+    (i == 0 ? firstMs : restMs) += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
     writer.add(f);
   }
   writer.finish(renderer.head().frame(), script.name(), seed, avatar.sourcePath.string());
   std::cout << "wrote " << scene.frameCount() << " frames of '" << script.name() << "' (" << size.width << "x"
             << size.height << ", focal " << base.camera.fx << " px, seed " << seed << ") to " << *out << "\n"
-            << "render: " << renderMs / scene.frameCount() << " ms/frame (scene + occluder, without file writing)\n";
+            << "render: " << restMs / std::max(1, scene.frameCount() - 1)
+            << " ms/frame (scene + occluder, without file writing; first frame " << firstMs << " ms)\n";
   return kExitOk;
 }
 

@@ -8,5 +8,6 @@ fc_core_module(synth
   cluttered_background.cpp
   occluder.cpp
   scripted_scene.cpp
-  sequence_writer.cpp)
-target_link_libraries(fc_synth PUBLIC fc_mesh fc_pose opencv_core opencv_imgproc opencv_imgcodecs opencv_videoio PRIVATE nlohmann_json::nlohmann_json)
+  sequence_writer.cpp
+  feature_vertices.cpp)
+target_link_libraries(fc_synth PUBLIC fc_mesh fc_pose fc_features opencv_core opencv_imgproc opencv_imgcodecs opencv_videoio PRIVATE nlohmann_json::nlohmann_json)

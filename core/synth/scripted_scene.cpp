@@ -19,6 +19,11 @@ SynthFrame ScriptedScene::frame(int index, const Positions* deformed) const {
   scene.lightGain = f.channels.light;
   scene.lightAzimuthDeg = f.channels.lightAzimuth;
   f.image = renderer_.render(deformed, f.pose, scene);
+  if (!features_.empty()) {
+    const ImagePoints all = renderer_.projectVertices(deformed, f.pose, scene.camera);
+    f.features.resize(static_cast<Eigen::Index>(features_.size()), 2);
+    for (size_t i = 0; i < features_.size(); ++i) f.features.row(Eigen::Index(i)) = all.row(features_[i].vertex);
+  }
   if (f.channels.occluder > 0) {
     const cv::Mat face = renderer_.head().silhouette(deformed, f.pose, scene.camera);
     // Hand size in pixels at the head's depth, so it scales with the face.

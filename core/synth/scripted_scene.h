@@ -2,6 +2,7 @@
 // One scripted ground-truth sequence: a renderer, a motion script and a seeded background,
 // turned into frames that carry their own truth (pose, lighting, occluded fraction).
 
+#include "core/synth/feature_vertices.h"
 #include "core/synth/motion_script.h"
 #include "core/synth/occluder.h"
 #include "core/synth/synthetic_renderer.h"
@@ -17,6 +18,7 @@ struct SynthFrame {
   MotionKey channels;         // the script's values at this frame
   Occluder occluder;          // where the hand was drawn (visible = false if none)
   double occludedFraction = 0;  // measured share of the face's pixels under the hand
+  ImagePoints features;       // true image positions of ScriptedScene::features(), same order
 };
 
 class ScriptedScene {
@@ -30,6 +32,11 @@ class ScriptedScene {
   int frameCount() const { return script_.frameCount(); }
 
   HeadPose truePose(int frame) const { return script_.pose(frame, start_); }
+
+  // Feature points whose true image positions each frame carries (no occlusion test: a point
+  // turned away from the camera still has a position). Empty by default.
+  void setFeatures(std::vector<FeatureVertex> features) { features_ = std::move(features); }
+  const std::vector<FeatureVertex>& features() const { return features_; }
   // deformed: mesh-frame vertices for an expression, or null for the rest shape.
   SynthFrame frame(int index, const Positions* deformed = nullptr) const;
 
@@ -38,6 +45,7 @@ class ScriptedScene {
   MotionScript script_;
   SceneOptions base_;
   HeadPose start_;
+  std::vector<FeatureVertex> features_;
 };
 
 }  // namespace fc

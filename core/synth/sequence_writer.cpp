@@ -7,6 +7,7 @@
 
 #include <cstdio>
 #include <fstream>
+#include <iomanip>
 #include <stdexcept>
 
 namespace fc {
@@ -23,6 +24,9 @@ SequenceWriter::~SequenceWriter() = default;
 void SequenceWriter::add(const SynthFrame& frame) {
   if (frame.image.cols != camera_.width || frame.image.rows != camera_.height || frame.image.type() != CV_8UC3)
     throw std::invalid_argument("SequenceWriter: frame is not a camera-sized BGR image");
+  if (frame.features.rows() != Eigen::Index(featureNames_.size()))
+    throw std::invalid_argument("SequenceWriter: frame has " + std::to_string(frame.features.rows()) +
+                                " feature points, setFeatureNames gave " + std::to_string(featureNames_.size()));
   if (options_.pngFrames) {
     char name[32];
     std::snprintf(name, sizeof name, "frame_%05d.png", static_cast<int>(poses_.size()));
@@ -57,6 +61,18 @@ void SequenceWriter::finish(const HeadFrame& head, const std::string& motionName
           << f.occludedFraction << '\n';
     if (!out) throw std::runtime_error("cannot write scene.csv in " + dir_.string());
   }
+  if (!featureNames_.empty()) {
+    std::ofstream out(dir_ / "features.csv");
+    out << "frame";
+    for (const std::string& n : featureNames_) out << ',' << n << "_x," << n << "_y";
+    out << '\n' << std::fixed << std::setprecision(3);
+    for (const SynthFrame& f : scene_) {
+      out << f.index;
+      for (Eigen::Index i = 0; i < f.features.rows(); ++i) out << ',' << f.features(i, 0) << ',' << f.features(i, 1);
+      out << '\n';
+    }
+    if (!out) throw std::runtime_error("cannot write features.csv in " + dir_.string());
+  }
   nlohmann::json j;
   j["frames"] = poses_.size();
   j["fps"] = options_.fps;
@@ -76,7 +92,8 @@ void SequenceWriter::finish(const HeadFrame& head, const std::string& motionName
   j["files"] = {{"frames", options_.pngFrames ? "frames/frame_%05d.png" : ""},
                 {"video", options_.video ? "video.avi" : ""},
                 {"poses", "poses.csv"},
-                {"scene", "scene.csv"}};
+                {"scene", "scene.csv"},
+                {"features", featureNames_.empty() ? "" : "features.csv"}};
   std::ofstream out(dir_ / "sequence.json");
   out << j.dump(2) << '\n';
   if (!out) throw std::runtime_error("cannot write sequence.json in " + dir_.string());

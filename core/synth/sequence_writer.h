@@ -5,6 +5,8 @@
 //                               no external codec needed), for players and `facecloner track`
 //   poses.csv                   true poses, in the `facecloner track` format (core/synth/poses_csv.h)
 //   scene.csv                   frame,light,light_azimuth_deg,occluder_target,occluded_fraction
+//   features.csv                frame,<name>_x,<name>_y,... true feature-point pixels (only
+//                               when the frames carry features, see ScriptedScene::setFeatures)
 //   sequence.json               camera intrinsics, head frame, script name, seed, frame count
 
 #include "core/synth/scripted_scene.h"
@@ -29,6 +31,8 @@ class SequenceWriter {
   SequenceWriter(std::filesystem::path dir, const PinholeCamera& camera, SequenceWriterOptions options = {});
   ~SequenceWriter();
 
+  // Column names for features.csv (the frames' features rows, in this order).
+  void setFeatureNames(std::vector<std::string> names) { featureNames_ = std::move(names); }
   void add(const SynthFrame& frame);
   // Writes the tables; metadata is merged into sequence.json (avatar, motion, seed ...).
   void finish(const HeadFrame& headFrame, const std::string& motionName, std::uint64_t seed,
@@ -43,6 +47,7 @@ class SequenceWriter {
   cv::VideoWriter video_;             // opened on the first frame
   std::vector<HeadPose> poses_;
   std::vector<SynthFrame> scene_;     // images dropped, channels kept
+  std::vector<std::string> featureNames_;
 };
 
 }  // namespace fc

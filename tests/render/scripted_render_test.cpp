@@ -1,8 +1,10 @@
 // Scripted scenes through the real renderer: seeds, occluder and the truth each frame carries.
+#include "core/synth/feature_vertices.h"
 #include "core/synth/scripted_scene.h"
 #include "ui/render/vtk_synthetic_renderer.h"
 
 #include "core/mesh/builtin_avatars.h"
+#include "core/features/feature_points.h"
 #include "core/mesh/load_avatar_mesh.h"
 
 #include <gtest/gtest.h>
@@ -81,6 +83,22 @@ TEST_F(ScriptedRender, LightingScriptChangesTheFaceBrightness) {
   cv::cvtColor(bright.image, grayB, cv::COLOR_BGR2GRAY);
   cv::cvtColor(dim.image, grayD, cv::COLOR_BGR2GRAY);
   EXPECT_LT(cv::mean(grayD, maskDim)[0], 0.85 * cv::mean(grayB, maskBright)[0]);
+}
+
+TEST_F(ScriptedRender, FramesCarryTheTrueFeaturePointsOnTheDrawnFace) {
+  ScriptedScene s(*renderer, MotionScript::builtin("roll"), SceneOptions{}, 2);
+  s.setFeatures(featureVertices(builtinAvatarPath().parent_path() / "landmarks.json", renderer->head().vertexCount()));
+  ASSERT_EQ(s.features().size(), 16u);
+  const SynthFrame f = s.frame(30);  // roll +30°
+  ASSERT_EQ(f.features.rows(), 16);
+  const ImagePoints all = renderer->projectVertices(nullptr, f.pose, s.baseScene().camera);
+  const cv::Mat face = renderer->head().silhouette(nullptr, f.pose, s.baseScene().camera);
+  for (size_t i = 0; i < s.features().size(); ++i) {
+    EXPECT_EQ(f.features.row(Eigen::Index(i)), all.row(s.features()[i].vertex));
+    EXPECT_EQ(face.at<uchar>(cvRound(f.features(Eigen::Index(i), 1)), cvRound(f.features(Eigen::Index(i), 0))), 255);
+  }
+  // Rolled +30° (about +z, forward): the subject's left eye corner (image right) moves down.
+  EXPECT_GT(f.features(kLeftEyeOuter, 1), f.features(kRightEyeOuter, 1) + 30);
 }
 
 }  // namespace

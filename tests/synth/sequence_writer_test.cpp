@@ -22,8 +22,11 @@ TEST(SequenceWriter, WritesFramesVideoPosesSceneAndMetadata) {
   const HeadPose start = HeadPose::fromEuler({}, Eigen::Vector3d(0, 0, 450));
   {
     SequenceWriter writer(dir, camera);
+    writer.setFeatureNames({"nose", "chin"});
     for (int i = 0; i < script.frameCount(); ++i) {
       SynthFrame f;
+      f.features.resize(2, 2);
+      f.features << 10 + i, 20, 30, 40.5;
       f.index = i;
       f.image = clutteredBackground({160, 120}, 100 + i);
       f.pose = script.pose(i, start);
@@ -31,6 +34,9 @@ TEST(SequenceWriter, WritesFramesVideoPosesSceneAndMetadata) {
       writer.add(f);
     }
     EXPECT_THROW(writer.add(SynthFrame{}), std::invalid_argument);
+    SynthFrame noFeatures;
+    noFeatures.image = clutteredBackground({160, 120}, 1);
+    EXPECT_THROW(writer.add(noFeatures), std::invalid_argument) << "feature count must match the names";
     writer.finish(HeadFrame{}, script.name(), 9, "avatar.obj");
   }
   // PNG frames are lossless.
@@ -63,6 +69,13 @@ TEST(SequenceWriter, WritesFramesVideoPosesSceneAndMetadata) {
   std::string header;
   std::getline(scene, header);
   EXPECT_EQ(header, "frame,light,light_azimuth_deg,occluder_target,occluded_fraction");
+  std::ifstream features(dir / "features.csv");
+  std::string line;
+  std::getline(features, line);
+  EXPECT_EQ(line, "frame,nose_x,nose_y,chin_x,chin_y");
+  std::getline(features, line);
+  std::getline(features, line);
+  EXPECT_EQ(line, "1,11.000,20.000,30.000,40.500");
   std::filesystem::remove_all(dir);
 }
 
