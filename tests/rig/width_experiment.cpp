@@ -176,9 +176,43 @@ Positions smileDisplacement(const Positions& rest, const std::vector<Corresponde
   return d;
 }
 
-double faceSmileBaseline(const AvatarMesh& mesh, const std::vector<Correspondence>& corr) {
+namespace {
+double wendland(const Eigen::RowVector3d& x, const Eigen::RowVector3d& c, double radius) {
+  const double q = (x - c).norm() / radius;
+  return q >= 1 ? 0.0 : std::pow(1 - q, 4) * (4 * q + 1);
+}
+Eigen::RowVector3d featurePosition(const Positions& rest, const std::vector<Correspondence>& corr, const char* name) {
+  const int f = *findFeaturePoint(name);
+  for (const auto& c : corr)
+    if (c.feature == f) return rest.row(c.vertex);
+  throw RigError("correspondences", std::string("face target needs ") + name);
+}
+Positions faceTarget(const Positions& rest, const std::vector<Correspondence>& corr, FaceTarget t, double scale) {
+  if (t == FaceTarget::BrowRaise) return browRaiseDisplacement(rest, corr, scale);
+  SmileTarget s;
+  s.radius *= scale;
+  s.lift *= scale;
+  s.spread *= scale;
+  s.back *= scale;
+  return smileDisplacement(rest, corr, s);
+}
+}  // namespace
+
+Positions browRaiseDisplacement(const Positions& rest, const std::vector<Correspondence>& corr, double scale) {
+  const char* names[] = {"eyebrow_outer_right", "eyebrow_inner_right", "eyebrow_inner_left", "eyebrow_outer_left"};
+  const double lift[] = {3.0, 5.0, 5.0, 3.0};
+  Positions d = Positions::Zero(rest.rows(), 3);
+  for (int b = 0; b < 4; ++b) {
+    const Eigen::RowVector3d c = featurePosition(rest, corr, names[b]);
+    for (int i = 0; i < rest.rows(); ++i)
+      d.row(i) += wendland(rest.row(i), c, 24.0 * scale) * Eigen::RowVector3d(0, lift[b] * scale, 0.5 * scale);
+  }
+  return d;
+}
+
+double faceSmileBaseline(const AvatarMesh& mesh, const std::vector<Correspondence>& corr, FaceTarget target) {
   const Positions rest = mesh.positions();
-  const Positions want = smileDisplacement(rest, corr);
+  const Positions want = faceTarget(rest, corr, target, 1.0);
   std::vector<bool> isFeature(size_t(rest.rows()), false);
   for (const auto& c : corr) isFeature[size_t(c.vertex)] = true;
   double s2 = 0;
@@ -192,15 +226,10 @@ double faceSmileBaseline(const AvatarMesh& mesh, const std::vector<Correspondenc
 }
 
 FaceScore runFaceSmile(const AvatarMesh& mesh, const std::vector<Correspondence>& corr, WidthRule rule, double scale,
-                       double constantSigma, const KMeansOptions& km, int polynomialDegree) {
+                       double constantSigma, const KMeansOptions& km, int polynomialDegree, FaceTarget target) {
   FaceScore fs{rule};
   const Positions rest = mesh.positions() * scale;
-  SmileTarget target;
-  target.radius *= scale;
-  target.lift *= scale;
-  target.spread *= scale;
-  target.back *= scale;
-  const Positions want = smileDisplacement(rest, corr, target);
+  const Positions want = faceTarget(rest, corr, target, scale);
 
   std::vector<int> fv;
   for (const auto& c : corr) fv.push_back(c.vertex);

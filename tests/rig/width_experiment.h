@@ -65,6 +65,11 @@ struct SmileTarget {
   double lift = 6.0, spread = 3.5, back = 2.5;
 };
 Positions smileDisplacement(const Positions& rest, const std::vector<Correspondence>& corr, const SmileTarget& s = {});
+// A second target, to check that what was tuned on the smile carries over: both brows raised
+// (inner ends more), upper lids following a little, with the same compact fall-off.
+Positions browRaiseDisplacement(const Positions& rest, const std::vector<Correspondence>& corr, double scale = 1.0);
+
+enum class FaceTarget { Smile, BrowRaise };
 
 struct FaceScore {
   WidthRule rule;
@@ -75,11 +80,12 @@ struct FaceScore {
 };
 // The error of not deforming at all (RMS of the target over non-feature vertices): the scale
 // every FaceScore is read against.
-double faceSmileBaseline(const AvatarMesh& mesh, const std::vector<Correspondence>& corr);
+double faceSmileBaseline(const AvatarMesh& mesh, const std::vector<Correspondence>& corr,
+                         FaceTarget target = FaceTarget::Smile);
 // scale multiplies the mesh (and target) before the rig is built: the literal Mahalanobis
 // reading is the only rule whose result depends on it. Errors are divided back by scale.
 FaceScore runFaceSmile(const AvatarMesh& mesh, const std::vector<Correspondence>& corr, WidthRule rule,
                        double scale = 1.0, double constantSigma = 20.0, const KMeansOptions& km = {},
-                       int polynomialDegree = -1);
+                       int polynomialDegree = -1, FaceTarget target = FaceTarget::Smile);
 
 }  // namespace fc::experiment

@@ -63,16 +63,16 @@ void drawFig2(const std::string& path, const Fig2Options& o) {
 }
 
 void printFace(const AvatarMesh& mesh, const std::vector<Correspondence>& corr, double scale, double constantSigma,
-               bool pinned, double radius = 0) {
+               bool pinned, double radius = 0, FaceTarget target = FaceTarget::Smile) {
   KMeansOptions km;
   km.pinCentres = pinned;
   km.influenceRadius = radius * scale;
-  std::printf("\n### Face smile, mesh scale ×%g, %s K-means, region of influence %s, constant σ = %.0f (%zu feature points)\n\n",
-              scale, pinned ? "pinned" : "free", radius > 0 ? (std::to_string(int(radius)) + " mm").c_str() : "unlimited",
+  std::printf("\n### Face %s, mesh scale ×%g, %s K-means, region of influence %s, constant σ = %.0f (%zu feature points)\n\n",
+              target == FaceTarget::Smile ? "smile" : "brow raise", scale, pinned ? "pinned" : "free", radius > 0 ? (std::to_string(int(radius)) + " mm").c_str() : "unlimited",
               constantSigma, corr.size());
-  std::printf("| rule | mean error | RMS error | max error | RMS in mouth region | mean σ |\n|---|---|---|---|---|---|\n");
+  std::printf("| rule | mean error | RMS error | max error | RMS where the target moves > 0.5 | mean σ |\n|---|---|---|---|---|---|\n");
   for (WidthRule r : rules()) {
-    const FaceScore s = runFaceSmile(mesh, corr, r, scale, constantSigma, km);
+    const FaceScore s = runFaceSmile(mesh, corr, r, scale, constantSigma, km, -1, target);
     if (s.illConditioned)
       std::printf("| %s | ill-conditioned | | | | %.2f |\n", widthRuleName(r), s.meanSigma);
     else
@@ -97,7 +97,7 @@ int main(int argc, char** argv) {
   printFig2("Fig. 2, unit baseline", o);
   Fig2Options big = o;
   big.length = 100.0;
-  printFig2("Fig. 2, the same points in a 100× larger unit", big);
+  printFig2("Fig. 2, the same points with every coordinate ×100 (a 100× smaller unit)", big);
   Fig2Options pinned = o;
   pinned.pinCentres = true;
   printFig2("Fig. 2, clusters with centres pinned on the feature points", pinned);
@@ -122,5 +122,17 @@ int main(int argc, char** argv) {
   printFace(mesh, corr, 1.0, bestSigma, true);
   printFace(mesh, corr, 1.0, bestSigma, false, 18.0);  // the rig default: 0.2 × the 90 mm eye-corner distance
   printFace(mesh, corr, 10.0, bestSigma, false, 18.0);
+  // The second target: is the smile-tuned constant σ still good?
+  std::printf("\nbrow raise: no deformation at all: %.3f\n", faceSmileBaseline(mesh, corr, FaceTarget::BrowRaise));
+  double browBest = 0, browErr = INFINITY;
+  for (double s = 4; s <= 60; s += 2) {
+    const double e = runFaceSmile(mesh, corr, WidthRule::Constant, 1.0, s, {}, -1, FaceTarget::BrowRaise).rmsAll;
+    if (e < browErr) {
+      browErr = e;
+      browBest = s;
+    }
+  }
+  std::printf("brow raise: best constant σ of the sweep = %.0f (RMS %.3f)\n", browBest, browErr);
+  printFace(mesh, corr, 1.0, bestSigma, false, 18.0, FaceTarget::BrowRaise);
   return 0;
 }
