@@ -6,6 +6,8 @@
 #include "core/detect/face_detector.h"
 #include "core/detect/face_model_training.h"
 #include "core/detect/feature_point_init.h"
+#include "core/detect/image_utils.h"
+#include "core/detect/part_templates.h"
 #include "core/detect/landmark_evaluation.h"
 
 #include <chrono>
@@ -23,9 +25,10 @@ namespace {
 
 const char* kUsage =
     "usage: facecloner detect <image|video> [--json out.json] [--draw out.png]\n"
-    "                         [--detector cascade|skin-pca] [--max-frames N] [--no-eyes]\n"
+    "                         [--detector cascade|skin-pca] [--max-frames N]\n"
+    "                         [--no-eyes] [--no-iris] [--no-mouth] [--brows]\n"
     "                         [--cascade haarcascades/<file>.xml [--min-face FRACTION]]\n"
-    "       facecloner detect eval <annotations.xml> [--detector cascade|skin-pca] [--no-eyes]\n"
+    "       facecloner detect eval <annotations.xml> [--detector …] [--no-…] (as above)\n"
     "       facecloner detect train [--out DIR] [--dlib-training training_with_face_landmarks.xml]\n\n"
     "Find faces and place the 12 MPEG-4 feature points (+4 eyelid points) in each. Prints one\n"
     "line per face: frame, box, score, then the points with their confidence. --draw writes the\n"
@@ -78,6 +81,9 @@ int runDetectFile(const Args& args) {
   const int maxFrames = int(args.number("--max-frames", 1e9));
   FeatureInitOptions opts;
   opts.useEyeAlignment = !args.has("--no-eyes");
+  opts.refineEyes = !args.has("--no-iris");
+  opts.refineMouth = !args.has("--no-mouth");
+  opts.refineBrows = args.has("--brows");
   auto detector = makeDetector(args);
 
   cv::Mat first = cv::imread(input, cv::IMREAD_COLOR);
@@ -137,6 +143,9 @@ int runEval(const Args& args) {
   auto detector = makeDetector(args);
   FeatureInitOptions opts;
   opts.useEyeAlignment = !args.has("--no-eyes");
+  opts.refineEyes = !args.has("--no-iris");
+  opts.refineMouth = !args.has("--no-mouth");
+  opts.refineBrows = args.has("--brows");
   const auto images = readDlibLandmarksXml(args.positional()[1]);
   const auto t0 = std::chrono::steady_clock::now();
   const auto ev = evaluateLandmarks(images, *detector, opts);
@@ -169,9 +178,13 @@ int runTrain(const Args& args) {
   face.save(out / "average_face.yml");
   std::cout << "wrote " << (out / "average_face.yml").string() << " (" << face.components()
             << " components, reject threshold " << face.rejectThreshold << ")\n";
+  PartTemplates::fromPhoto(detail::toGrey(astronaut.bgr), astronaut.feature).save(out / "part_templates.yml");
+  std::cout << "wrote " << (out / "part_templates.yml").string() << "\n";
   if (auto xml = args.value("--dlib-training")) {
-    auto detector = makeFaceDetector(DetectorKind::Cascade);
-    const MeanShape m = calibrateMeanShape(readDlibLandmarksXml(*xml), *detector);
+    // The dlib photos' faces are 9–13 % of the image side: search down to 6 %.
+    CascadeFaceDetector detector;
+    detector.minFaceFraction = 0.06;
+    const MeanShape m = calibrateMeanShape(readDlibLandmarksXml(*xml), detector);
     m.save(out / "mean_shape.yml");
     std::cout << "wrote " << (out / "mean_shape.yml").string() << " (" << m.faces << " faces)\n";
   }
@@ -179,7 +192,7 @@ int runTrain(const Args& args) {
 }
 
 int runDetect(const std::vector<std::string>& argv) {
-  Args args(argv, {"--json", "--draw", "--detector", "--max-frames", "--out", "--dlib-training", "--cascade", "--min-face"}, {"--no-eyes"});
+  Args args(argv, {"--json", "--draw", "--detector", "--max-frames", "--out", "--dlib-training", "--cascade", "--min-face"}, {"--no-eyes", "--no-iris", "--no-mouth", "--brows"});
   if (args.positional().empty()) throw UsageError("expected an image or video, 'eval' or 'train'");
   const std::string& first = args.positional()[0];
   if (first == "train") return runTrain(args);

@@ -8,6 +8,9 @@ fc_core_module(detect
   skin_pca_face_detector.cpp
   mean_shape.cpp
   feature_point_init.cpp
+  local_refinement.cpp
+  face_frame.cpp
+  part_templates.cpp
   dlib_landmarks_xml.cpp
   landmark_evaluation.cpp
   face_model_training.cpp)

@@ -29,6 +29,11 @@ cv::Mat AverageFace::normalisedPatch(const cv::Mat& grey) {
   CV_Assert(grey.type() == CV_8U && !grey.empty());
   cv::Mat small, f;
   cv::resize(grey, small, cv::Size(kPatch, kPatch), 0, 0, cv::INTER_AREA);
+  // A window with almost no contrast (sky, wall) is not a face; equalising it would only
+  // blow its noise up into a pattern PCA might half-explain.
+  cv::Scalar mean, sd;
+  cv::meanStdDev(small, mean, sd);
+  if (sd[0] < kMinContrast) return {};
   // Equalising the small patch removes the global contrast curve (lighting), as in the
   // classic eigenface detectors.
   cv::equalizeHist(small, small);
@@ -38,7 +43,7 @@ cv::Mat AverageFace::normalisedPatch(const cv::Mat& grey) {
   const double mu = cv::sum(f.mul(mask))[0] / n;
   f = (f - mu).mul(mask);
   const double norm = cv::norm(f);
-  if (norm < 1e-3 * n) return {};
+  if (norm < 1e-6) return {};
   f /= norm;
   return f.reshape(1, 1);
 }

@@ -13,14 +13,15 @@ namespace fc {
 class AverageFace {
  public:
   static constexpr int kPatch = 24;  // faces are compared at kPatch × kPatch pixels
+  static constexpr double kMinContrast = 8;  // grey-level standard deviation below which a window is flat
 
   // Fit from grey face crops (any size, each framed like a detector box). Keeps
   // `components` principal components.
   static AverageFace train(const std::vector<cv::Mat>& greyFaces, int components = 12);
 
   // Photometrically normalised patch vector (1 × kPatch², CV_32F) of a grey window:
-  // resized, masked to the face ellipse, zero mean and unit norm. Empty if the window is
-  // flat (no texture: cannot be a face and would divide by ~0).
+  // resized, equalised, masked to the face ellipse, zero mean and unit norm. Empty if the
+  // window is flat (grey-level deviation below kMinContrast: cannot be a face).
   static cv::Mat normalisedPatch(const cv::Mat& greyWindow);
 
   // Squared reconstruction error of a normalised patch, in [0, ~2]: 0 = in face space.

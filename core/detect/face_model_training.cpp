@@ -169,9 +169,20 @@ MeanShape calibrateMeanShape(const std::vector<AnnotatedImage>& images, FaceDete
   }
   if (m.faces == 0) throw DetectError("calibration: the detector found none of the annotated faces");
   for (auto& p : m.points) p /= float(m.faces);
+  // Faces are left-right symmetric on average: average each point with its mirror partner's
+  // reflection (x → 1 − x). This halves the calibration noise of a few faces, and makes a
+  // mirrored photo give mirrored points.
+  const auto& defs = extendedFeaturePoints();
+  std::vector<cv::Point2f> sym(m.points.size());
+  for (size_t i = 0; i < defs.size(); ++i) {
+    const cv::Point2f& q = m.points[defs[i].mirror];
+    sym[i] = (m.points[i] + cv::Point2f(1.f - q.x, q.y)) * 0.5f;
+  }
+  m.points = sym;
   if (eyeFaces > 0) {
-    m.eyeRight = eyeR / float(eyeFaces);
-    m.eyeLeft = eyeL / float(eyeFaces);
+    eyeR /= float(eyeFaces), eyeL /= float(eyeFaces);
+    m.eyeRight = (eyeR + cv::Point2f(1.f - eyeL.x, eyeL.y)) * 0.5f;
+    m.eyeLeft = cv::Point2f(1.f - m.eyeRight.x, m.eyeRight.y);
   } else {
     // No eye evidence: the eye centres are the means of each eye's corners and lids.
     m.eyeRight = (m.points[4] + m.points[5] + m.points[12] + m.points[14]) / 4.f;

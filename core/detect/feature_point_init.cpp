@@ -1,5 +1,6 @@
 #include "core/detect/feature_point_init.h"
 
+#include <algorithm>
 #include <cmath>
 #include <complex>
 
@@ -8,6 +9,7 @@
 
 #include "core/detect/cascade_face_detector.h"
 #include "core/detect/image_utils.h"
+#include "core/detect/local_refinement.h"
 #include "core/detect/mean_shape.h"
 
 namespace fc {
@@ -70,29 +72,44 @@ FeaturePoints2D initFeaturePoints(const cv::Mat& image, const cv::Rect2f& box, c
   FeaturePoints2D fp;
   for (const auto& p : shape.points) fp.points.push_back(toImage(p));
   fp.confidence.assign(fp.points.size(), 0.3f);
-  if (!options.useEyeAlignment) return fp;
+  const cv::Mat grey = detail::toGrey(image);
 
-  const auto eyes = findEyeCentres(detail::toGrey(image), box);
-  if (!eyes) return fp;
-  // The similarity transform taking the mean shape's eye centres onto the found ones.
-  // Two correspondences fix a similarity exactly; in complex numbers z' = a·z + b, so this
-  // is two lines rather than a least-squares call (cv::estimateAffinePartial2D wants ≥ 2
-  // points too but adds RANSAC we do not need).
-  using C = std::complex<double>;
-  const cv::Point2f m0 = toImage(shape.eyeRight), m1 = toImage(shape.eyeLeft);
-  const C z0(m0.x, m0.y), z1(m1.x, m1.y), w0(eyes->first.x, eyes->first.y), w1(eyes->second.x, eyes->second.y);
-  const C a = (w1 - w0) / (z1 - z0), b = w0 - a * z0;
-  // Trust the eyes only if they do not tear the shape away from the box: a cascade hit on a
-  // brow or a nostril gives an implausible scale or tilt.
-  const double s = std::abs(a), angle = std::abs(std::arg(a)) * 180 / CV_PI;
-  if (s < 0.7 || s > 1.4 || angle > 25) return fp;
-  for (size_t i = 0; i < fp.points.size(); ++i) {
-    const C w = a * C(fp.points[i].x, fp.points[i].y) + b;
-    fp.points[i] = cv::Point2f(float(w.real()), float(w.imag()));
-    const bool mouth = i >= 8 && i <= 11;
-    fp.confidence[i] = mouth ? 0.5f : 0.7f;
+  if (options.useEyeAlignment) {
+    if (const auto eyes = findEyeCentres(grey, box)) {
+      // The similarity transform taking the mean shape's eye centres onto the found ones.
+      // Two correspondences fix a similarity exactly; in complex numbers z' = a·z + b, so
+      // this is two lines rather than a least-squares call (cv::estimateAffinePartial2D
+      // would add RANSAC we do not need).
+      using C = std::complex<double>;
+      const cv::Point2f m0 = toImage(shape.eyeRight), m1 = toImage(shape.eyeLeft);
+      const C z0(m0.x, m0.y), z1(m1.x, m1.y), w0(eyes->first.x, eyes->first.y), w1(eyes->second.x, eyes->second.y);
+      const C a = (w1 - w0) / (z1 - z0), b = w0 - a * z0;
+      // Trust the eyes only if they do not tear the shape away from the box: a cascade hit
+      // on a brow or a nostril gives an implausible scale or tilt.
+      const double s = std::abs(a), angle = std::abs(std::arg(a)) * 180 / CV_PI;
+      if (s > 0.7 && s < 1.4 && angle < 25) {
+        for (auto& p : fp.points) {
+          const C w = a * C(p.x, p.y) + b;
+          p = cv::Point2f(float(w.real()), float(w.imag()));
+        }
+        for (auto& c : fp.confidence) c += 0.3f;
+        fp.eyesFound = true;
+      }
+    }
   }
-  fp.eyesFound = true;
+
+  LocalRefinementOptions lo;
+  lo.eyes = options.refineEyes, lo.mouth = options.refineMouth, lo.brows = options.refineBrows;
+  const PartTemplates* templates = PartTemplates::current();
+  if (templates && (lo.eyes || lo.mouth || lo.brows)) {
+    for (const PartMatch& m : refineFeaturePointsLocally(grey, fp.points, *templates, lo))
+      if (m.moved)
+        for (const auto& part : templates->parts)
+          if (part.name == m.name)
+            for (int i : part.points) fp.confidence[i] += 0.2f;
+  }
+  for (int i : {8, 9, 10, 11}) fp.confidence[i] -= 0.1f;
+  for (auto& c : fp.confidence) c = std::clamp(c, 0.f, 1.f);
   return fp;
 }
 

@@ -3,9 +3,10 @@
 // points) placed in a detected face box, so tracking starts without a click.
 //
 // Two stages: (1) a mean shape (standard face proportions in face-box units, calibrated on
-// annotated faces: core/detect/mean_shape.h) is laid into the box; (2) local image evidence
-// refines it: the eyes found by OpenCV's eye cascade fix the scale, rotation and position of
-// the shape. Each point carries a confidence saying which evidence placed it.
+// annotated faces: core/detect/mean_shape.h) is laid into the box; (2) the eyes found by
+// OpenCV's eye cascade fix the scale, rotation and position of the shape; (3) local image
+// evidence (core/detect/local_refinement.h: each part matched against its template in a
+// pose-normalised crop) moves the parts. Each point carries a confidence saying which evidence placed it.
 
 #include <optional>
 #include <utility>
@@ -21,14 +22,20 @@ struct FeaturePoints2D {
   // Image positions in pixels, in fc::extendedFeaturePoints() order: the 12 major points
   // (indices 0..11) then the eyelid points 3.2, 3.1, 3.4, 3.3 (12..15).
   std::vector<cv::Point2f> points;
-  // Per point, in [0, 1]: 0.3 from face proportions alone; when the eyes were found and
-  // aligned the shape, 0.7 for eye and brow points and 0.5 for the mouth (further away).
+  // Per point, in [0, 1]: 0.3 from face proportions alone, +0.3 when the eye cascade
+  // aligned the shape, +0.2 when the point's own part matched its template (eyes, mouth,
+  // brows); mouth points carry 0.1 less (they are furthest from the eyes).
   std::vector<float> confidence;
   bool eyesFound = false;  // the eye cascade found both eyes and they fixed the shape
 };
 
 struct FeatureInitOptions {
   bool useEyeAlignment = true;  // stage 2: eye cascade → similarity alignment of the shape
+  // Stage 3, per part: template search (local_refinement.h). Brows are off by default: on
+  // the dlib faces their search made the brow points worse (docs/detection.md).
+  bool refineEyes = true;
+  bool refineMouth = true;
+  bool refineBrows = false;
 };
 
 // `box` as returned by FaceDetector::detect. Throws fc::DetectError if the eye cascade

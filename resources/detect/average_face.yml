@@ -1,7 +1,7 @@
 %YAML:1.0
 ---
 patch: 24
-reject_threshold: 5.6303117396652613e-01
+reject_threshold: 5.6372920621905631e-01
 mean: !!opencv-matrix
    rows: 1
    cols: 576

@@ -1,0 +1,83 @@
+// Real-data accuracy (issue 4): dlib's annotated test faces, never used for training.
+#include <gtest/gtest.h>
+
+#include "core/detect/cascade_face_detector.h"
+#include "core/detect/dlib_landmarks_xml.h"
+#include "core/detect/landmark_evaluation.h"
+#include "core/detect/skin_pca_face_detector.h"
+#include "tests/detect/detect_test_data.h"
+
+namespace fc {
+namespace {
+
+std::vector<AnnotatedImage> testingSet() {
+  return readDlibLandmarksXml(test::dlibDir() / "testing_with_face_landmarks.xml");
+}
+
+// The photos' faces are 9–13% of the image side: search down to 6%.
+CascadeFaceDetector smallFaceCascade() {
+  CascadeFaceDetector d;
+  d.minFaceFraction = 0.06;
+  return d;
+}
+
+TEST(DlibLandmarksXml, ReadsImagesBoxesAndSixtyEightPoints) {
+  FC_REQUIRE_FILE(test::dlibDir() / "testing_with_face_landmarks.xml");
+  const auto images = testingSet();
+  ASSERT_EQ(images.size(), 5u);
+  size_t faces = 0;
+  for (const auto& img : images) {
+    EXPECT_TRUE(std::filesystem::exists(img.file)) << img.file;
+    for (const auto& f : img.faces) {
+      ++faces;
+      ASSERT_EQ(f.ibug.size(), 68u);
+      // Landmarks lie in (or just around) the annotated box.
+      const cv::Rect2f loose(f.box.x - f.box.width * 0.3f, f.box.y - f.box.height * 0.3f, f.box.width * 1.6f,
+                             f.box.height * 1.6f);
+      for (const auto& p : f.ibug) EXPECT_TRUE(loose.contains(p));
+    }
+  }
+  EXPECT_EQ(faces, 25u);
+  EXPECT_THROW(readDlibLandmarksXml("/nonexistent.xml"), DetectError);
+}
+
+TEST(DlibLandmarksXml, MapsIbugIndicesToTheFeaturePoints) {
+  std::vector<cv::Point2f> ibug(68);
+  for (int i = 0; i < 68; ++i) ibug[i] = cv::Point2f(float(i + 1), 0);  // x = 1-based index
+  const auto fp = featurePointsFromIbug68(ibug);
+  ASSERT_EQ(fp.size(), extendedFeaturePoints().size());
+  for (size_t k = 0; k < fp.size(); ++k) EXPECT_EQ(int(fp[k].x), extendedFeaturePoints()[k].ibug68);
+}
+
+TEST(DlibFaces, CascadeDetectsNearlyAllAndPlacesThePoints) {
+  FC_REQUIRE_FILE(test::dlibDir() / "testing_with_face_landmarks.xml");
+  auto det = smallFaceCascade();
+  const auto ev = evaluateLandmarks(testingSet(), det);
+  const auto boxOnly = evaluateLandmarks(testingSet(), det, {false, false, false, false});
+  std::cout << "cascade: detection " << ev.detectionRate() << ", false positives " << ev.falsePositives
+            << ", 12-point error/IOD mean " << ev.meanError() << " (frontal " << ev.meanError(true) << ", worst "
+            << ev.worstError(true) << "), proportions only " << boxOnly.meanError() << "\n";
+  // Measured 24/25 (the miss is a face turned ~60° away). The issue's accuracy goal
+  // (≤ 5% mean, ≤ 10% worst) is NOT reached (docs/detection.md): these bounds pin what is
+  // measured now so a regression fails.
+  EXPECT_GE(ev.detectionRate(), 0.92);
+  EXPECT_LE(ev.falsePositives, 5);
+  EXPECT_LT(ev.meanError(), 0.11);
+  EXPECT_LT(ev.meanError(true), 0.10);
+  // Image evidence must pay for itself.
+  EXPECT_LT(ev.meanError(), boxOnly.meanError());
+}
+
+TEST(DlibFaces, SkinPcaDetectorIsMeasuredToo) {
+  FC_REQUIRE_FILE(test::dlibDir() / "testing_with_face_landmarks.xml");
+  auto det = SkinPcaFaceDetector::fromResources();
+  const auto ev = evaluateLandmarks(testingSet(), det);
+  std::cout << "skin-pca: detection " << ev.detectionRate() << ", false positives " << ev.falsePositives << "\n";
+  // One person's skin and face, 30-px faces: it finds few. The cascade is the default.
+  EXPECT_GT(ev.detectionRate(), 0.0);
+  auto cascade = smallFaceCascade();
+  EXPECT_LT(ev.detectionRate(), evaluateLandmarks(testingSet(), cascade).detectionRate());
+}
+
+}  // namespace
+}  // namespace fc
