@@ -2,6 +2,128 @@
 <!DOCTYPE TS>
 <TS version="2.1" language="en_US">
 <context>
+    <name>fc::ui::ClusterPanel</name>
+    <message numerus="yes">
+        <source>%1 %2 — %n vertices</source>
+        <translation><numerusform>%1 %2 — %n vertex</numerusform><numerusform>%1 %2 — %n vertices</numerusform></translation>
+    </message>
+    <message numerus="yes">
+        <source>%n vertices lie outside every region of influence</source>
+        <translation><numerusform>%n vertex lies outside every region of influence</numerusform><numerusform>%n vertices lie outside every region of influence</numerusform></translation>
+    </message>
+    <message>
+        <source>Colour by:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Texture</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Clusters</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Influence of selected cluster</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>K-means</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Iterations:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Sample size (0 = all):</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Influence radius (0 = none):</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Seed:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Keep centres on the feature points</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Re-run K-means</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Cancel</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Brush</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Paint Selected Cluster</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Drag on the mesh to move vertices into the selected cluster (Alt+drag orbits)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Radius:</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>fc::ui::CorrespondencePanel</name>
+    <message>
+        <source>assigned</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>unassigned</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>optional</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Select a feature point, then click a vertex on the mesh to assign it.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>MPEG-4</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Feature</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Vertex</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Status</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Mirror to Other Side</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Assign the left/right partner of the selected point by reflecting its vertex across the face&apos;s symmetry plane</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>C&amp;lear</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
     <name>fc::ui::Language</name>
     <message>
         <source>System default</source>
@@ -24,10 +146,6 @@
     </message>
     <message>
         <source>&lt;b&gt;Face Cloner Studio&lt;/b&gt; %1&lt;br&gt;Rig 3D avatars and drive them with your own face.&lt;br&gt;BSD-3-Clause. Default avatar: public-domain photo (NASA), MediaPipe topology.</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>%1 — Face Cloner Studio</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
@@ -148,6 +266,247 @@
     </message>
     <message>
         <source> · textured</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Could not open the rig %1: %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Open Rig</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Rigs (*.json);;All files (*)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Export Configuration</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Rig configuration (*.json)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Import Configuration</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1[*] — Face Cloner Studio</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;New Rig from Avatar</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Start a rig again from the avatar&apos;s landmarks</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Open R&amp;ig…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Save Rig</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Save Rig &amp;As…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Export Configuration…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Write the correspondences, clusters and widths to a file</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Import Configuration…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Edit</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Undo</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Redo</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Unsaved Rig</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The rig has unsaved changes. Save them first?</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Save Rig</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Could not save %1: %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Saved %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Rigs (*.json)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Exported %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Import %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Could not import %1: %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The current rig is kept.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The open document is kept.</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>fc::ui::RigDocument</name>
+    <message>
+        <source>The avatar&apos;s landmarks could not be used: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 failed: %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Still computing clusters; try again in a moment.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Clustering cancelled; the rig is unchanged.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Vertex %1 already drives %2.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Assign %1 to vertex %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Clear %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Assign %1 first, then mirror it.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Width rule: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Width of cluster %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Clear manual width of cluster %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Re-run K-means</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message numerus="yes">
+        <source>Paint %n vertices</source>
+        <translation><numerusform>Paint %n vertex</numerusform><numerusform>Paint %n vertices</numerusform></translation>
+    </message>
+</context>
+<context>
+    <name>fc::ui::RigWorkspace</name>
+    <message>
+        <source>Select a cluster to paint with first.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Correspondences</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Clusters</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Widths</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The RBF system is ill-conditioned (condition number %1): widen the clusters or move feature points apart.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 %2: click a vertex on the mesh to assign it.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Vertex %1 — select a feature point in the list to assign it.</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>fc::ui::WidthPanel</name>
+    <message>
+        <source>Width rule:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>How each cluster&apos;s Gaussian width σ is computed (see docs/width-rules.md)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Cluster</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>σ</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Rule</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Manual width of the selected cluster:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Use &amp;Rule Value</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Test pose: drag a feature marker to deform the mesh</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Reset &amp;Pose</source>
         <translation type="unfinished"></translation>
     </message>
 </context>

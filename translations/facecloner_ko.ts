@@ -2,6 +2,128 @@
 <!DOCTYPE TS>
 <TS version="2.1" language="ko_KR">
 <context>
+    <name>fc::ui::ClusterPanel</name>
+    <message numerus="yes">
+        <source>%1 %2 — %n vertices</source>
+        <translation><numerusform>%1 %2 — 정점 %n개</numerusform></translation>
+    </message>
+    <message numerus="yes">
+        <source>%n vertices lie outside every region of influence</source>
+        <translation><numerusform>정점 %n개가 어느 영향 영역에도 속하지 않습니다</numerusform></translation>
+    </message>
+    <message>
+        <source>Colour by:</source>
+        <translation>색상 기준:</translation>
+    </message>
+    <message>
+        <source>Texture</source>
+        <translation>텍스처</translation>
+    </message>
+    <message>
+        <source>Clusters</source>
+        <translation>클러스터</translation>
+    </message>
+    <message>
+        <source>Influence of selected cluster</source>
+        <translation>선택한 클러스터의 영향</translation>
+    </message>
+    <message>
+        <source>K-means</source>
+        <translation>K-평균</translation>
+    </message>
+    <message>
+        <source>Iterations:</source>
+        <translation>반복 횟수:</translation>
+    </message>
+    <message>
+        <source>Sample size (0 = all):</source>
+        <translation>표본 크기 (0 = 전체):</translation>
+    </message>
+    <message>
+        <source>Influence radius (0 = none):</source>
+        <translation>영향 반경 (0 = 제한 없음):</translation>
+    </message>
+    <message>
+        <source>Seed:</source>
+        <translation>시드:</translation>
+    </message>
+    <message>
+        <source>Keep centres on the feature points</source>
+        <translation>중심을 특징점에 고정</translation>
+    </message>
+    <message>
+        <source>&amp;Re-run K-means</source>
+        <translation>K-평균 다시 실행(&amp;R)</translation>
+    </message>
+    <message>
+        <source>Cancel</source>
+        <translation>취소</translation>
+    </message>
+    <message>
+        <source>Brush</source>
+        <translation>브러시</translation>
+    </message>
+    <message>
+        <source>&amp;Paint Selected Cluster</source>
+        <translation>선택한 클러스터 칠하기(&amp;P)</translation>
+    </message>
+    <message>
+        <source>Drag on the mesh to move vertices into the selected cluster (Alt+drag orbits)</source>
+        <translation>메시 위를 드래그하여 정점을 선택한 클러스터로 옮깁니다 (Alt+드래그는 회전)</translation>
+    </message>
+    <message>
+        <source>Radius:</source>
+        <translation>반경:</translation>
+    </message>
+</context>
+<context>
+    <name>fc::ui::CorrespondencePanel</name>
+    <message>
+        <source>assigned</source>
+        <translation>지정됨</translation>
+    </message>
+    <message>
+        <source>unassigned</source>
+        <translation>미지정</translation>
+    </message>
+    <message>
+        <source>optional</source>
+        <translation>선택 사항</translation>
+    </message>
+    <message>
+        <source>Select a feature point, then click a vertex on the mesh to assign it.</source>
+        <translation>특징점을 선택한 뒤 메시의 정점을 클릭하여 지정하세요.</translation>
+    </message>
+    <message>
+        <source>MPEG-4</source>
+        <translation>MPEG-4</translation>
+    </message>
+    <message>
+        <source>Feature</source>
+        <translation>특징점</translation>
+    </message>
+    <message>
+        <source>Vertex</source>
+        <translation>정점</translation>
+    </message>
+    <message>
+        <source>Status</source>
+        <translation>상태</translation>
+    </message>
+    <message>
+        <source>&amp;Mirror to Other Side</source>
+        <translation>반대쪽으로 대칭 복사(&amp;M)</translation>
+    </message>
+    <message>
+        <source>Assign the left/right partner of the selected point by reflecting its vertex across the face&apos;s symmetry plane</source>
+        <translation>선택한 점의 정점을 얼굴 대칭면에 반사하여 좌우 짝 특징점을 지정합니다</translation>
+    </message>
+    <message>
+        <source>C&amp;lear</source>
+        <translation>지우기(&amp;L)</translation>
+    </message>
+</context>
+<context>
     <name>fc::ui::Language</name>
     <message>
         <source>System default</source>
@@ -25,10 +147,6 @@
     <message>
         <source>&lt;b&gt;Face Cloner Studio&lt;/b&gt; %1&lt;br&gt;Rig 3D avatars and drive them with your own face.&lt;br&gt;BSD-3-Clause. Default avatar: public-domain photo (NASA), MediaPipe topology.</source>
         <translation>&lt;b&gt;Face Cloner Studio&lt;/b&gt; %1&lt;br&gt;3D 아바타를 리깅하고 자신의 얼굴로 움직이세요.&lt;br&gt;BSD-3-Clause. 기본 아바타: 퍼블릭 도메인 사진(NASA), MediaPipe 토폴로지.</translation>
-    </message>
-    <message>
-        <source>%1 — Face Cloner Studio</source>
-        <translation>%1 — Face Cloner Studio</translation>
     </message>
     <message>
         <source>Face Cloner Studio</source>
@@ -149,6 +267,247 @@
     <message>
         <source> · textured</source>
         <translation> · 텍스처 있음</translation>
+    </message>
+    <message>
+        <source>Could not open the rig %1: %2</source>
+        <translation>리그 %1을(를) 열 수 없습니다: %2</translation>
+    </message>
+    <message>
+        <source>Open Rig</source>
+        <translation>리그 열기</translation>
+    </message>
+    <message>
+        <source>Rigs (*.json);;All files (*)</source>
+        <translation>리그 (*.json);;모든 파일 (*)</translation>
+    </message>
+    <message>
+        <source>Export Configuration</source>
+        <translation>구성 내보내기</translation>
+    </message>
+    <message>
+        <source>Rig configuration (*.json)</source>
+        <translation>리그 구성 (*.json)</translation>
+    </message>
+    <message>
+        <source>Import Configuration</source>
+        <translation>구성 가져오기</translation>
+    </message>
+    <message>
+        <source>%1[*] — Face Cloner Studio</source>
+        <translation>%1[*] — Face Cloner Studio</translation>
+    </message>
+    <message>
+        <source>&amp;New Rig from Avatar</source>
+        <translation>아바타에서 새 리그(&amp;N)</translation>
+    </message>
+    <message>
+        <source>Start a rig again from the avatar&apos;s landmarks</source>
+        <translation>아바타의 랜드마크로 리그를 새로 시작합니다</translation>
+    </message>
+    <message>
+        <source>Open R&amp;ig…</source>
+        <translation>리그 열기(&amp;I)…</translation>
+    </message>
+    <message>
+        <source>&amp;Save Rig</source>
+        <translation>리그 저장(&amp;S)</translation>
+    </message>
+    <message>
+        <source>Save Rig &amp;As…</source>
+        <translation>다른 이름으로 리그 저장(&amp;A)…</translation>
+    </message>
+    <message>
+        <source>&amp;Export Configuration…</source>
+        <translation>구성 내보내기(&amp;E)…</translation>
+    </message>
+    <message>
+        <source>Write the correspondences, clusters and widths to a file</source>
+        <translation>대응점, 클러스터, 폭을 파일로 저장합니다</translation>
+    </message>
+    <message>
+        <source>&amp;Import Configuration…</source>
+        <translation>구성 가져오기(&amp;I)…</translation>
+    </message>
+    <message>
+        <source>&amp;Edit</source>
+        <translation>편집(&amp;E)</translation>
+    </message>
+    <message>
+        <source>&amp;Undo</source>
+        <translation>실행 취소(&amp;U)</translation>
+    </message>
+    <message>
+        <source>&amp;Redo</source>
+        <translation>다시 실행(&amp;R)</translation>
+    </message>
+    <message>
+        <source>Unsaved Rig</source>
+        <translation>저장되지 않은 리그</translation>
+    </message>
+    <message>
+        <source>The rig has unsaved changes. Save them first?</source>
+        <translation>리그에 저장되지 않은 변경 사항이 있습니다. 먼저 저장할까요?</translation>
+    </message>
+    <message>
+        <source>Save Rig</source>
+        <translation>리그 저장</translation>
+    </message>
+    <message>
+        <source>Could not save %1: %2</source>
+        <translation>%1을(를) 저장할 수 없습니다: %2</translation>
+    </message>
+    <message>
+        <source>Saved %1</source>
+        <translation>%1 저장됨</translation>
+    </message>
+    <message>
+        <source>Rigs (*.json)</source>
+        <translation>리그 (*.json)</translation>
+    </message>
+    <message>
+        <source>Exported %1</source>
+        <translation>%1 내보냄</translation>
+    </message>
+    <message>
+        <source>Import %1</source>
+        <translation>%1 가져오기</translation>
+    </message>
+    <message>
+        <source>Could not import %1: %2</source>
+        <translation>%1을(를) 가져올 수 없습니다: %2</translation>
+    </message>
+    <message>
+        <source>The current rig is kept.</source>
+        <translation>현재 리그는 그대로 유지됩니다.</translation>
+    </message>
+    <message>
+        <source>The open document is kept.</source>
+        <translation>열린 문서는 그대로 유지됩니다.</translation>
+    </message>
+</context>
+<context>
+    <name>fc::ui::RigDocument</name>
+    <message>
+        <source>The avatar&apos;s landmarks could not be used: %1</source>
+        <translation>아바타의 랜드마크를 사용할 수 없습니다: %1</translation>
+    </message>
+    <message>
+        <source>%1 failed: %2</source>
+        <translation>%1 실패: %2</translation>
+    </message>
+    <message>
+        <source>Still computing clusters; try again in a moment.</source>
+        <translation>아직 클러스터를 계산 중입니다. 잠시 후 다시 시도하세요.</translation>
+    </message>
+    <message>
+        <source>Clustering cancelled; the rig is unchanged.</source>
+        <translation>클러스터링이 취소되었습니다. 리그는 바뀌지 않았습니다.</translation>
+    </message>
+    <message>
+        <source>Vertex %1 already drives %2.</source>
+        <translation>정점 %1은(는) 이미 %2에 쓰이고 있습니다.</translation>
+    </message>
+    <message>
+        <source>Assign %1 to vertex %2</source>
+        <translation>%1을(를) 정점 %2에 지정</translation>
+    </message>
+    <message>
+        <source>Clear %1</source>
+        <translation>%1 지우기</translation>
+    </message>
+    <message>
+        <source>Assign %1 first, then mirror it.</source>
+        <translation>먼저 %1을(를) 지정한 뒤 대칭 복사하세요.</translation>
+    </message>
+    <message>
+        <source>Width rule: %1</source>
+        <translation>폭 규칙: %1</translation>
+    </message>
+    <message>
+        <source>Width of cluster %1</source>
+        <translation>클러스터 %1의 폭</translation>
+    </message>
+    <message>
+        <source>Clear manual width of cluster %1</source>
+        <translation>클러스터 %1의 수동 폭 지우기</translation>
+    </message>
+    <message>
+        <source>Re-run K-means</source>
+        <translation>K-평균 다시 실행</translation>
+    </message>
+    <message numerus="yes">
+        <source>Paint %n vertices</source>
+        <translation><numerusform>정점 %n개 칠하기</numerusform></translation>
+    </message>
+</context>
+<context>
+    <name>fc::ui::RigWorkspace</name>
+    <message>
+        <source>Select a cluster to paint with first.</source>
+        <translation>먼저 칠할 클러스터를 선택하세요.</translation>
+    </message>
+    <message>
+        <source>Correspondences</source>
+        <translation>대응점</translation>
+    </message>
+    <message>
+        <source>Clusters</source>
+        <translation>클러스터</translation>
+    </message>
+    <message>
+        <source>Widths</source>
+        <translation>폭</translation>
+    </message>
+    <message>
+        <source>The RBF system is ill-conditioned (condition number %1): widen the clusters or move feature points apart.</source>
+        <translation>RBF 연립방정식의 조건이 나쁩니다 (조건수 %1): 클러스터 폭을 넓히거나 특징점 간격을 넓히세요.</translation>
+    </message>
+    <message>
+        <source>%1 %2: click a vertex on the mesh to assign it.</source>
+        <translation>%1 %2: 메시의 정점을 클릭하여 지정하세요.</translation>
+    </message>
+    <message>
+        <source>Vertex %1 — select a feature point in the list to assign it.</source>
+        <translation>정점 %1 — 지정하려면 목록에서 특징점을 선택하세요.</translation>
+    </message>
+</context>
+<context>
+    <name>fc::ui::WidthPanel</name>
+    <message>
+        <source>Width rule:</source>
+        <translation>폭 규칙:</translation>
+    </message>
+    <message>
+        <source>How each cluster&apos;s Gaussian width σ is computed (see docs/width-rules.md)</source>
+        <translation>각 클러스터의 가우시안 폭 σ를 계산하는 방법 (docs/width-rules.md 참조)</translation>
+    </message>
+    <message>
+        <source>Cluster</source>
+        <translation>클러스터</translation>
+    </message>
+    <message>
+        <source>σ</source>
+        <translation>σ</translation>
+    </message>
+    <message>
+        <source>Rule</source>
+        <translation>규칙</translation>
+    </message>
+    <message>
+        <source>Manual width of the selected cluster:</source>
+        <translation>선택한 클러스터의 수동 폭:</translation>
+    </message>
+    <message>
+        <source>Use &amp;Rule Value</source>
+        <translation>규칙 값 사용(&amp;R)</translation>
+    </message>
+    <message>
+        <source>&amp;Test pose: drag a feature marker to deform the mesh</source>
+        <translation>테스트 포즈: 특징점 표식을 드래그하여 메시를 변형(&amp;T)</translation>
+    </message>
+    <message>
+        <source>Reset &amp;Pose</source>
+        <translation>포즈 초기화(&amp;P)</translation>
     </message>
 </context>
 </TS>
