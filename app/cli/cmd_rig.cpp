@@ -82,8 +82,21 @@ int parseCluster(const Rig& rig, const std::string& key) {
                    std::to_string(rig.featureCount() - 1));
 }
 
+// Bad option values are usage errors (exit 2), found before any file is read.
+void checkOptionValues(const Args& a) {
+  ruleArg(a, WidthRule::Constant);
+  for (const char* o : {"--sigma", "--influence", "--seed"}) a.number(o, 0);
+  if (auto set = a.value("--set")) {
+    std::stringstream ss(*set);
+    std::string item;
+    while (std::getline(ss, item, ','))
+      if (item.find('=') == std::string::npos) throw UsageError("--set expects <cluster>=<sigma>, got '" + item + "'");
+  }
+}
+
 int runInit(const Args& a) {
   if (a.positional().size() != 2) throw UsageError("rig init takes one mesh file");
+  checkOptionValues(a);
   const std::filesystem::path meshPath = a.positional()[1];
   const std::string out = a.valueOr("-o", a.valueOr("--output", ""));
   const AvatarMesh mesh = loadAvatarMesh(meshPath);
@@ -122,6 +135,7 @@ int runInit(const Args& a) {
 
 int runWidths(const Args& a) {
   if (a.positional().size() != 2) throw UsageError("rig widths takes one rig file");
+  checkOptionValues(a);
   const std::filesystem::path rigPath = a.positional()[1];
   Rig rig = readRig(rigPath);
   const AvatarMesh mesh = loadRigMesh(rig, rigPath);

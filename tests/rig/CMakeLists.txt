@@ -18,3 +18,10 @@ fc_add_gtest(fc_rig_tests
     seed_correspondences_test.cpp
     width_experiment_test.cpp
   LIBS fc_rig_experiment)
+
+# The CLI end to end (needs the facecloner executable from app/).
+if(TARGET facecloner)
+  fc_add_gtest(fc_rig_cli_tests SOURCES cli_rig_test.cpp LIBS fc_rig)
+  add_dependencies(fc_rig_cli_tests facecloner)
+  target_compile_definitions(fc_rig_cli_tests PRIVATE FC_FACECLONER="$<TARGET_FILE:facecloner>")
+endif()
