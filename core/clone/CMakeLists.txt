@@ -1,0 +1,20 @@
+# fc_clone: the expression cloning pipeline (paper §3.2, §4): frame sources, feature tracking
+# in the pose-stabilised face frame, animation parameters δv (eq. 13–16), One-Euro smoothing,
+# retargeting onto a rig, and the concurrent capture → analysis → deformation pipeline.
+# GUI-free: the synthetic frame source takes core/synth's SyntheticRenderer interface.
+fc_core_module(clone
+  one_euro_filter.cpp
+  video_frame_source.cpp
+  image_sequence_source.cpp
+  synthetic_frame_source.cpp
+  known_expressions.cpp
+  face_shape_prior.cpp
+  stabilised_face.cpp
+  feature_tracker.cpp
+  animation_parameters.cpp
+  retargeter.cpp
+  face_analyser.cpp
+  clone_pipeline.cpp
+  clone_evaluation.cpp)
+target_link_libraries(fc_clone PUBLIC fc_track fc_detect fc_synth fc_rig fc_features fc_pose fc_mesh
+  Eigen3::Eigen Threads::Threads opencv_core opencv_imgproc opencv_imgcodecs opencv_video opencv_videoio)

@@ -1,0 +1,158 @@
+#include "core/clone/clone_evaluation.h"
+
+#include "core/clone/synthetic_frame_source.h"
+#include "core/features/feature_points.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace fc {
+namespace {
+
+MotionKey key(double frame, double yaw, double pitch, double roll) {
+  MotionKey k;
+  k.frame = frame;
+  k.yaw = yaw;
+  k.pitch = pitch;
+  k.roll = roll;
+  return k;
+}
+
+std::vector<ExpressionSegment> fourExpressions(int start) {
+  std::vector<ExpressionSegment> s;
+  for (const auto& n : knownExpressionNames()) {
+    s.push_back({n, start, 30, 1.0});
+    start += 30;
+  }
+  return s;
+}
+
+double percentile(std::vector<double> v, double q) {
+  if (v.empty()) return 0;
+  std::sort(v.begin(), v.end());
+  return v[size_t(std::min<double>(double(v.size() - 1), std::floor(q * double(v.size() - 1) + 0.5)))];
+}
+
+double mean(const std::vector<double>& v) {
+  double s = 0;
+  for (double x : v) s += x;
+  return v.empty() ? 0 : s / double(v.size());
+}
+
+}  // namespace
+
+std::vector<EvaluationCase> standardEvaluationCases() {
+  std::vector<EvaluationCase> cs;
+  cs.push_back({"expressions", MotionScript("still", {key(0, 0, 0, 0)}, 135), fourExpressions(12)});
+  cs.push_back({"expressions_head_motion",
+                MotionScript("head_motion",
+                             {key(0, 0, 0, 0), key(12, 0, 0, 0), key(40, 20, -10, 5), key(70, -20, 10, -8),
+                              key(100, 15, 8, 0), key(134, 0, 0, 0)},
+                             135),
+                fourExpressions(12)});
+  cs.push_back({"rotation_yaw30",
+                MotionScript("yaw30", {key(0, 0, 0, 0), key(12, 0, 0, 0), key(40, 30, 0, 0), key(80, -30, 0, 0),
+                                       key(100, 0, 0, 0)},
+                             101),
+                {}});
+  cs.push_back({"rotation_pitch_roll",
+                MotionScript("pitch_roll", {key(0, 0, 0, 0), key(12, 0, 0, 0), key(35, 0, 20, 0), key(60, 0, -20, 0),
+                                            key(80, 0, 0, 20), key(100, 0, 0, -20), key(115, 0, 0, 0)},
+                             116),
+                {}});
+  return cs;
+}
+
+CylinderModel truthCylinder(const SyntheticHead& head) {
+  const Positions h = head.headVertices(nullptr);
+  CylinderModel c;
+  c.radius = -h.col(2).minCoeff();
+  c.halfHeight = 0.5 * head.extentMm().y() + 20;
+  return c;
+}
+
+FaceInitialiser truthInitialiser(const SyntheticHead& head, const Rig& rig, const HeadPose& pose,
+                                 const PinholeCamera& camera) {
+  const ImagePoints p = head.projectVertices(nullptr, pose, camera);
+  std::vector<cv::Point2f> pts(extendedFeaturePoints().size(), cv::Point2f(NAN, NAN));
+  for (const auto& c : rig.correspondences)
+    pts[size_t(c.feature)] = cv::Point2f(float(p(c.vertex, 0)), float(p(c.vertex, 1)));
+  const Eigen::Vector2d lo = p.colwise().minCoeff(), hi = p.colwise().maxCoeff();
+  FaceInit init{cv::Rect(cv::Point(int(lo.x()), int(lo.y())), cv::Point(int(hi.x()), int(hi.y()))), pts};
+  return [init](const cv::Mat&) { return std::optional<FaceInit>(init); };
+}
+
+EvaluationResult evaluateCloning(SyntheticRenderer& renderer, const Rig& rig, const EvaluationCase& c,
+                                 const EvaluationOptions& opt) {
+  const SyntheticHead& head = renderer.head();
+  const Positions rest = head.restVertices();
+  const RbfDeformer deformer(rest, rigBasis(rig, rest), rig.rbf);
+  const ExpressionTimeline timeline(rig, rest, c.expressions);
+  auto deformedAt = [&](int i) -> std::optional<Positions> {
+    if (c.expressions.empty()) return std::nullopt;
+    return deformer.deform(rigDisplacements(rig, timeline.at(i)));
+  };
+
+  SceneOptions scene;
+  SyntheticFrameSource source(renderer, c.motion, scene, deformedAt);
+  const HeadPose pose0 = source.scene().truePose(0);
+
+  AnalyserOptions ao = opt.analyser;
+  ao.poseFromTruth = opt.poseFromTruth;
+  ao.truthCylinder = truthCylinder(head);
+  FaceAnalyser analyser(namedTracker(opt.tracker), truthInitialiser(head, rig, pose0, scene.camera), ao,
+                        std::make_shared<FaceShapePrior>(defaultFaceShapePrior()));
+
+  // Truth in head-frame IODs: the rig's feature vertices, rest vs deformed.
+  const Positions restHead = head.headVertices(nullptr);
+  int vr = -1, vl = -1;
+  for (const auto& cr : rig.correspondences) {
+    if (cr.feature == kRightEyeOuter) vr = cr.vertex;
+    if (cr.feature == kLeftEyeOuter) vl = cr.vertex;
+  }
+  const double iod = (restHead.row(vr) - restHead.row(vl)).norm();
+
+  EvaluationResult r;
+  r.caseName = c.name;
+  r.poseSource = opt.poseFromTruth ? "truth" : opt.tracker;
+  std::vector<double> err, errMoving, cross, poseErr;
+  std::vector<std::vector<double>> perFeature(extendedFeaturePoints().size());
+  OneEuroSettings filter;
+  while (auto f = source.next()) {
+    ++r.frames;
+    const auto def = deformedAt(f->index);
+    const Positions h = def ? head.headVertices(&*def) : restHead;
+    const Analysis a = analyser.analyse(*f, opt.smoothing, filter);
+    r.maxRotationDeg = std::max(r.maxRotationDeg, rotationErrorDeg(*f->truePose, pose0));
+    if (a.status == CloneStatus::Lost) ++r.lostFrames;
+    if (a.status != CloneStatus::Tracking) continue;
+    ++r.measuredFrames;
+    if (!opt.poseFromTruth) {
+      // The tracker's rotation is relative to its first frame; so is the truth's here.
+      const HeadPose relTrue{f->truePose->rotation * pose0.rotation.conjugate(), Eigen::Vector3d::Zero()};
+      const HeadPose relEst{a.pose.rotation * a.neutralPose.rotation.conjugate(), Eigen::Vector3d::Zero()};
+      poseErr.push_back(rotationErrorDeg(relTrue, relEst));
+    }
+    for (const auto& cr : rig.correspondences) {
+      const Eigen::Vector2d truth = ((h.row(cr.vertex) - restHead.row(cr.vertex)) / iod).head<2>().transpose();
+      const Eigen::Vector2d got = a.dv.row(cr.feature).head<2>().transpose();
+      const double e = 100 * (got - truth).norm();
+      err.push_back(e);
+      perFeature[size_t(cr.feature)].push_back(e);
+      if (100 * truth.norm() > 1.0) errMoving.push_back(e);
+      if (100 * truth.norm() < 0.5) cross.push_back(100 * got.norm());
+    }
+  }
+  r.meanErrorPct = mean(err);
+  r.p95ErrorPct = percentile(err, 0.95);
+  r.maxErrorPct = err.empty() ? 0 : *std::max_element(err.begin(), err.end());
+  r.meanErrorMovingPct = mean(errMoving);
+  r.meanCrossTalkPct = mean(cross);
+  r.p95CrossTalkPct = percentile(cross, 0.95);
+  r.maxCrossTalkPct = cross.empty() ? 0 : *std::max_element(cross.begin(), cross.end());
+  r.meanPoseErrorDeg = mean(poseErr);
+  for (const auto& v : perFeature) r.meanErrorPerFeaturePct.push_back(mean(v));
+  return r;
+}
+
+}  // namespace fc

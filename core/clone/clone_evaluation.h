@@ -1,0 +1,62 @@
+#pragma once
+// Ground-truth measurement of the cloning (issue 6, "measured, not assumed"): the avatar is
+// rendered (any SyntheticRenderer; fc_render in practice) with known expressions made by
+// displacing its feature vertices and deforming with its rig, under scripted head motion;
+// the pipeline's δv is compared with the true displacement of the same vertices in the head
+// frame, both in inter-ocular distances. Reported as % of IOD (x and y: the image-plane part,
+// which is what one camera measures; δv's z comes from the face prior, not from the image).
+
+#include "core/clone/face_analyser.h"
+#include "core/clone/known_expressions.h"
+#include "core/synth/synthetic_renderer.h"
+
+#include <string>
+#include <vector>
+
+namespace fc {
+
+struct EvaluationCase {
+  std::string name;
+  MotionScript motion;
+  std::vector<ExpressionSegment> expressions;  // empty = pure head motion (cross-talk case)
+};
+
+// "expressions" (still frontal head; smile, mouth open, brow raise, blink in turn),
+// "expressions_head_motion" (the same under yaw ±20°, pitch ±10°, roll ±8°),
+// "rotation_yaw30" (pure yaw 0 → +30° → −30° → 0), "rotation_pitch_roll" (pitch ±20°, roll ±20°).
+std::vector<EvaluationCase> standardEvaluationCases();
+
+struct EvaluationOptions {
+  bool poseFromTruth = true;        // false: the head tracker below estimates the pose
+  std::string tracker = "chm";
+  bool smoothing = false;           // measure the raw parameters unless asked
+  AnalyserOptions analyser;
+};
+
+struct EvaluationResult {
+  std::string caseName, poseSource;
+  int frames = 0, measuredFrames = 0, lostFrames = 0;
+  // Over every measured frame and feature point, |δv_xy − truth_xy| in % of IOD.
+  double meanErrorPct = 0, p95ErrorPct = 0, maxErrorPct = 0;
+  // The same restricted to the points an expression moves (truth > 1 % IOD).
+  double meanErrorMovingPct = 0;
+  // |δv_xy| over points the truth does not move (< 0.5 % IOD): expression cross-talk.
+  double meanCrossTalkPct = 0, p95CrossTalkPct = 0, maxCrossTalkPct = 0;
+  std::vector<double> meanErrorPerFeaturePct;  // per extendedFeaturePoints() entry (0 if not in the rig)
+  double maxRotationDeg = 0;        // largest true head rotation in the case
+  double meanPoseErrorDeg = 0;      // tracker vs truth (0 with poseFromTruth)
+};
+
+// Renders the case frame by frame and runs the analysis stage on it (single thread, so the
+// numbers do not depend on scheduling). Frames before the calibration ends are not measured.
+EvaluationResult evaluateCloning(SyntheticRenderer& renderer, const Rig& rig, const EvaluationCase& c,
+                                 const EvaluationOptions& options = {});
+
+// The first-frame initialiser from the truth: feature vertices projected at `pose`, the face
+// box from the projected rest mesh.
+FaceInitialiser truthInitialiser(const SyntheticHead& head, const Rig& rig, const HeadPose& pose,
+                                 const PinholeCamera& camera);
+// A cylinder for truth poses: axis through the head origin, front surface at the nose tip.
+CylinderModel truthCylinder(const SyntheticHead& head);
+
+}  // namespace fc

@@ -1,0 +1,170 @@
+#include "core/clone/face_analyser.h"
+
+#include "core/detect/face_detector.h"
+#include "core/detect/feature_point_init.h"
+
+#include <opencv2/imgproc.hpp>
+
+#include <chrono>
+#include <cmath>
+
+namespace fc {
+namespace {
+
+double msSince(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+}
+
+const cv::Point2f kAbsent(NAN, NAN);
+
+}  // namespace
+
+FaceInitialiser detectorInitialiser() {
+  std::shared_ptr<FaceDetector> det = makeFaceDetector();
+  return [det](const cv::Mat& bgr) -> std::optional<FaceInit> {
+    const auto faces = det->detect(bgr);
+    if (faces.empty()) return std::nullopt;
+    const cv::Rect2f box = faces.front().box;
+    FaceInit init;
+    init.box = cv::Rect(box) & cv::Rect(0, 0, bgr.cols, bgr.rows);
+    init.points = initFeaturePoints(bgr, box).points;
+    return init;
+  };
+}
+
+TrackerFactory namedTracker(const std::string& method) {
+  return [method](const PinholeCamera& cam) { return makeHeadTracker(method, cam); };
+}
+
+const char* toString(CloneStatus s) {
+  switch (s) {
+    case CloneStatus::Searching: return "searching";
+    case CloneStatus::Calibrating: return "calibrating";
+    case CloneStatus::Tracking: return "tracking";
+    case CloneStatus::Lost: return "lost";
+  }
+  return "?";
+}
+
+FaceAnalyser::FaceAnalyser(TrackerFactory trackers, FaceInitialiser initialiser, AnalyserOptions options,
+                           std::shared_ptr<const FaceShapePrior> prior)
+    : trackers_(std::move(trackers)), init_(std::move(initialiser)), opt_(options), prior_(std::move(prior)),
+      features_(options.lk), calibration_(options.calibrationFrames) {}
+
+void FaceAnalyser::recalibrate() {
+  calibration_.restart();
+  filter_.reset();
+}
+
+void FaceAnalyser::reset() {
+  tracker_.reset();
+  face_.reset();
+}
+
+bool FaceAnalyser::start(const SourceFrame& frame, Analysis& a) {
+  const auto init = init_ ? init_(frame.image) : std::nullopt;
+  if (!init || init->box.area() <= 0) return false;
+  const PinholeCamera cam = PinholeCamera::forImage(frame.image.cols, frame.image.rows);
+  CylinderModel cylinder;
+  if (opt_.poseFromTruth) {
+    if (!frame.truePose) return false;
+    neutralPose_ = *frame.truePose;
+    cylinder = opt_.truthCylinder;
+  } else {
+    tracker_ = trackers_(cam);
+    const TrackResult r = tracker_->initialise(frame.image, init->box);
+    neutralPose_ = r.pose;
+    cylinder = tracker_->cylinder();
+  }
+  std::vector<cv::Point2f> pts = init->points;
+  pts.resize(extendedFeaturePoints().size(), kAbsent);
+  face_ = std::make_unique<StabilisedFace>(cylinder, neutralPose_, cam, cv::Rect2d(init->box), pts, prior_.get(),
+                                           opt_.stabilised);
+  neutralStab_.clear();
+  for (const auto& p : pts) neutralStab_.push_back(std::isfinite(p.x) ? face_->toStabilised(p) : kAbsent);
+  iodMm_ = faceInterOcularMm(*face_, neutralStab_);
+  face_->warp(grey_, neutralPose_, stab_);
+  features_.reset(stab_, neutralStab_);
+  calibration_.setFrames(opt_.calibrationFrames);
+  calibration_.restart();
+  filter_.reset();
+  lastDv_ = zeroFeatureTable();
+  a.pose = neutralPose_;
+  a.trackStatus = TrackStatus::Tracked;
+  a.quality = 1;
+  return true;
+}
+
+Analysis FaceAnalyser::analyse(const SourceFrame& frame, bool smoothing, const OneEuroSettings& filterSettings) {
+  Analysis a;
+  if (frame.image.channels() == 3)
+    cv::cvtColor(frame.image, grey_, cv::COLOR_BGR2GRAY);
+  else
+    grey_ = frame.image;
+
+  auto t0 = std::chrono::steady_clock::now();
+  bool first = false;
+  if (!face_) {
+    if (!start(frame, a)) {
+      a.status = CloneStatus::Searching;
+      a.poseMs = msSince(t0);
+      a.confidence.assign(extendedFeaturePoints().size(), 0.f);
+      a.imagePoints.assign(extendedFeaturePoints().size(), kAbsent);
+      return a;
+    }
+    first = true;
+  } else if (opt_.poseFromTruth && frame.truePose) {
+    a.pose = *frame.truePose;
+    a.trackStatus = TrackStatus::Tracked;
+    a.quality = 1;
+  } else {
+    const TrackResult r = tracker_->track(frame.image);
+    a.pose = r.pose;
+    a.trackStatus = r.status;
+    a.quality = r.quality;
+  }
+  a.poseMs = msSince(t0);
+  a.neutralPose = neutralPose_;
+  a.faceIodMm = iodMm_;
+  const double dt = first ? 0 : std::max(1e-3, frame.timeSec - lastT_);
+  lastT_ = frame.timeSec;
+
+  if (a.trackStatus == TrackStatus::Lost) {
+    // No pose, so the stabilised frame means nothing: ease toward neutral, keep the last
+    // feature positions (LK resumes from them on recovery, anchored to the neutral template).
+    a.status = CloneStatus::Lost;
+    lastDv_ *= std::exp(-dt / std::max(1e-3, opt_.lostEaseSec));
+    a.dv = lastDv_;
+    a.confidence.assign(extendedFeaturePoints().size(), 0.f);
+    a.imagePoints.assign(extendedFeaturePoints().size(), kAbsent);
+    filter_.reset();
+    return a;
+  }
+
+  t0 = std::chrono::steady_clock::now();
+  if (!first) face_->warp(grey_, a.pose, stab_);
+  const auto& tracked = first ? features_.points() : features_.track(stab_);
+  a.featuresMs = msSince(t0);
+
+  t0 = std::chrono::steady_clock::now();
+  a.dvRaw = expressionDisplacements(*face_, neutralStab_, tracked, iodMm_);
+  FeatureTable dv = calibration_.apply(a.dvRaw);
+  if (smoothing) {
+    filter_.setSettings(filterSettings);
+    dv = filter_.filter(dv, frame.timeSec);
+  }
+  a.dv = dv;
+  lastDv_ = dv;
+  a.confidence.resize(tracked.size());
+  a.imagePoints.resize(tracked.size());
+  for (size_t f = 0; f < tracked.size(); ++f) {
+    a.confidence[f] = tracked[f].confidence;
+    const auto X = std::isfinite(neutralStab_[f].x) ? face_->headPoint(tracked[f].position) : std::nullopt;
+    a.imagePoints[f] = X ? face_->imagePoint(*X, a.pose) : kAbsent;
+  }
+  a.parametersMs = msSince(t0);
+  a.status = calibration_.calibrating() ? CloneStatus::Calibrating : CloneStatus::Tracking;
+  return a;
+}
+
+}  // namespace fc

@@ -1,0 +1,97 @@
+#pragma once
+// The analysis phase of one frame (paper: the first of the "two parallel phases"): head pose
+// (core/track), feature points in the pose-stabilised frame (LK), animation parameters δv
+// (eq. 13–16) with neutral calibration and One-Euro smoothing, and what to do when the face
+// is lost: say so and ease δv back to neutral rather than freeze or snap.
+// One analyser per video stream; not thread-safe (the pipeline runs it on one thread).
+
+#include "core/clone/animation_parameters.h"
+#include "core/clone/face_shape_prior.h"
+#include "core/clone/feature_tracker.h"
+#include "core/clone/frame_source.h"
+#include "core/clone/one_euro_filter.h"
+#include "core/clone/stabilised_face.h"
+#include "core/track/head_tracker.h"
+
+#include <functional>
+#include <memory>
+#include <optional>
+
+namespace fc {
+
+// The face found in a first frame: its box (the detector's convention) and the feature points
+// (extendedFeaturePoints() order, 12 or 16 of them; NaN = absent).
+struct FaceInit {
+  cv::Rect box;
+  std::vector<cv::Point2f> points;
+};
+using FaceInitialiser = std::function<std::optional<FaceInit>(const cv::Mat& bgr)>;
+using TrackerFactory = std::function<std::unique_ptr<HeadTracker>(const PinholeCamera&)>;
+
+// core/detect: the default detector's best face, then initFeaturePoints. Throws DetectError
+// when the detector's model files are missing.
+FaceInitialiser detectorInitialiser();
+// core/track's makeHeadTracker(method) ("chm" or "features").
+TrackerFactory namedTracker(const std::string& method);
+
+enum class CloneStatus { Searching, Calibrating, Tracking, Lost };
+const char* toString(CloneStatus s);  // "searching" | "calibrating" | "tracking" | "lost"
+
+struct AnalyserOptions {
+  StabilisedFaceOptions stabilised;
+  FeatureTrackOptions lk;
+  int calibrationFrames = 10;   // neutral calibration length (the user's rest face)
+  double lostEaseSec = 0.4;     // while lost, δv decays to neutral with this time constant
+  // Ground-truth runs only: take the pose from SourceFrame::truePose instead of the tracker,
+  // with this cylinder (so the feature stage is measured apart from the pose stage).
+  bool poseFromTruth = false;
+  CylinderModel truthCylinder;
+};
+
+struct Analysis {
+  CloneStatus status = CloneStatus::Searching;
+  TrackStatus trackStatus = TrackStatus::Lost;
+  double quality = 0;
+  HeadPose pose, neutralPose;
+  double faceIodMm = 0;
+  FeatureTable dv = zeroFeatureTable();     // calibrated (and smoothed if on), head frame, IODs
+  FeatureTable dvRaw = zeroFeatureTable();  // eq. 16 before calibration and smoothing
+  std::vector<float> confidence;            // per extended feature
+  std::vector<cv::Point2f> imagePoints;     // tracked features in this frame's image (NaN = absent)
+  double poseMs = 0, featuresMs = 0, parametersMs = 0;
+};
+
+class FaceAnalyser {
+ public:
+  // prior: the face-depth prior (null: cylinder only).
+  FaceAnalyser(TrackerFactory trackers, FaceInitialiser initialiser, AnalyserOptions options = {},
+               std::shared_ptr<const FaceShapePrior> prior = nullptr);
+
+  Analysis analyse(const SourceFrame& frame, bool smoothing, const OneEuroSettings& filter);
+  void recalibrate();  // the next calibrationFrames frames become the new neutral
+  void reset();        // forget the face: the next frame searches again
+  const StabilisedFace* stabilisedFace() const { return face_.get(); }
+  const cv::Mat& lastStabilised() const { return stab_; }
+  const HeadTracker* tracker() const { return tracker_.get(); }
+
+ private:
+  bool start(const SourceFrame& frame, Analysis& a);
+
+  TrackerFactory trackers_;
+  FaceInitialiser init_;
+  AnalyserOptions opt_;
+  std::shared_ptr<const FaceShapePrior> prior_;
+  std::unique_ptr<HeadTracker> tracker_;
+  std::unique_ptr<StabilisedFace> face_;
+  FeatureTracker features_;
+  NeutralCalibration calibration_;
+  OneEuroFilterBank filter_;
+  std::vector<cv::Point2f> neutralStab_;
+  HeadPose neutralPose_;
+  double iodMm_ = 0;
+  FeatureTable lastDv_ = zeroFeatureTable();
+  double lastT_ = 0;
+  cv::Mat grey_, stab_;
+};
+
+}  // namespace fc

@@ -1,0 +1,118 @@
+#include "core/clone/feature_tracker.h"
+
+#include <opencv2/video/tracking.hpp>
+
+#include <cmath>
+#include <limits>
+
+namespace fc {
+namespace {
+
+bool present(const cv::Point2f& p) { return std::isfinite(p.x) && std::isfinite(p.y); }
+
+}  // namespace
+
+void FeatureTracker::reset(const cv::Mat& neutral, const std::vector<cv::Point2f>& neutralPoints) {
+  neutral_ = neutralPoints;
+  neutralPyr_.clear();
+  const cv::Size win(opt_.window, opt_.window);
+  cv::buildOpticalFlowPyramid(neutral, neutralPyr_, win, opt_.pyramidLevels);
+  prevPyr_ = neutralPyr_;
+  points_.assign(neutral_.size(), TrackedPoint{});
+  for (size_t i = 0; i < neutral_.size(); ++i) {
+    points_[i].position = neutral_[i];
+    points_[i].confidence = present(neutral_[i]) ? 1.f : 0.f;
+  }
+}
+
+void FeatureTracker::trackFb(const std::vector<cv::Mat>& pyrA, const std::vector<cv::Mat>& pyrB,
+                             const std::vector<cv::Point2f>& from, std::vector<cv::Point2f>& seed,
+                             std::vector<float>& fb) {
+  const cv::Size win(opt_.window, opt_.window);
+  const cv::TermCriteria crit(cv::TermCriteria::COUNT | cv::TermCriteria::EPS, opt_.maxIterations, opt_.epsilon);
+  std::vector<uchar> st1, st2;
+  std::vector<float> err;
+  cv::calcOpticalFlowPyrLK(pyrA, pyrB, from, seed, st1, err, win, opt_.pyramidLevels, crit,
+                           cv::OPTFLOW_USE_INITIAL_FLOW);
+  std::vector<cv::Point2f> back = from;  // the backward pass starts where the point came from
+  cv::calcOpticalFlowPyrLK(pyrB, pyrA, seed, back, st2, err, win, opt_.pyramidLevels, crit,
+                           cv::OPTFLOW_USE_INITIAL_FLOW);
+  fb.resize(from.size());
+  for (size_t i = 0; i < from.size(); ++i)
+    fb[i] = (st1[i] && st2[i]) ? float(cv::norm(back[i] - from[i])) : std::numeric_limits<float>::infinity();
+}
+
+const std::vector<TrackedPoint>& FeatureTracker::track(const cv::Mat& stabilised) {
+  std::vector<cv::Mat> pyr;
+  cv::buildOpticalFlowPyramid(stabilised, pyr, cv::Size(opt_.window, opt_.window), opt_.pyramidLevels);
+
+  std::vector<size_t> idx;
+  std::vector<cv::Point2f> from, seed, prevPos;
+  for (size_t i = 0; i < neutral_.size(); ++i)
+    if (present(neutral_[i])) {
+      idx.push_back(i);
+      from.push_back(neutral_[i]);
+      seed.push_back(points_[i].position);
+      prevPos.push_back(points_[i].position);
+    }
+  if (!idx.empty()) {
+    // Two seeds per point: where it was last frame (the usual case) and its neutral position
+    // (recovers a point that drifted onto moving texture as soon as its neighbourhood looks
+    // neutral again). The seed whose match comes home best wins.
+    const size_t n = idx.size();
+    std::vector<cv::Point2f> from2(from), seed2(seed);
+    from2.insert(from2.end(), from.begin(), from.end());
+    seed2.insert(seed2.end(), from.begin(), from.end());
+    std::vector<float> fb2x;
+    trackFb(neutralPyr_, pyr, from2, seed2, fb2x);
+    std::vector<float> fb(n);
+    for (size_t j = 0; j < n; ++j) {
+      const bool neutralBetter = fb2x[n + j] < fb2x[j];
+      seed[j] = neutralBetter ? seed2[n + j] : seed2[j];
+      fb[j] = neutralBetter ? fb2x[n + j] : fb2x[j];
+    }
+    const float thr = float(opt_.fbThresholdPx);
+
+    std::vector<size_t> retry;
+    for (size_t j = 0; j < idx.size(); ++j) {
+      TrackedPoint& p = points_[idx[j]];
+      if (fb[j] <= thr) {
+        p.position = seed[j];
+        p.fbErrorPx = fb[j];
+        p.confidence = 1.f / (1.f + (fb[j] / thr) * (fb[j] / thr));
+        p.source = TrackedPoint::Source::Anchored;
+      } else {
+        retry.push_back(j);
+      }
+    }
+    if (!retry.empty()) {
+      std::vector<cv::Point2f> f2, s2;
+      for (size_t j : retry) {
+        f2.push_back(prevPos[j]);
+        s2.push_back(prevPos[j]);
+      }
+      std::vector<float> fb2;
+      trackFb(prevPyr_, pyr, f2, s2, fb2);
+      for (size_t r = 0; r < retry.size(); ++r) {
+        TrackedPoint& p = points_[idx[retry[r]]];
+        if (fb2[r] <= thr) {
+          p.position = s2[r];
+          p.fbErrorPx = fb2[r];
+          p.confidence = 0.5f / (1.f + (fb2[r] / thr) * (fb2[r] / thr));
+          p.source = TrackedPoint::Source::FrameToFrame;
+        } else {
+          p.fbErrorPx = std::isfinite(fb2[r]) ? fb2[r] : fb[retry[r]];
+          p.confidence *= 0.5f;
+          p.source = TrackedPoint::Source::Held;
+          // Held for several frames: its last position is no longer evidence of anything;
+          // fall back to neutral rather than show a stale expression.
+          if (p.confidence < 0.1f) p.position = neutral_[idx[retry[r]]];
+        }
+      }
+    }
+  }
+  prevPyr_ = std::move(pyr);
+  return points_;
+}
+
+}  // namespace fc

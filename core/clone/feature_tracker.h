@@ -1,0 +1,62 @@
+#pragma once
+// Tracking the feature points in the pose-stabilised frame with OpenCV's pyramidal
+// Lucas–Kanade (calcOpticalFlowPyrLK): the library does the flow; this file decides which
+// flow to believe.
+//   - Anchored: every frame, each point is tracked from the NEUTRAL template (the stabilised
+//     neutral frame), seeded with its last position, so errors never accumulate (no drift):
+//     this is the re-anchoring to the neutral template.
+//   - Forward–backward check (Kalal et al. 2010): the point found is tracked back; if it
+//     does not come home within fbThresholdPx the match is not trusted.
+//   - Fallback: an expression can change the appearance too much for the neutral template
+//     (an open mouth shows teeth), so an untrusted anchored match is retried frame-to-frame
+//     from the previous stabilised image (which looks like the current one), FB-checked too.
+//   - Otherwise the point holds its last position and its confidence decays; held too long
+//     (confidence < 0.1) it returns to neutral.
+// Each anchored match is tried from two seeds, the last position and the neutral one.
+// Confidence per point, in [0, 1]: 1/(1 + (fb/threshold)²) for an anchored match (so ≥ 0.5),
+// half that for a frame-to-frame one, and the previous confidence × 0.5 for a held point.
+
+#include <opencv2/core.hpp>
+
+#include <vector>
+
+namespace fc {
+
+struct FeatureTrackOptions {
+  int window = 15;             // LK window side (stabilised pixels; ≈ 1/6 IOD at the default width)
+  int pyramidLevels = 3;       // LK pyramid levels above the base
+  double fbThresholdPx = 1.0;  // forward–backward error above which a match is not trusted
+  int maxIterations = 30;
+  double epsilon = 0.01;
+};
+
+struct TrackedPoint {
+  cv::Point2f position;   // stabilised pixels
+  float confidence = 0;
+  enum class Source { Anchored, FrameToFrame, Held } source = Source::Anchored;
+  float fbErrorPx = 0;
+};
+
+class FeatureTracker {
+ public:
+  explicit FeatureTracker(FeatureTrackOptions options = {}) : opt_(options) {}
+  // The neutral stabilised image and the feature positions in it (NaN = absent: never tracked).
+  void reset(const cv::Mat& neutral, const std::vector<cv::Point2f>& neutralPoints);
+  // One stabilised frame. Returns one entry per neutral point (absent points: confidence 0).
+  const std::vector<TrackedPoint>& track(const cv::Mat& stabilised);
+  const std::vector<TrackedPoint>& points() const { return points_; }
+  const std::vector<cv::Point2f>& neutralPoints() const { return neutral_; }
+  bool ready() const { return !neutralPyr_.empty(); }
+
+ private:
+  // Tracks `from` (in pyrA) into pyrB and back; per point: found position, FB error (inf if lost).
+  void trackFb(const std::vector<cv::Mat>& pyrA, const std::vector<cv::Mat>& pyrB, const std::vector<cv::Point2f>& from,
+               std::vector<cv::Point2f>& seed, std::vector<float>& fb);
+
+  FeatureTrackOptions opt_;
+  std::vector<cv::Mat> neutralPyr_, prevPyr_;
+  std::vector<cv::Point2f> neutral_;
+  std::vector<TrackedPoint> points_;
+};
+
+}  // namespace fc

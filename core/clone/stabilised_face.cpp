@@ -1,0 +1,142 @@
+#include "core/clone/stabilised_face.h"
+
+#include <opencv2/imgproc.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace fc {
+namespace {
+
+constexpr float kNaN = std::numeric_limits<float>::quiet_NaN();
+
+// z-buffered rasterisation of the placed prior into the stabilised grid: each covered pixel
+// gets the camera-frame point of the nearest triangle (barycentric interpolation in screen
+// space: the triangles are 2–6 px, where the perspective error is far below a pixel).
+// Hand-written because OpenCV has no z-buffer and VTK is not allowed in core/.
+int rasterisePrior(const Positions& camVerts, const Triangles& tris, const PinholeCamera& cam, const cv::Point2d& origin,
+                   double scale, cv::Mat& camPts) {
+  cv::Mat depth(camPts.size(), CV_32F, cv::Scalar(std::numeric_limits<float>::infinity()));
+  std::vector<Eigen::Vector2d> q(size_t(camVerts.rows()));
+  for (int i = 0; i < camVerts.rows(); ++i) {
+    const Eigen::Vector2d p = cam.project(camVerts.row(i).transpose());
+    q[size_t(i)] = {(p.x() - origin.x) * scale, (p.y() - origin.y) * scale};
+  }
+  int covered = 0;
+  for (int t = 0; t < tris.rows(); ++t) {
+    const int ia = tris(t, 0), ib = tris(t, 1), ic = tris(t, 2);
+    const Eigen::Vector2d a = q[size_t(ia)], b = q[size_t(ib)], c = q[size_t(ic)];
+    const double area = (b - a).x() * (c - a).y() - (b - a).y() * (c - a).x();
+    if (std::abs(area) < 1e-12) continue;
+    const int x0 = std::max(0, int(std::floor(std::min({a.x(), b.x(), c.x()}))));
+    const int x1 = std::min(camPts.cols - 1, int(std::ceil(std::max({a.x(), b.x(), c.x()}))));
+    const int y0 = std::max(0, int(std::floor(std::min({a.y(), b.y(), c.y()}))));
+    const int y1 = std::min(camPts.rows - 1, int(std::ceil(std::max({a.y(), b.y(), c.y()}))));
+    for (int y = y0; y <= y1; ++y)
+      for (int x = x0; x <= x1; ++x) {
+        const Eigen::Vector2d p(x, y);
+        const double wb = ((p - a).x() * (c - a).y() - (p - a).y() * (c - a).x()) / area;
+        const double wc = ((b - a).x() * (p - a).y() - (b - a).y() * (p - a).x()) / area;
+        const double wa = 1 - wb - wc;
+        if (wa < -1e-9 || wb < -1e-9 || wc < -1e-9) continue;
+        const Eigen::RowVector3d X = wa * camVerts.row(ia) + wb * camVerts.row(ib) + wc * camVerts.row(ic);
+        float& d = depth.at<float>(y, x);
+        if (X.z() >= d) continue;
+        if (!std::isfinite(d)) ++covered;
+        d = float(X.z());
+        camPts.at<cv::Vec3f>(y, x) = cv::Vec3f(float(X.x()), float(X.y()), float(X.z()));
+      }
+  }
+  return covered;
+}
+
+}  // namespace
+
+StabilisedFace::StabilisedFace(const CylinderModel& cylinder, const HeadPose& neutralPose, const PinholeCamera& camera,
+                               const cv::Rect2d& box, const std::vector<cv::Point2f>& neutralPoints,
+                               const FaceShapePrior* prior, const StabilisedFaceOptions& opt)
+    : cam_(camera) {
+  const double mx = box.width * opt.margin, my = box.height * opt.margin;
+  origin_ = {box.x - mx, box.y - my};
+  const double w = box.width + 2 * mx, h = box.height + 2 * my;
+  scale_ = double(std::max(16, opt.width)) / w;
+  size_ = cv::Size(std::max(16, opt.width), std::max(16, int(std::lround(h * scale_))));
+
+  // Camera-frame points at the neutral frame: prior first, cylinder where the prior is absent.
+  cv::Mat camPts(size_, CV_32FC3, cv::Scalar(kNaN, kNaN, kNaN));
+  if (prior && opt.useShapePrior && prior->vertices.rows() > 0) {
+    const Eigen::Vector3d front = neutralPose.apply(Eigen::Vector3d(0, 0, -cylinder.radius));
+    const PlacedPrior placed = placePrior(*prior, neutralPoints, camera, front.z());
+    priorRmsPx_ = placed.rmsPx;
+    priorPixels_ = rasterisePrior(placed.cameraVertices, prior->triangles, camera, origin_, scale_, camPts);
+  }
+  head_.create(size_, CV_32FC3);
+  const Eigen::Matrix3d Rt = neutralPose.R().transpose();
+  for (int y = 0; y < size_.height; ++y)
+    for (int x = 0; x < size_.width; ++x) {
+      const cv::Vec3f c = camPts.at<cv::Vec3f>(y, x);
+      std::optional<Eigen::Vector3d> X;
+      if (std::isfinite(c[0])) {
+        X = Rt * (Eigen::Vector3d(c[0], c[1], c[2]) - neutralPose.translation);
+      } else {
+        const cv::Point2f u = toNeutralImage(cv::Point2f(float(x), float(y)));
+        X = cylinder.rayHit(neutralPose, camera, u.x, u.y);
+      }
+      if (X) {
+        head_.at<cv::Vec3f>(y, x) = cv::Vec3f(float(X->x()), float(X->y()), float(X->z()));
+        validIdx_.push_back(y * size_.width + x);
+        validPts_.emplace_back(X->cast<float>());
+      } else {
+        head_.at<cv::Vec3f>(y, x) = cv::Vec3f(kNaN, kNaN, kNaN);
+      }
+    }
+}
+
+cv::Point2f StabilisedFace::toStabilised(const cv::Point2f& p) const {
+  return {float((p.x - origin_.x) * scale_), float((p.y - origin_.y) * scale_)};
+}
+
+cv::Point2f StabilisedFace::toNeutralImage(const cv::Point2f& s) const {
+  return {float(s.x / scale_ + origin_.x), float(s.y / scale_ + origin_.y)};
+}
+
+std::optional<Eigen::Vector3d> StabilisedFace::headPoint(const cv::Point2f& s) const {
+  const int x0 = int(std::floor(s.x)), y0 = int(std::floor(s.y));
+  if (x0 < 0 || y0 < 0 || x0 + 1 >= size_.width || y0 + 1 >= size_.height) return std::nullopt;
+  const float fx = s.x - float(x0), fy = s.y - float(y0);
+  cv::Vec3f acc(0, 0, 0);
+  for (int dy = 0; dy < 2; ++dy)
+    for (int dx = 0; dx < 2; ++dx) {
+      const cv::Vec3f v = head_.at<cv::Vec3f>(y0 + dy, x0 + dx);
+      if (!std::isfinite(v[0])) return std::nullopt;
+      acc += v * ((dx ? fx : 1 - fx) * (dy ? fy : 1 - fy));
+    }
+  return Eigen::Vector3d(acc[0], acc[1], acc[2]);
+}
+
+cv::Point2f StabilisedFace::imagePoint(const Eigen::Vector3d& X, const HeadPose& pose) const {
+  const Eigen::Vector2d p = cam_.project(pose.apply(X));
+  return {float(p.x()), float(p.y())};
+}
+
+void StabilisedFace::warp(const cv::Mat& grey, const HeadPose& pose, cv::Mat& out) const {
+  mapX_.create(size_, CV_32F);
+  mapY_.create(size_, CV_32F);
+  mapX_.setTo(-1);
+  mapY_.setTo(-1);
+  const Eigen::Matrix3f R = pose.R().cast<float>();
+  const Eigen::Vector3f t = pose.translation.cast<float>();
+  const float fx = float(cam_.fx), fy = float(cam_.fy), cx = float(cam_.cx), cy = float(cam_.cy);
+  float* mx = mapX_.ptr<float>();
+  float* my = mapY_.ptr<float>();
+  for (size_t i = 0; i < validIdx_.size(); ++i) {
+    const Eigen::Vector3f c = R * validPts_[i] + t;
+    if (c.z() <= 1.0f) continue;
+    mx[validIdx_[i]] = fx * c.x() / c.z() + cx;
+    my[validIdx_[i]] = fy * c.y() / c.z() + cy;
+  }
+  cv::remap(grey, out, mapX_, mapY_, cv::INTER_LINEAR, cv::BORDER_CONSTANT, cv::Scalar(0));
+}
+
+}  // namespace fc

@@ -1,0 +1,68 @@
+#pragma once
+// The pose-stabilised face frame (paper §4: "head motion is not mistaken for expression").
+// Its pixels are the neutral frame's face-box pixels, each tied at calibration to the 3D
+// head-frame point it shows (on the fitted face prior, else on the tracker's cylinder).
+// Warping a later frame through its head pose brings every such point back to where it was
+// at neutral, so in this frame a rigid head motion changes nothing and whatever still moves
+// is expression. Tracking the features here is the paper's eq. 13–16 done before, not after,
+// the optical flow: δv = (T·R)⁻¹·v_p − v_f becomes a difference of two head points.
+
+#include "core/clone/face_shape_prior.h"
+#include "core/pose/head_pose.h"
+#include "core/track/cylinder_model.h"
+
+#include <Eigen/Core>
+#include <opencv2/core.hpp>
+
+#include <optional>
+#include <vector>
+
+namespace fc {
+
+struct StabilisedFaceOptions {
+  int width = 192;       // stabilised image width in pixels (the face box plus margins is scaled to it)
+  double margin = 0.15;  // box grown by this fraction on every side, so LK windows near the edge see texture
+  bool useShapePrior = true;
+};
+
+class StabilisedFace {
+ public:
+  // neutralPose: the tracker's pose at the neutral frame; faceBox: neutral image pixels;
+  // neutralPoints: the feature points in the neutral image (extended order, NaN = absent),
+  // used to fit `prior` (may be null: cylinder only).
+  StabilisedFace(const CylinderModel& cylinder, const HeadPose& neutralPose, const PinholeCamera& camera,
+                 const cv::Rect2d& faceBox, const std::vector<cv::Point2f>& neutralPoints,
+                 const FaceShapePrior* prior, const StabilisedFaceOptions& options = {});
+
+  cv::Size size() const { return size_; }
+  double scale() const { return scale_; }  // stabilised pixels per neutral image pixel
+  cv::Point2f toStabilised(const cv::Point2f& neutralImagePx) const;
+  cv::Point2f toNeutralImage(const cv::Point2f& stabilisedPx) const;
+  // Head-frame point (mm) shown at a stabilised position (bilinear between the pixel points);
+  // nothing where no surface was hit.
+  std::optional<Eigen::Vector3d> headPoint(const cv::Point2f& stabilisedPx) const;
+  // Where a head-frame point appears in an image taken at `pose`.
+  cv::Point2f imagePoint(const Eigen::Vector3d& headPoint, const HeadPose& pose) const;
+
+  // `grey` (8-bit, the camera's size) taken at `pose` → the stabilised image (CV_8U, size()).
+  // Surface points that fall behind the camera or outside the image come out black.
+  void warp(const cv::Mat& grey, const HeadPose& pose, cv::Mat& out) const;
+
+  bool usesShapePrior() const { return priorPixels_ > 0; }
+  double priorFitRmsPx() const { return priorRmsPx_; }
+  int priorPixels() const { return priorPixels_; }
+
+ private:
+  PinholeCamera cam_;
+  cv::Size size_;
+  double scale_ = 1;
+  cv::Point2d origin_;  // neutral image position of stabilised pixel (0, 0)
+  cv::Mat head_;        // CV_32FC3 head-frame points, NaN where invalid
+  std::vector<int> validIdx_;  // row-major indices of the valid pixels (the warp's work list)
+  std::vector<Eigen::Vector3f> validPts_;
+  mutable cv::Mat mapX_, mapY_;  // warp scratch (the warp runs on one thread)
+  int priorPixels_ = 0;
+  double priorRmsPx_ = 0;
+};
+
+}  // namespace fc

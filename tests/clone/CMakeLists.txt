@@ -1,0 +1,13 @@
+# tests/clone: the cloning pipeline. Tests that render with fc_render need an X display
+# (CI runs `xvfb-run -a ctest`).
+fc_add_gtest(fc_clone_tests
+  SOURCES one_euro_filter_test.cpp
+  LIBS fc_clone)
+
+if(TARGET fc_render)
+  # The program behind the accuracy tables of docs/cloning.md (not a test).
+  add_executable(clone_report clone_report.cpp)
+  target_include_directories(clone_report PRIVATE ${PROJECT_SOURCE_DIR})
+  target_link_libraries(clone_report PRIVATE fc_clone fc_render)
+  vtk_module_autoinit(TARGETS clone_report MODULES ${VTK_LIBRARIES})
+endif()
