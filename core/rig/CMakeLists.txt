@@ -11,5 +11,6 @@ fc_core_module(rig
   update_rig.cpp
   check_rig.cpp
   rig_io.cpp
-  subdivide_mesh.cpp)
+  subdivide_mesh.cpp
+  recommended_settings.cpp)
 target_link_libraries(fc_rig PUBLIC fc_mesh fc_features Eigen3::Eigen nlohmann_json::nlohmann_json OpenMeshTools)

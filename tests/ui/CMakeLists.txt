@@ -14,3 +14,9 @@ endfunction()
 
 fc_add_gui_test(fc_studio_window_test studio_window_test.cpp gui_test_util.cpp)
 fc_add_gui_test(fc_rig_authoring_test rig_authoring_test.cpp gui_test_util.cpp)
+
+# Not a test: writes the screenshots in docs/images (see the file's header).
+add_executable(fc_docs_screenshots docs_screenshots.cpp)
+target_include_directories(fc_docs_screenshots PRIVATE ${PROJECT_SOURCE_DIR})
+target_link_libraries(fc_docs_screenshots PRIVATE fc_studio Qt6::Test)
+vtk_module_autoinit(TARGETS fc_docs_screenshots MODULES ${VTK_LIBRARIES})

@@ -4,6 +4,7 @@
 #include "core/rig/compute_widths.h"
 #include "core/rig/mesh_hash.h"
 #include "core/rig/mirror_correspondence.h"
+#include "core/rig/recommended_settings.h"
 #include "core/rig/rig_error.h"
 #include "core/rig/seed_correspondences.h"
 #include "core/rig/symmetry_plane.h"
@@ -75,6 +76,7 @@ void RigDocument::setAvatar(std::shared_ptr<const AvatarMesh> mesh, const QStrin
   Rig r;
   r.mesh = {QFileInfo(meshPath).absoluteFilePath().toStdString(), meshHash(*mesh_), mesh_->vertexCount()};
   r.correspondences = seeds;
+  applyRecommendedSettings(r, rest_);  // the measured defaults (docs/width-rules.md), as `rig init`
   if (clusterable(r)) reclusterRig(r, rest_);
   else r.setLabels(std::vector<int>(size_t(mesh_->vertexCount()), -1));
   rig_ = r;
