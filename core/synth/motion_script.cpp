@@ -204,7 +204,9 @@ MotionScript MotionScript::parse(std::istream& in, const std::string& name) {
 MotionScript MotionScript::load(const std::filesystem::path& file) {
   std::ifstream in(file);
   if (!in) throw MotionScriptError("cannot read motion file " + file.string());
-  return parse(in, file.stem().string());
+  // Errors name the file as given; the script itself is named after the file's stem.
+  const MotionScript s = parse(in, file.string());
+  return MotionScript(file.stem().string(), s.keys(), s.frameCount());
 }
 
 MotionScript MotionScript::fromNameOrFile(const std::string& nameOrPath) {

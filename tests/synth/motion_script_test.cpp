@@ -3,6 +3,8 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <filesystem>
+#include <fstream>
 #include <sstream>
 
 namespace fc {
@@ -186,6 +188,30 @@ TEST(MotionScript, BadFilesAreRejectedWithTheLine) {
   EXPECT_NE(error("frames 3\ncolumns frame yaw\n0 0\n9 0\n").find("shorter"), std::string::npos);
   EXPECT_NE(error("# nothing\n").find("no key rows"), std::string::npos);
   EXPECT_THROW(MotionScript::fromNameOrFile("no-such-motion"), MotionScriptError);
+}
+
+}  // namespace
+}  // namespace fc
+
+namespace fc {
+namespace {
+
+TEST(MotionScript, FilesAreNamedAfterTheirStemAndErrorsAfterTheirPath) {
+  const auto dir = std::filesystem::temp_directory_path();
+  const auto good = dir / "fc_nod.txt", bad = dir / "fc_bad_motion.txt";
+  std::ofstream(good) << "columns frame pitch\n0 0\n10 20\n";
+  std::ofstream(bad) << "columns frame pitch\n0 0\n10 x\n";
+  const MotionScript s = MotionScript::fromNameOrFile(good.string());
+  EXPECT_EQ(s.name(), "fc_nod");
+  EXPECT_EQ(s.at(10).pitch, 20);
+  try {
+    MotionScript::load(bad);
+    ADD_FAILURE() << "no error";
+  } catch (const MotionScriptError& e) {
+    EXPECT_NE(std::string(e.what()).find(bad.string() + ":3:"), std::string::npos) << e.what();
+  }
+  std::filesystem::remove(good);
+  std::filesystem::remove(bad);
 }
 
 }  // namespace
