@@ -22,7 +22,11 @@ SynthFrame ScriptedScene::frame(int index, const Positions* deformed) const {
   if (!features_.empty()) {
     const ImagePoints all = renderer_.projectVertices(deformed, f.pose, scene.camera);
     f.features.resize(static_cast<Eigen::Index>(features_.size()), 2);
-    for (size_t i = 0; i < features_.size(); ++i) f.features.row(Eigen::Index(i)) = all.row(features_[i].vertex);
+    const std::vector<bool> visible = renderer_.visibleVertices(deformed, f.pose, scene);
+    for (size_t i = 0; i < features_.size(); ++i) {
+      f.features.row(Eigen::Index(i)) = all.row(features_[i].vertex);
+      f.featureVisible.push_back(visible[size_t(features_[i].vertex)]);
+    }
   }
   if (f.channels.occluder > 0) {
     const cv::Mat face = renderer_.head().silhouette(deformed, f.pose, scene.camera);

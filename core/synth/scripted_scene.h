@@ -19,6 +19,7 @@ struct SynthFrame {
   Occluder occluder;          // where the hand was drawn (visible = false if none)
   double occludedFraction = 0;  // measured share of the face's pixels under the hand
   ImagePoints features;       // true image positions of ScriptedScene::features(), same order
+  std::vector<bool> featureVisible;  // not hidden by the head itself (the hand not considered)
 };
 
 class ScriptedScene {
@@ -33,8 +34,8 @@ class ScriptedScene {
 
   HeadPose truePose(int frame) const { return script_.pose(frame, start_); }
 
-  // Feature points whose true image positions each frame carries (no occlusion test: a point
-  // turned away from the camera still has a position). Empty by default.
+  // Feature points whose true image positions (and self-occlusion visibility, which costs a
+  // second render per frame) each frame carries. Empty by default.
   void setFeatures(std::vector<FeatureVertex> features) { features_ = std::move(features); }
   const std::vector<FeatureVertex>& features() const { return features_; }
   // deformed: mesh-frame vertices for an expression, or null for the rest shape.

@@ -24,7 +24,8 @@ SequenceWriter::~SequenceWriter() = default;
 void SequenceWriter::add(const SynthFrame& frame) {
   if (frame.image.cols != camera_.width || frame.image.rows != camera_.height || frame.image.type() != CV_8UC3)
     throw std::invalid_argument("SequenceWriter: frame is not a camera-sized BGR image");
-  if (frame.features.rows() != Eigen::Index(featureNames_.size()))
+  if (frame.features.rows() != Eigen::Index(featureNames_.size()) ||
+      frame.featureVisible.size() != featureNames_.size())
     throw std::invalid_argument("SequenceWriter: frame has " + std::to_string(frame.features.rows()) +
                                 " feature points, setFeatureNames gave " + std::to_string(featureNames_.size()));
   if (options_.pngFrames) {
@@ -64,11 +65,12 @@ void SequenceWriter::finish(const HeadFrame& head, const std::string& motionName
   if (!featureNames_.empty()) {
     std::ofstream out(dir_ / "features.csv");
     out << "frame";
-    for (const std::string& n : featureNames_) out << ',' << n << "_x," << n << "_y";
+    for (const std::string& n : featureNames_) out << ',' << n << "_x," << n << "_y," << n << "_visible";
     out << '\n' << std::fixed << std::setprecision(3);
     for (const SynthFrame& f : scene_) {
       out << f.index;
-      for (Eigen::Index i = 0; i < f.features.rows(); ++i) out << ',' << f.features(i, 0) << ',' << f.features(i, 1);
+      for (Eigen::Index i = 0; i < f.features.rows(); ++i)
+        out << ',' << f.features(i, 0) << ',' << f.features(i, 1) << ',' << (f.featureVisible[size_t(i)] ? 1 : 0);
       out << '\n';
     }
     if (!out) throw std::runtime_error("cannot write features.csv in " + dir_.string());

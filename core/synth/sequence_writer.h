@@ -5,8 +5,9 @@
 //                               no external codec needed), for players and `facecloner track`
 //   poses.csv                   true poses, in the `facecloner track` format (core/synth/poses_csv.h)
 //   scene.csv                   frame,light,light_azimuth_deg,occluder_target,occluded_fraction
-//   features.csv                frame,<name>_x,<name>_y,... true feature-point pixels (only
-//                               when the frames carry features, see ScriptedScene::setFeatures)
+//   features.csv                frame,<name>_x,<name>_y,<name>_visible,... true feature-point
+//                               pixels and self-occlusion (only when the frames carry features,
+//                               see ScriptedScene::setFeatures)
 //   sequence.json               camera intrinsics, head frame, script name, seed, frame count
 
 #include "core/synth/scripted_scene.h"

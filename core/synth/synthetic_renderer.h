@@ -9,6 +9,8 @@
 
 #include <opencv2/core.hpp>
 
+#include <vector>
+
 namespace fc {
 
 // What surrounds the head in one frame. Lighting is one directional key light fixed in the
@@ -34,6 +36,12 @@ class SyntheticRenderer {
   // avatar vertex (an expression to show), or null for the rest shape. Returns a new BGR
   // CV_8UC3 image of scene.camera's size; calling it again does not alter earlier results.
   virtual cv::Mat render(const Positions* deformedVertices, const HeadPose& pose, const SceneOptions& scene) = 0;
+
+  // Which vertices the camera sees (not hidden by the head itself, inside the image) for the
+  // same arguments: the depth test of a render. The occluder is not part of this (see
+  // SynthFrame::occluder); true feature positions at large rotations need it.
+  virtual std::vector<bool> visibleVertices(const Positions* deformedVertices, const HeadPose& pose,
+                                            const SceneOptions& scene) = 0;
 
   // True image positions of the vertices for the same arguments (the renderer's own camera
   // model, so they land on the rendered pixels).

@@ -9,6 +9,8 @@
 #include <gtest/gtest.h>
 #include <opencv2/imgproc.hpp>
 
+#include <algorithm>
+
 namespace fc {
 namespace {
 
@@ -136,6 +138,36 @@ TEST_F(AstronautRender, RenderingIsRepeatable) {
   renderer->render(nullptr, HeadPose::fromEuler({-30, 0, 0}, Eigen::Vector3d(0, 0, 600)), scene);
   const cv::Mat b = renderer->render(nullptr, pose, scene);
   EXPECT_EQ(cv::norm(a, b, cv::NORM_INF), 0.0);
+}
+
+TEST_F(AstronautRender, SelfOcclusionHidesTheFarSideWhenTurned) {
+  HeadPose front = renderer->head().frontalPose(scene.camera);
+  const std::vector<bool> frontal = renderer->visibleVertices(nullptr, front, scene);
+  ASSERT_EQ(frontal.size(), 468u);
+  EXPECT_TRUE(frontal[kNoseTip]);
+  const double frontalShare = double(std::count(frontal.begin(), frontal.end(), true)) / frontal.size();
+  EXPECT_GT(frontalShare, 0.9) << "a face mask seen from the front shows nearly every vertex";
+
+  HeadPose turned = front;
+  turned.rotation = HeadPose::fromEuler({60, 0, 0}).rotation;  // nose toward image left
+  const std::vector<bool> seen = renderer->visibleVertices(nullptr, turned, scene);
+  const Positions h = renderer->head().headVertices(nullptr);
+  int hidden = 0, hiddenOnFarSide = 0;
+  for (size_t i = 0; i < seen.size(); ++i) {
+    if (seen[i]) continue;
+    ++hidden;
+    if (h(Eigen::Index(i), 0) < 0) ++hiddenOnFarSide;  // head −x: the subject's right, turned away
+  }
+  EXPECT_GT(hidden, 20);
+  EXPECT_GT(hiddenOnFarSide, 0.8 * hidden);
+  // Every visible vertex lands on the drawn face.
+  const cv::Mat mask = faceMask(*renderer, nullptr, turned, scene);
+  const ImagePoints uv = renderer->projectVertices(nullptr, turned, scene.camera);
+  for (size_t i = 0; i < seen.size(); ++i)
+    if (seen[i]) {
+      const cv::Point p(cvRound(uv(Eigen::Index(i), 0)), cvRound(uv(Eigen::Index(i), 1)));
+      EXPECT_GT(cv::countNonZero(mask(cv::Rect(p.x - 1, p.y - 1, 3, 3))), 0) << "vertex " << i;
+    }
 }
 
 TEST(SuzanneRender, UntexturedSuzanneIsDrawnWhereProjected) {

@@ -27,6 +27,7 @@ TEST(SequenceWriter, WritesFramesVideoPosesSceneAndMetadata) {
       SynthFrame f;
       f.features.resize(2, 2);
       f.features << 10 + i, 20, 30, 40.5;
+      f.featureVisible = {true, i % 2 == 0};
       f.index = i;
       f.image = clutteredBackground({160, 120}, 100 + i);
       f.pose = script.pose(i, start);
@@ -72,10 +73,10 @@ TEST(SequenceWriter, WritesFramesVideoPosesSceneAndMetadata) {
   std::ifstream features(dir / "features.csv");
   std::string line;
   std::getline(features, line);
-  EXPECT_EQ(line, "frame,nose_x,nose_y,chin_x,chin_y");
+  EXPECT_EQ(line, "frame,nose_x,nose_y,nose_visible,chin_x,chin_y,chin_visible");
   std::getline(features, line);
   std::getline(features, line);
-  EXPECT_EQ(line, "1,11.000,20.000,30.000,40.500");
+  EXPECT_EQ(line, "1,11.000,20.000,1,30.000,40.500,0");
   std::filesystem::remove_all(dir);
 }
 

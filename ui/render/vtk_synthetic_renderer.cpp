@@ -137,7 +137,7 @@ VtkSyntheticRenderer::~VtkSyntheticRenderer() = default;
 
 bool VtkSyntheticRenderer::textured() const { return impl_->textured; }
 
-cv::Mat VtkSyntheticRenderer::render(const Positions* deformed, const HeadPose& pose, const SceneOptions& scene) {
+void VtkSyntheticRenderer::draw(const Positions* deformed, const HeadPose& pose, const SceneOptions& scene) {
   Impl& d = *impl_;
   const PinholeCamera& pc = scene.camera;
   if (std::abs(pc.fx - pc.fy) > 1e-9 * pc.fx)
@@ -178,23 +178,60 @@ cv::Mat VtkSyntheticRenderer::render(const Positions* deformed, const HeadPose& 
   }
 
   d.window->Render();
-  const int w = pc.width, h = pc.height;
+}
+
+cv::Mat VtkSyntheticRenderer::readDepth(int w, int h) {
+  impl_->window->GetZbufferData(0, 0, w - 1, h - 1, impl_->depth);
+  const cv::Mat depthUp(h, w, CV_32F, impl_->depth->GetPointer(0));
+  cv::Mat depth;
+  cv::flip(depthUp, depth, 0);  // GL rows start at the bottom
+  return depth;
+}
+
+cv::Mat VtkSyntheticRenderer::render(const Positions* deformed, const HeadPose& pose, const SceneOptions& scene) {
+  Impl& d = *impl_;
+  draw(deformed, pose, scene);
+  const int w = scene.camera.width, h = scene.camera.height;
   // Read the back buffer (what was just drawn) and its depth: depth < 1 marks the face's
   // pixels, which is how the face is laid over the background without a colour key.
   d.window->GetPixelData(0, 0, w - 1, h - 1, 0, d.rgb);
-  d.window->GetZbufferData(0, 0, w - 1, h - 1, d.depth);
   const cv::Mat rgbUp(h, w, CV_8UC3, d.rgb->GetPointer(0));
-  const cv::Mat depthUp(h, w, CV_32F, d.depth->GetPointer(0));
   cv::Mat face, mask;
-  cv::flip(rgbUp, face, 0);  // GL rows start at the bottom
+  cv::flip(rgbUp, face, 0);
   cv::cvtColor(face, face, cv::COLOR_RGB2BGR);
-  cv::Mat depthDown;
-  cv::flip(depthUp, depthDown, 0);
-  cv::compare(depthDown, 1.0f, mask, cv::CMP_LT);
+  cv::compare(readDepth(w, h), 1.0f, mask, cv::CMP_LT);
 
   cv::Mat out = scene.background.empty() ? cv::Mat(h, w, CV_8UC3, cv::Scalar(128, 128, 128)) : scene.background.clone();
   face.copyTo(out, mask);
   return out;
+}
+
+std::vector<bool> VtkSyntheticRenderer::visibleVertices(const Positions* deformed, const HeadPose& pose,
+                                                        const SceneOptions& scene) {
+  draw(deformed, pose, scene);
+  const int w = scene.camera.width, h = scene.camera.height;
+  const cv::Mat depth = readDepth(w, h);
+  double nearMm = 0, farMm = 0;
+  impl_->renderer->GetActiveCamera()->GetClippingRange(nearMm, farMm);
+  const Positions cam = head_.cameraVertices(deformed, pose);
+  const ImagePoints uv = head_.projectVertices(deformed, pose, scene.camera);
+  std::vector<bool> visible(static_cast<size_t>(cam.rows()), false);
+  for (Eigen::Index i = 0; i < cam.rows(); ++i) {
+    const int x = cvRound(uv(i, 0)), y = cvRound(uv(i, 1));
+    if (x < 0 || y < 0 || x >= w || y >= h || cam(i, 2) <= 0) continue;
+    // The farthest surface in the 3×3 neighbourhood; OpenGL depth d ∈ [0,1] back to camera z:
+    // z = n·f / (f − d·(f − n)). Background (d = 1) is "infinitely far" and never hides.
+    float dMax = 0;
+    for (int yy = std::max(0, y - 1); yy <= std::min(h - 1, y + 1); ++yy)
+      for (int xx = std::max(0, x - 1); xx <= std::min(w - 1, x + 1); ++xx) dMax = std::max(dMax, depth.at<float>(yy, xx));
+    if (dMax >= 1.0f) {
+      visible[size_t(i)] = true;
+      continue;
+    }
+    const double zSurface = nearMm * farMm / (farMm - double(dMax) * (farMm - nearMm));
+    visible[size_t(i)] = cam(i, 2) <= zSurface + kVisibilityToleranceMm;
+  }
+  return visible;
 }
 
 }  // namespace fc

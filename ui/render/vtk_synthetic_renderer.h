@@ -23,11 +23,22 @@ class VtkSyntheticRenderer final : public SyntheticRenderer {
 
   const SyntheticHead& head() const override { return head_; }
   cv::Mat render(const Positions* deformedVertices, const HeadPose& pose, const SceneOptions& scene) override;
+  // A vertex is visible when the depth buffer, anywhere in its 3×3 pixel neighbourhood, is not
+  // nearer than the vertex by more than kVisibilityToleranceMm (lenient at silhouette edges,
+  // where a vertex's own pixel may belong to the background or to a neighbouring triangle).
+  std::vector<bool> visibleVertices(const Positions* deformedVertices, const HeadPose& pose,
+                                    const SceneOptions& scene) override;
+  static constexpr double kVisibilityToleranceMm = 2.0;
 
   bool textured() const;
 
  private:
   struct Impl;
+  // Uploads the vertices, sets camera and light, renders into the back buffer.
+  void draw(const Positions* deformedVertices, const HeadPose& pose, const SceneOptions& scene);
+  // The depth buffer after draw(), top row first (OpenCV order), values in [0, 1].
+  cv::Mat readDepth(int width, int height);
+
   SyntheticHead head_;
   std::unique_ptr<Impl> impl_;
 };
