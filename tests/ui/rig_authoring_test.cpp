@@ -81,7 +81,16 @@ class RigAuthoringTest : public QObject {
   void clickOnTheMeshAssignsTheVertexUnderTheCursor() {
     const int feature = kRightEyeOuter;  // 3.12
     ws()->selectFeature(feature);
-    const int target = 130;              // a vertex near the right eye, not used by another feature
+    // A vertex at least 20 px from every marker (a click near a marker grabs the marker).
+    int target = -1;
+    for (int v = 100; v < doc()->mesh().vertexCount() && target < 0; ++v) {
+      const QPointF p = w_->rigView()->vertexToWidget(v);
+      bool clear = true;
+      for (const auto& c : doc()->rig().correspondences)
+        clear = clear && QLineF(p, w_->rigView()->vertexToWidget(c.vertex)).length() >= 20;
+      if (clear && w_->rigView()->pickVertex(p.toPoint()) == v) target = v;
+    }
+    QVERIFY(target >= 0);
     const QPointF at = w_->rigView()->vertexToWidget(target);
     click(w_->rigView(), at.toPoint());
     QApplication::processEvents();
@@ -96,6 +105,30 @@ class RigAuthoringTest : public QObject {
     // Undo puts the landmark vertex back.
     w_->findChild<QAction*>("undoAction")->trigger();
     QCOMPARE(doc()->rig().correspondences[size_t(doc()->correspondenceOf(feature))].vertex, 33);
+    QVERIFY(!doc()->isModified());
+  }
+
+  void draggingAMarkerMovesItsCorrespondence() {
+    const int feature = findFeaturePoint("8.1").value();
+    ws()->selectFeature(-1);
+    const QPoint from = w_->rigView()->vertexToWidget(0).toPoint();  // 8.1 sits on vertex 0
+    const int target = 11;
+    const QPoint to = w_->rigView()->vertexToWidget(target).toPoint();
+    RigView* v = w_->rigView();
+    auto send = [&](QEvent::Type t, QPoint p, Qt::MouseButtons held) {
+      QMouseEvent e(t, QPointF(p), v->mapToGlobal(QPointF(p)), Qt::LeftButton, held, Qt::NoModifier);
+      QApplication::sendEvent(v, &e);
+    };
+    send(QEvent::MouseButtonPress, from, Qt::LeftButton);
+    for (int i = 1; i <= 5; ++i) send(QEvent::MouseMove, from + (to - from) * i / 5, Qt::LeftButton);
+    send(QEvent::MouseButtonRelease, to, Qt::NoButton);
+    QCOMPARE(doc()->rig().correspondences[size_t(doc()->correspondenceOf(feature))].vertex, target);
+    QCOMPARE(ws()->selectedFeature(), feature);
+    doc()->undoStack()->undo();
+    QCOMPARE(doc()->rig().correspondences[size_t(doc()->correspondenceOf(feature))].vertex, 0);
+    // A plain click on a marker selects its feature and changes nothing.
+    click(v, w_->rigView()->vertexToWidget(33).toPoint());
+    QCOMPARE(ws()->selectedFeature(), kRightEyeOuter);
     QVERIFY(!doc()->isModified());
   }
 

@@ -198,15 +198,12 @@ void RigView::mousePressEvent(QMouseEvent* e) {
       return;
     }
   }
+  if (e->button() == Qt::LeftButton && gesture_ == Gesture::Navigate && !(e->modifiers() & Qt::AltModifier)) {
+    movingFeature_ = markerNear(e->pos(), 7.0);  // drag a marker onto another vertex
+    if (movingFeature_ >= 0) return;
+  }
   if (e->button() == Qt::LeftButton && gesture_ == Gesture::TestPose) {
-    // Grab the marker nearest the cursor within 12 px.
-    double best = 12.0;
-    for (const FeatureMarker& m : markers_) {
-      if (m.vertex < 0) continue;
-      const QPointF w = vertexToWidget(m.vertex);
-      const double d = std::hypot(w.x() - e->pos().x(), w.y() - e->pos().y());
-      if (d < best) best = d, draggedFeature_ = m.feature;
-    }
+    draggedFeature_ = markerNear(e->pos(), 12.0);
     if (draggedFeature_ >= 0) {
       int v = -1;
       for (const FeatureMarker& m : markers_)
@@ -225,7 +222,23 @@ void RigView::mousePressEvent(QMouseEvent* e) {
   AvatarView::mousePressEvent(e);
 }
 
+int RigView::markerNear(const QPoint& pos, double maxPixels) const {
+  int found = -1;
+  double best = maxPixels;
+  for (const FeatureMarker& m : markers_) {
+    if (m.vertex < 0) continue;
+    const QPointF w = vertexToWidget(m.vertex);
+    const double d = std::hypot(w.x() - pos.x(), w.y() - pos.y());
+    if (d < best) best = d, found = m.feature;
+  }
+  return found;
+}
+
 void RigView::mouseMoveEvent(QMouseEvent* e) {
+  if (movingFeature_ >= 0) {
+    setCursor(Qt::DragMoveCursor);
+    return;
+  }
   if (painting_) {
     Eigen::Vector3d hit;
     if (pickVertex(e->pos(), &hit) >= 0) emit brushStroke(verticesNear(hit, brushRadius_));
@@ -246,6 +259,19 @@ void RigView::mouseReleaseEvent(QMouseEvent* e) {
   pressed_ = false;
   if (painting_) {
     painting_ = false;
+    return;
+  }
+  if (movingFeature_ >= 0) {
+    const int feature = movingFeature_;
+    movingFeature_ = -1;
+    unsetCursor();
+    if (click) {  // a click on a marker selects its feature, like a click on its vertex
+      for (const FeatureMarker& m : markers_)
+        if (m.feature == feature) emit vertexClicked(m.vertex, e->modifiers());
+      return;
+    }
+    const int v = pickVertex(e->pos());
+    if (v >= 0) emit featureMoved(feature, v);
     return;
   }
   if (draggedFeature_ >= 0) {

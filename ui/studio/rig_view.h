@@ -55,6 +55,8 @@ class RigView : public AvatarView {
   void brushStroke(const std::vector<int>& vertices);
   void featureDragged(int feature, const Eigen::Vector3d& worldDisplacement);  // from drag start
   void featureDragFinished(int feature);
+  // Navigate gesture: a marker was dragged and dropped onto another vertex (move a correspondence).
+  void featureMoved(int feature, int vertex);
 
  protected:
   void mousePressEvent(QMouseEvent* e) override;
@@ -63,6 +65,7 @@ class RigView : public AvatarView {
 
  private:
   void updateMarkerActors();
+  int markerNear(const QPoint& widgetPos, double maxPixels) const;
   std::vector<int> verticesNear(const Eigen::Vector3d& p, double radius) const;
   Eigen::Vector3d vertexPosition(int v) const;
   Eigen::Vector3d displayToWorld(double x, double y, double z) const;
@@ -81,6 +84,7 @@ class RigView : public AvatarView {
   bool forwarded_ = false;    // this press went to VTK (camera)
   bool painting_ = false;
   int draggedFeature_ = -1;
+  int movingFeature_ = -1;  // Navigate: marker being dragged to a new vertex
   Eigen::Vector3d dragStartWorld_ = Eigen::Vector3d::Zero();
   double dragDepth_ = 0;      // display z of the dragged marker
   QPointF dragStartDisplay_;

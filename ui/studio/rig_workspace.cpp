@@ -54,6 +54,10 @@ RigWorkspace::RigWorkspace(QMainWindow* window, RigView* view) : QObject(window)
   });
   connect(widths_, &WidthPanel::resetPoseRequested, this, &RigWorkspace::resetPose);
   connect(view_, &RigView::vertexClicked, this, [this](int v, Qt::KeyboardModifiers) { onVertexClicked(v); });
+  connect(view_, &RigView::featureMoved, this, [this](int feature, int vertex) {
+    selectFeature(feature);
+    doc_->assignFeature(feature, vertex);
+  });
   connect(view_, &RigView::brushStroke, this, [this](const std::vector<int>& vs) {
     const int k = clusters_->selectedCluster();
     if (k < 0) {
@@ -136,6 +140,12 @@ void RigWorkspace::onClusterSelected(int k) {
 }
 
 void RigWorkspace::onVertexClicked(int vertex) {
+  // A click on a vertex that already drives a feature selects that feature.
+  for (const auto& c : doc_->rig().correspondences)
+    if (c.vertex == vertex) {
+      selectFeature(c.feature);
+      return;
+    }
   if (selectedFeature_ < 0) {
     emit message(tr("Vertex %1 — select a feature point in the list to assign it.").arg(vertex));
     return;
