@@ -24,6 +24,7 @@ namespace fc {
 struct ChmOptions {
   int pyramidLevels = 3;
   double faceWidthMm = 150;     // assumed metric face width (sets the scale, see cylinder_model.h)
+  double verticalCurvature = 0; // 0: the paper's cylinder; > 0: ellipsoidal (cylinder_model.h)
   TemplateOptions templ;
   RegistrationOptions registration;
   double occludedBelow = 0.80;  // quality under which the frame is judged occluded (rollback)

@@ -5,11 +5,15 @@
 namespace fc {
 
 Eigen::Vector3d CylinderModel::surfacePoint(double theta, double y) const {
-  return {radius * std::sin(theta), y, -radius * std::cos(theta)};
+  const double b = verticalSemiAxis;
+  const double rho = b > 0 ? radius * std::sqrt(std::max(0.0, 1 - (y * y) / (b * b))) : radius;
+  return {rho * std::sin(theta), y, -rho * std::cos(theta)};
 }
 
 Eigen::Vector3d CylinderModel::normalAt(const Eigen::Vector3d& p) const {
-  return Eigen::Vector3d(p.x(), 0, p.z()).normalized();
+  const double b = verticalSemiAxis;
+  const double ny = b > 0 ? p.y() * radius * radius / (b * b) : 0.0;  // gradient of the implicit surface
+  return Eigen::Vector3d(p.x(), ny, p.z()).normalized();
 }
 
 std::optional<Eigen::Vector3d> CylinderModel::rayHit(const HeadPose& pose, const PinholeCamera& cam,
@@ -19,9 +23,11 @@ std::optional<Eigen::Vector3d> CylinderModel::rayHit(const HeadPose& pose, const
   const Eigen::Matrix3d rt = pose.R().transpose();
   const Eigen::Vector3d o = -(rt * pose.translation);
   const Eigen::Vector3d d = rt * Eigen::Vector3d((u - cam.cx) / cam.fx, (v - cam.cy) / cam.fy, 1.0);
-  const double a = d.x() * d.x() + d.z() * d.z();
-  const double b = 2 * (o.x() * d.x() + o.z() * d.z());
-  const double c = o.x() * o.x() + o.z() * o.z() - radius * radius;
+  // Ellipsoid: squash y by radius/b and it is the sphere of the radius; cylinder: drop y.
+  const double ky = verticalSemiAxis > 0 ? radius / verticalSemiAxis : 0.0;
+  const double a = d.x() * d.x() + ky * ky * d.y() * d.y() + d.z() * d.z();
+  const double b = 2 * (o.x() * d.x() + ky * ky * o.y() * d.y() + o.z() * d.z());
+  const double c = o.x() * o.x() + ky * ky * o.y() * o.y() + o.z() * o.z() - radius * radius;
   const double disc = b * b - 4 * a * c;
   if (a < 1e-12 || disc < 0) return std::nullopt;
   const double s = (-b - std::sqrt(disc)) / (2 * a);  // nearer of the two hits
@@ -36,7 +42,8 @@ double CylinderModel::facing(const HeadPose& pose, const Eigen::Vector3d& p) con
   return normalAt(p).dot((cameraInHead - p).normalized());
 }
 
-CylinderFit fitCylinderToFaceBox(const cv::Rect2d& box, const PinholeCamera& cam, double faceWidthMm) {
+CylinderFit fitCylinderToFaceBox(const cv::Rect2d& box, const PinholeCamera& cam, double faceWidthMm,
+                                 double verticalCurvature) {
   CylinderFit fit;
   const double r = faceWidthMm / 2;
   fit.cylinder.radius = r;
@@ -52,6 +59,7 @@ CylinderFit fitCylinderToFaceBox(const cv::Rect2d& box, const PinholeCamera& cam
   const double front = z - r;
   fit.pose.translation = {distance * std::sin(bearing), (box.y + box.height / 2 - cam.cy) * front / cam.fy, z};
   fit.cylinder.halfHeight = 0.5 * box.height * front / cam.fy;
+  if (verticalCurvature > 0) fit.cylinder.verticalSemiAxis = verticalCurvature * fit.cylinder.halfHeight;
   return fit;
 }
 

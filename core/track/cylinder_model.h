@@ -17,8 +17,13 @@ namespace fc {
 struct CylinderModel {
   double radius = 75;      // mm
   double halfHeight = 90;  // mm, along the axis
+  // 0: the paper's cylinder. > 0: the surface curves back vertically as an ellipsoid of
+  // revolution about the axis with this vertical semi-axis (radius at height y is
+  // radius·sqrt(1 − y²/b²)). A vertical cylinder has no depth change from brow to chin, so
+  // pitch and vertical translation look nearly alike to it; measured in docs/head-pose.md.
+  double verticalSemiAxis = 0;
 
-  Eigen::Vector3d surfacePoint(double theta, double y) const;
+  Eigen::Vector3d surfacePoint(double theta, double y) const;  // |y| < verticalSemiAxis if set
   // Outward unit normal at a head-frame surface point.
   Eigen::Vector3d normalAt(const Eigen::Vector3d& headPoint) const;
   // The head-frame point of the cylinder's camera-facing side seen through pixel (u, v)
@@ -39,7 +44,9 @@ struct CylinderFit {
 // which fixes the distance once a physical face width is assumed (faceWidthMm: the metric
 // scale cannot be seen from one image; 150 mm is an adult face's cheek-to-cheek width).
 // The projected silhouette of the cylinder then spans the box width exactly.
+// verticalCurvature > 0 makes the surface an ellipsoid with vertical semi-axis
+// verticalCurvature × the fitted half height (0 = the paper's cylinder).
 CylinderFit fitCylinderToFaceBox(const cv::Rect2d& faceBox, const PinholeCamera& cam,
-                                 double faceWidthMm = 150);
+                                 double faceWidthMm = 150, double verticalCurvature = 0);
 
 }  // namespace fc

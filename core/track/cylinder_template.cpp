@@ -55,6 +55,7 @@ CylinderTemplate sampleCylinderTemplate(const TrackingPyramid& pyr, const Cylind
           if (exclude.at<uchar>(y0, x0)) continue;
         }
         tl.points.push_back(*hit);
+        tl.normals.push_back(cyl.normalAt(*hit));
         tl.intensity.push_back(row[u]);
       }
     }

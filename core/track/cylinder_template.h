@@ -14,6 +14,7 @@ namespace fc {
 
 struct TemplateLevel {
   std::vector<Eigen::Vector3d> points;  // head frame, on the cylinder
+  std::vector<Eigen::Vector3d> normals; // outward unit normals there (head frame)
   std::vector<float> intensity;         // grey level I(u, t) at the point's pixel
 };
 

@@ -36,9 +36,9 @@ void collect(const TemplateLevel& tl, const PyramidLevel& lv, const HeadPose& po
     const Eigen::Vector3d& p = tl.points[i];
     const Eigen::Vector3d X = R * p + t;
     if (X.z() <= 1) continue;
-    // Outward normal of the cylinder (x, 0, z)/r turned into the camera frame; the point
-    // faces the camera when the normal points back along the viewing ray.
-    const Eigen::Vector3d n = R * Eigen::Vector3d(p.x(), 0, p.z()).normalized();
+    // The surface normal turned into the camera frame; the point faces the camera when the
+    // normal points back along the viewing ray.
+    const Eigen::Vector3d n = R * tl.normals[i];
     const double facing = -n.dot(X) / X.norm();
     if (facing < minFacing) continue;
     const float u = float(c.fx * X.x() / X.z() + c.cx), v = float(c.fy * X.y() / X.z() + c.cy);
@@ -123,8 +123,12 @@ RegistrationResult registerTemplate(const CylinderTemplate& tpl, const TrackingP
         if (wk <= 0) continue;
         const ProjectionJacobian Ju = projectionJacobian(s.X[k], lv.camera.fx, lv.camera.fy);
         const Eigen::Matrix<double, 1, 6> J = gain * (s.gx[k] * Ju.row(0) + s.gy[k] * Ju.row(1));
-        H.selfadjointView<Eigen::Lower>().rankUpdate(J.transpose(), wk);
-        b.noalias() += (wk * r[k]) * J.transpose();
+        // Lower triangle by hand: Eigen's general rank update is slower for one 6-vector.
+        for (int a = 0; a < 6; ++a) {
+          const double wa = wk * J[a];
+          for (int c2 = 0; c2 <= a; ++c2) H(a, c2) += wa * J[c2];
+          b[a] += wa * r[k];
+        }
       }
       H = H.selfadjointView<Eigen::Lower>();
       // A whisper of Levenberg damping keeps textureless templates from producing wild steps.

@@ -10,8 +10,9 @@ namespace fc {
 
 struct RegistrationOptions {
   int maxIterations = 8;           // per level
-  double stepTolRad = 2e-4;        // converged when the rotation step is below this …
-  double stepTolMm = 0.05;         // … and the translation step below this
+  double stepTolRad = 5e-4;        // converged when the rotation step is below this (0.03°) …
+  double stepTolMm = 0.1;          // … and the translation step below this (2e-4 … 1e-3 rad gave
+                                   // the same accuracy on the synthetic cases, so the cheaper one)
   double minFacing = 0.2;          // points turned further from the camera are dropped
   double tukeyC = 4.685;           // in units of the robust scale
   double sigmaFloor = 2.0;         // grey levels

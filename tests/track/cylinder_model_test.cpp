@@ -30,6 +30,28 @@ TEST(CylinderModel, RayHitLiesOnTheSurfaceAndProjectsBackToThePixel) {
   EXPECT_GT(hits, 200);
 }
 
+TEST(CylinderModel, EllipsoidalVariantHitsItsOwnSurfaceWithAConsistentNormal) {
+  const PinholeCamera cam = PinholeCamera::forImage(640, 480);
+  const CylinderFit fit = fitCylinderToFaceBox(cv::Rect2d(250, 160, 140, 160), cam, 150, 1.5);
+  const CylinderModel& m = fit.cylinder;
+  ASSERT_NEAR(m.verticalSemiAxis, 1.5 * m.halfHeight, 1e-9);
+  int hits = 0;
+  for (int v = 160; v < 320; v += 9)
+    for (int u = 250; u < 390; u += 9) {
+      const auto p = m.rayHit(fit.pose, cam, u, v);
+      if (!p) continue;
+      ++hits;
+      const double b = m.verticalSemiAxis, r = m.radius;
+      EXPECT_NEAR((p->x() * p->x() + p->z() * p->z()) / (r * r) + p->y() * p->y() / (b * b), 1.0, 1e-9);
+      // The normal is perpendicular to the surface: a small step along the surface through
+      // surfacePoint stays orthogonal to it.
+      const double theta = std::atan2(p->x(), -p->z());
+      const Eigen::Vector3d step = m.surfacePoint(theta, p->y() + 0.01) - m.surfacePoint(theta, p->y());
+      EXPECT_NEAR(m.normalAt(*p).dot(step.normalized()), 0.0, 1e-3);
+    }
+  EXPECT_GT(hits, 100);
+}
+
 TEST(CylinderModel, MissesAboveTheHeightAndBesideTheSilhouette) {
   const PinholeCamera cam = PinholeCamera::forImage(640, 480);
   const CylinderFit fit = fitCylinderToFaceBox(cv::Rect2d(250, 160, 140, 160), cam);
