@@ -2,6 +2,7 @@
 
 #include "core/detect/face_detector.h"
 #include "core/detect/feature_point_init.h"
+#include "core/features/feature_points.h"
 
 #include <opencv2/imgproc.hpp>
 
@@ -113,10 +114,11 @@ Analysis FaceAnalyser::analyse(const SourceFrame& frame, bool smoothing, const O
       return a;
     }
     first = true;
-  } else if (opt_.poseFromTruth && frame.truePose) {
-    a.pose = *frame.truePose;
-    a.trackStatus = TrackStatus::Tracked;
-    a.quality = 1;
+  } else if (opt_.poseFromTruth) {
+    // A frame without truth is a frame where the "tracker" has no pose: lost.
+    a.pose = frame.truePose ? *frame.truePose : neutralPose_;
+    a.trackStatus = frame.truePose ? TrackStatus::Tracked : TrackStatus::Lost;
+    a.quality = frame.truePose ? 1 : 0;
   } else {
     const TrackResult r = tracker_->track(frame.image);
     a.pose = r.pose;
@@ -148,6 +150,21 @@ Analysis FaceAnalyser::analyse(const SourceFrame& frame, bool smoothing, const O
 
   t0 = std::chrono::steady_clock::now();
   a.dvRaw = expressionDisplacements(*face_, neutralStab_, tracked, iodMm_);
+  if (opt_.removeResidualMotion) {
+    Eigen::RowVector3d residual = Eigen::RowVector3d::Zero();
+    int n = 0;
+    for (int f = kRightEyeOuter; f <= kLeftEyeOuter; ++f)  // 3.12, 3.8, 3.11, 3.7
+      if (size_t(f) < tracked.size() && std::isfinite(neutralStab_[size_t(f)].x) && tracked[size_t(f)].confidence >= 0.25f) {
+        residual += a.dvRaw.row(f);
+        ++n;
+      }
+    if (n >= 2) {
+      residual /= n;
+      for (size_t f = 0; f < neutralStab_.size(); ++f)
+        if (std::isfinite(neutralStab_[f].x)) a.dvRaw.row(int(f)) -= residual;
+    }
+  }
+  const bool calibrating = calibration_.calibrating();  // this frame is one of the neutral ones
   FeatureTable dv = calibration_.apply(a.dvRaw);
   if (smoothing) {
     filter_.setSettings(filterSettings);
@@ -163,7 +180,7 @@ Analysis FaceAnalyser::analyse(const SourceFrame& frame, bool smoothing, const O
     a.imagePoints[f] = X ? face_->imagePoint(*X, a.pose) : kAbsent;
   }
   a.parametersMs = msSince(t0);
-  a.status = calibration_.calibrating() ? CloneStatus::Calibrating : CloneStatus::Tracking;
+  a.status = calibrating ? CloneStatus::Calibrating : CloneStatus::Tracking;
   return a;
 }
 

@@ -42,6 +42,11 @@ struct AnalyserOptions {
   FeatureTrackOptions lk;
   int calibrationFrames = 10;   // neutral calibration length (the user's rest face)
   double lostEaseSec = 0.4;     // while lost, δv decays to neutral with this time constant
+  // The head tracker's pose error (≈ 1–3° for the CHM) shifts every stabilised point alike;
+  // the four eye corners are the face's most rigid feature points (no expression of ours
+  // moves them), so their mean δv is taken as that residual rigid motion and subtracted
+  // from every point. Off: δv is exactly eq. 16 on the tracker's pose.
+  bool removeResidualMotion = true;
   // Ground-truth runs only: take the pose from SourceFrame::truePose instead of the tracker,
   // with this cylinder (so the feature stage is measured apart from the pose stage).
   bool poseFromTruth = false;

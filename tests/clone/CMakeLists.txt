@@ -1,7 +1,8 @@
 # tests/clone: the cloning pipeline. Tests that render with fc_render need an X display
 # (CI runs `xvfb-run -a ctest`).
 fc_add_gtest(fc_clone_tests
-  SOURCES one_euro_filter_test.cpp
+  SOURCES one_euro_filter_test.cpp bounded_queue_test.cpp frame_sources_test.cpp retargeter_test.cpp
+    face_analyser_test.cpp
   LIBS fc_clone)
 
 if(TARGET fc_render)
