@@ -27,7 +27,7 @@ const char* kUsage =
     "usage: facecloner detect <image|video> [--json out.json] [--draw out.png]\n"
     "                         [--detector cascade|skin-pca] [--max-frames N]\n"
     "                         [--no-eyes] [--no-iris] [--no-mouth] [--brows]\n"
-    "                         [--cascade haarcascades/<file>.xml [--min-face FRACTION]]\n"
+    "                         [--cascade haarcascades/<file>.xml [--min-face F] [--scale-step S]]\n"
     "       facecloner detect eval <annotations.xml> [--detector …] [--no-…] (as above)\n"
     "       facecloner detect train [--out DIR] [--dlib-training training_with_face_landmarks.xml]\n\n"
     "Find faces and place the 12 MPEG-4 feature points (+4 eyelid points) in each. Prints one\n"
@@ -53,6 +53,7 @@ std::unique_ptr<FaceDetector> makeDetector(const Args& a) {
   if (auto c = a.value("--cascade")) {
     auto d = std::make_unique<CascadeFaceDetector>(*c);
     d->minFaceFraction = a.number("--min-face", d->minFaceFraction);
+    d->scaleStep = a.number("--scale-step", d->scaleStep);
     return d;
   }
   return makeFaceDetector(parseKind(a));
@@ -192,7 +193,7 @@ int runTrain(const Args& args) {
 }
 
 int runDetect(const std::vector<std::string>& argv) {
-  Args args(argv, {"--json", "--draw", "--detector", "--max-frames", "--out", "--dlib-training", "--cascade", "--min-face"}, {"--no-eyes", "--no-iris", "--no-mouth", "--brows"});
+  Args args(argv, {"--json", "--draw", "--detector", "--max-frames", "--out", "--dlib-training", "--cascade", "--min-face", "--scale-step"}, {"--no-eyes", "--no-iris", "--no-mouth", "--brows"});
   if (args.positional().empty()) throw UsageError("expected an image or video, 'eval' or 'train'");
   const std::string& first = args.positional()[0];
   if (first == "train") return runTrain(args);

@@ -39,7 +39,7 @@ std::vector<FaceCandidate> CascadeFaceDetector::detect(const cv::Mat& image) {
   const int minSide = int(std::lround(minFace * scale));
   std::vector<cv::Rect> rects;
   std::vector<int> neighbours;
-  cascade_.detectMultiScale(small, rects, neighbours, 1.1, 3, 0, cv::Size(minSide, minSide));
+  cascade_.detectMultiScale(small, rects, neighbours, scaleStep, 3, 0, cv::Size(minSide, minSide));
   std::vector<FaceCandidate> out;
   for (size_t i = 0; i < rects.size(); ++i) {
     // Neighbour count (how many overlapping windows agreed) is the cascade's own evidence;

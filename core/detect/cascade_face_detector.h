@@ -21,6 +21,10 @@ class CascadeFaceDetector : public FaceDetector {
   // on a copy reduced so that this size is 1.2 cascade windows (24 px): the cost then
   // depends on this fraction, not on the camera's resolution.
   double minFaceFraction = 0.1;
+  // Ratio between the pyramid's scales. 1.2 rather than OpenCV's usual 1.1: on the dlib test
+  // faces it found the same 24/25 with 1 false positive instead of 4, in 60% of the time
+  // (docs/detection.md).
+  double scaleStep = 1.2;
 
  private:
   cv::CascadeClassifier cascade_;

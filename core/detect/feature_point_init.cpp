@@ -33,15 +33,15 @@ std::optional<std::pair<cv::Point2f, cv::Point2f>> findEyeCentres(const cv::Mat&
                                  int(1.1f * box.width), int(0.47f * box.height)) & image;
   if (band.width < 20 || band.height < 10) return std::nullopt;
   // The eye cascade's window is 20 px: resample the band so the face box is kEyeSearchFace
-  // px wide, which puts eyes (~0.22 of the box) at ~30 px whatever the face size. Small
+  // px wide, which puts eyes (~0.22 of the box) at ~24 px whatever the face size. Small
   // faces are magnified (they would otherwise never be found), large ones reduced (speed).
-  constexpr float kEyeSearchFace = 140.f;
+  constexpr float kEyeSearchFace = 110.f;
   const float k = kEyeSearchFace / box.width;
   cv::Mat roi;
   cv::resize(grey(band), roi, cv::Size(), k, k, k > 1 ? cv::INTER_LINEAR : cv::INTER_AREA);
   cv::equalizeHist(roi, roi);
   std::vector<cv::Rect> found;
-  eyeCascade().detectMultiScale(roi, found, 1.05, 2, 0, cv::Size(int(0.12f * kEyeSearchFace), int(0.12f * kEyeSearchFace)),
+  eyeCascade().detectMultiScale(roi, found, 1.08, 2, 0, cv::Size(int(0.12f * kEyeSearchFace), int(0.12f * kEyeSearchFace)),
                                 cv::Size(int(0.42f * kEyeSearchFace), int(0.42f * kEyeSearchFace)));
   std::vector<cv::Rect2f> eyes;
   for (const auto& e : found) eyes.emplace_back(e.x / k, e.y / k, e.width / k, e.height / k);

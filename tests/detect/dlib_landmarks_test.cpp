@@ -61,7 +61,7 @@ TEST(DlibFaces, CascadeDetectsNearlyAllAndPlacesThePoints) {
   // (≤ 5% mean, ≤ 10% worst) is NOT reached (docs/detection.md): these bounds pin what is
   // measured now so a regression fails.
   EXPECT_GE(ev.detectionRate(), 0.92);
-  EXPECT_LE(ev.falsePositives, 5);
+  EXPECT_LE(ev.falsePositives, 2);  // measured 1
   EXPECT_LT(ev.meanError(), 0.11);
   EXPECT_LT(ev.meanError(true), 0.10);
   // Image evidence must pay for itself.

@@ -1,0 +1,89 @@
+// Detection + feature-point initialisation per 640×480 frame (issue 4: it runs once per track
+// and on re-detection; the goal is ≤ 10 ms). The frame is the astronaut photo (in the repo)
+// scaled to 480 rows on a 640-wide grey canvas: one face ~90 px wide, as a webcam at arm's
+// length gives.
+#include <benchmark/benchmark.h>
+
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+
+#include "core/detect/cascade_face_detector.h"
+#include "core/detect/face_detector.h"
+#include "core/detect/feature_point_init.h"
+#include "core/detect/skin_pca_face_detector.h"
+
+namespace {
+
+const cv::Mat& frame640x480() {
+  static const cv::Mat f = [] {
+    const cv::Mat photo = cv::imread(std::string(FC_SOURCE_RESOURCE_DIR) + "/avatars/astronaut_face/astronaut.png");
+    if (photo.empty()) throw std::runtime_error("astronaut.png not found");
+    cv::Mat scaled, canvas(480, 640, CV_8UC3, cv::Scalar(128, 128, 128));
+    cv::resize(photo, scaled, cv::Size(480, 480), 0, 0, cv::INTER_AREA);
+    scaled.copyTo(canvas(cv::Rect(80, 0, 480, 480)));
+    return canvas;
+  }();
+  return f;
+}
+
+// Arguments: smallest face (% of the image height), pyramid step (× 100), 1 = LBP cascade.
+void BM_CascadeDetect(benchmark::State& state) {
+  fc::CascadeFaceDetector det(state.range(2) ? "lbpcascades/lbpcascade_frontalface.xml" : "");
+  det.minFaceFraction = state.range(0) / 100.0;
+  det.scaleStep = state.range(1) / 100.0;
+  size_t faces = 0;
+  for (auto _ : state) faces = det.detect(frame640x480()).size();
+  state.counters["faces"] = double(faces);
+}
+BENCHMARK(BM_CascadeDetect)
+    ->Args({10, 120, 0})
+    ->Args({6, 120, 0})
+    ->Args({15, 120, 0})
+    ->Args({10, 110, 0})
+    ->Args({10, 120, 1})
+    ->Unit(benchmark::kMillisecond);
+
+void BM_SkinPcaDetect(benchmark::State& state) {
+  auto det = fc::SkinPcaFaceDetector::fromResources();
+  size_t faces = 0;
+  for (auto _ : state) faces = det.detect(frame640x480()).size();
+  state.counters["faces"] = double(faces);
+}
+BENCHMARK(BM_SkinPcaDetect)->Unit(benchmark::kMillisecond);
+
+// Feature points in a known box: 0 = proportions only, 1 = + eye cascade, 2 = + part templates.
+void BM_InitFeaturePoints(benchmark::State& state) {
+  fc::CascadeFaceDetector det;
+  const auto faces = det.detect(frame640x480());
+  if (faces.empty()) {
+    state.SkipWithError("no face");
+    return;
+  }
+  fc::FeatureInitOptions o;
+  o.useEyeAlignment = state.range(0) >= 1;
+  o.refineEyes = o.refineMouth = state.range(0) >= 2;
+  for (auto _ : state) benchmark::DoNotOptimize(fc::initFeaturePoints(frame640x480(), faces.front().box, o));
+}
+BENCHMARK(BM_InitFeaturePoints)->Arg(0)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond);
+
+// The headline figure: what the tracker pays to (re)start: default detector + all stages.
+void BM_DetectAndInitFeaturePoints(benchmark::State& state) {
+  auto det = fc::makeFaceDetector();
+  for (auto _ : state) {
+    const auto faces = det->detect(frame640x480());
+    if (!faces.empty()) benchmark::DoNotOptimize(fc::initFeaturePoints(frame640x480(), faces.front().box));
+  }
+}
+BENCHMARK(BM_DetectAndInitFeaturePoints)->Unit(benchmark::kMillisecond);
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  // One core, like the figures in shared/notes/users.md (and OpenCV's worker threads would
+  // hide their time from the CPU column).
+  cv::setNumThreads(1);
+  benchmark::Initialize(&argc, argv);
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}
