@@ -91,18 +91,13 @@ RbfDeformer::RbfDeformer(const Positions& rest, const RbfBasis& basis, const Rbf
   restF_ = rest.cast<float>();
   const size_t blocks = (size_t(n) + kBlock - 1) / kBlock;
   blocked_.assign(blocks * size_t(k) * kBlock, 0.0f);
+  weights_.resize(n, k);
   for (int v = 0; v < n; ++v) {
     const Eigen::RowVectorXd w = basisRow(rest.row(v)) * minvLeft_;
+    weights_.row(v) = w.cast<float>();
     for (int f = 0; f < k; ++f)
       blocked_[(size_t(v / kBlock) * size_t(k) + size_t(f)) * kBlock + size_t(v % kBlock)] = float(w[f]);
   }
-}
-
-RbfWeightsF RbfDeformer::weights() const {
-  RbfWeightsF w(vertexCount_, featureCount());
-  for (int v = 0; v < vertexCount_; ++v)
-    for (int f = 0; f < featureCount(); ++f) w(v, f) = weight(v, f);
-  return w;
 }
 
 namespace {

@@ -48,11 +48,9 @@ class RbfDeformer {
   int vertexCount() const { return vertexCount_; }
   int featureCount() const { return basis_.size(); }
   double conditionNumber() const { return cond_; }
-  // W as an N×K matrix (a copy, rebuilt from the blocked layout: for tools and tests).
-  RbfWeightsF weights() const;
-  float weight(int vertex, int feature) const {
-    return blocked_[(size_t(vertex / kBlock) * size_t(featureCount()) + size_t(feature)) * kBlock + size_t(vertex % kBlock)];
-  }
+  // W as an N×K matrix (row v = vertex v's weight per feature point: the studio's influence
+  // heat map). Kept beside the blocked copy the frame kernel reads: 4·N·K more bytes.
+  const RbfWeightsF& weights() const { return weights_; }
   const PositionsF& restF() const { return restF_; }
 
   // One frame: out = rest + W·d.   d: K×3 feature displacements   out: N×3 (resized if needed).
@@ -74,6 +72,7 @@ class RbfDeformer {
   Eigen::MatrixXd minvLeft_;  // (K+p)×K: the first K columns of M⁻¹
   static constexpr int kBlock = 8;
   std::vector<float> blocked_;  // ceil(N/8) blocks × K × 8 weights, zero-padded
+  RbfWeightsF weights_;         // the same, N×K row-major
   int vertexCount_ = 0;
   PositionsF restF_;
   double cond_ = 0;
