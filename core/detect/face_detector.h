@@ -25,8 +25,10 @@
 namespace fc {
 
 struct FaceCandidate {
-  // Face box in image pixels. Both detectors return the same box convention (the one the
-  // feature-point mean shape was calibrated on): roughly brows to chin, cheek to cheek.
+  // Face box in image pixels, square, roughly brows to chin and cheek to cheek: the Haar
+  // cascade's convention, which the feature-point mean shape was calibrated on. The skin +
+  // PCA detector's average face was cut with the cascade's box, so it aims at the same
+  // framing, less precisely (docs/detection.md).
   cv::Rect2f box;
   // Higher is more face-like, in [0, 1]; comparable within one detector only.
   float score = 0;
