@@ -6,6 +6,8 @@
 #include "core/rig/rig_error.h"
 
 #include <cmath>
+#include <cstdint>
+#include <limits>
 #include <fstream>
 #include <random>
 
@@ -28,6 +30,9 @@ std::string index(const std::string& path, size_t i) { return path + "[" + std::
 
 long long asInt(const json& j, const std::string& field) {
   if (!j.is_number_integer()) throw RigError(field, std::string("expected an integer, got ") + j.type_name());
+  // Above 2^63 nlohmann stores it unsigned, and get<long long> would wrap it (2^64-1 → -1, a valid label).
+  if (j.is_number_unsigned() && j.get<std::uint64_t>() > std::uint64_t(std::numeric_limits<long long>::max()))
+    throw RigError(field, j.dump() + " is out of range");
   return j.get<long long>();
 }
 double asNumber(const json& j, const std::string& field) {
@@ -206,7 +211,9 @@ std::string rigToText(const Rig& rig) {
   const std::string labels = j["clusters"]["labels"].dump();
   j["clusters"]["labels"] = "@labels@";
   std::string text = j.dump(1) + "\n";
-  text.replace(text.find("\"@labels@\""), 10, labels);
+  // rfind: the labels come after the only free-text field (mesh.path), so a path that
+  // happens to contain the placeholder is never the one replaced.
+  text.replace(text.rfind("\"@labels@\""), 10, labels);
   return text;
 }
 

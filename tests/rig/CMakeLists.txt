@@ -18,6 +18,9 @@ fc_add_gtest(fc_rig_tests
     seed_correspondences_test.cpp
     width_experiment_test.cpp
   LIBS fc_rig_experiment)
+# The same RBF tests on the portable frame kernel (the default run takes the AVX2 one when it can).
+add_test(NAME RbfDeformer.PortableKernel COMMAND fc_rig_tests --gtest_filter=RbfDeformer.*)
+set_tests_properties(RbfDeformer.PortableKernel PROPERTIES ENVIRONMENT FC_RIG_PORTABLE_KERNEL=1 LABELS fc_rig_tests)
 
 # The CLI end to end (needs the facecloner executable from app/).
 if(TARGET facecloner)

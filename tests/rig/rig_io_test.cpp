@@ -48,6 +48,14 @@ TEST(RigIo, RoundTripsExactly) {
   EXPECT_EQ(back.clustering.seed, 0xfedcba9876543210ULL);
 }
 
+TEST(RigIo, MeshPathMayContainAnything) {
+  TempDir dir;
+  Rig rig = richRig();
+  rig.mesh.path = "odd \"@labels@\" name/ünï.obj";
+  writeRig(rig, dir.path / "odd.json");
+  EXPECT_TRUE(readRig(dir.path / "odd.json") == rig);
+}
+
 TEST(RigIo, CopiesShareLabelsUntilChanged) {
   const Rig a = test::defaultRig();
   Rig b = a;
