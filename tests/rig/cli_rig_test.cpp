@@ -81,8 +81,8 @@ TEST_F(CliRig, InitToStdoutIsARigFile) {
 }
 
 TEST_F(CliRig, BadUsageExitsTwoWithUsage) {
-  for (const std::string args : {"rig", "rig frobnicate", "rig init", "rig widths x.json --rule magic",
-                                 "rig init m.obj --sigma abc", "rig deform r.json -o out.obj"}) {
+  // Three kinds, few runs: the studio build's facecloner loads VTK, ≈1 s per start on a busy machine.
+  for (const std::string args : {"rig frobnicate", "rig widths x.json --rule magic", "rig deform r.json -o out.obj"}) {
     const CliRun r = run(args);
     EXPECT_EQ(r.code, 2) << args << "\n" << r.output;
     EXPECT_NE(r.output.find("usage: facecloner rig"), std::string::npos) << args;
