@@ -26,7 +26,7 @@ namespace {
 const char* kUsage =
     "usage: facecloner detect <image|video> [--json out.json] [--draw out.png]\n"
     "                         [--detector cascade|skin-pca] [--max-frames N]\n"
-    "                         [--no-eyes] [--no-iris] [--no-mouth] [--brows]\n"
+    "                         [--no-eyes] [--no-eye-match] [--no-mouth] [--brows]\n"
     "                         [--cascade haarcascades/<file>.xml [--min-face F] [--scale-step S]]\n"
     "       facecloner detect eval <annotations.xml> [--detector …] [--no-…] (as above)\n"
     "       facecloner detect train [--out DIR] [--dlib-training training_with_face_landmarks.xml]\n\n"
@@ -34,6 +34,9 @@ const char* kUsage =
     "line per face: frame, box, score, then the points with their confidence. --draw writes the\n"
     "first frame with boxes and points drawn; --json writes everything. For a video, every frame\n"
     "is processed (up to --max-frames) and the number of frames with a face is reported.\n\n"
+    "Stages of the feature points can be switched for comparison: --no-eyes (eye cascade\n"
+    "alignment), --no-eye-match and --no-mouth (part templates), --brows (brow templates, off\n"
+    "by default). --cascade picks another OpenCV cascade (path relative to /usr/share/opencv4).\n\n"
     "eval measures on dlib-style annotations (68 iBUG points per face): detection rate and\n"
     "point errors normalised by the inter-ocular distance.\n"
     "train rebuilds resources/detect (skin model and average face from the astronaut photo; the\n"
@@ -82,7 +85,7 @@ int runDetectFile(const Args& args) {
   const int maxFrames = int(args.number("--max-frames", 1e9));
   FeatureInitOptions opts;
   opts.useEyeAlignment = !args.has("--no-eyes");
-  opts.refineEyes = !args.has("--no-iris");
+  opts.refineEyes = !args.has("--no-eye-match");
   opts.refineMouth = !args.has("--no-mouth");
   opts.refineBrows = args.has("--brows");
   auto detector = makeDetector(args);
@@ -144,7 +147,7 @@ int runEval(const Args& args) {
   auto detector = makeDetector(args);
   FeatureInitOptions opts;
   opts.useEyeAlignment = !args.has("--no-eyes");
-  opts.refineEyes = !args.has("--no-iris");
+  opts.refineEyes = !args.has("--no-eye-match");
   opts.refineMouth = !args.has("--no-mouth");
   opts.refineBrows = args.has("--brows");
   const auto images = readDlibLandmarksXml(args.positional()[1]);
@@ -193,7 +196,7 @@ int runTrain(const Args& args) {
 }
 
 int runDetect(const std::vector<std::string>& argv) {
-  Args args(argv, {"--json", "--draw", "--detector", "--max-frames", "--out", "--dlib-training", "--cascade", "--min-face", "--scale-step"}, {"--no-eyes", "--no-iris", "--no-mouth", "--brows"});
+  Args args(argv, {"--json", "--draw", "--detector", "--max-frames", "--out", "--dlib-training", "--cascade", "--min-face", "--scale-step"}, {"--no-eyes", "--no-eye-match", "--no-mouth", "--brows"});
   if (args.positional().empty()) throw UsageError("expected an image or video, 'eval' or 'train'");
   const std::string& first = args.positional()[0];
   if (first == "train") return runTrain(args);

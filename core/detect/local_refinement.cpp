@@ -43,7 +43,6 @@ std::vector<PartMatch> refineFeaturePointsLocally(const cv::Mat& grey, std::vect
     cv::Point2d now(0, 0);
     for (int i : part.points) now += f.toUnits(p[i]);
     now /= double(part.points.size());
-    cv::Point2d tplCentre(part.box.x + part.box.width / 2, part.box.y + part.box.height / 2);
     const Search s = searchFor(part.name);
     cv::Mat tpl;
     cv::GaussianBlur(part.patch, tpl, cv::Size(0, 0), 1.5);
@@ -76,7 +75,6 @@ std::vector<PartMatch> refineFeaturePointsLocally(const cv::Mat& grey, std::vect
       m.moved = true;
     }
     out.push_back(m);
-    (void)tplCentre;
   }
   p = moved;
   return out;
