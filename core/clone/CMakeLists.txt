@@ -15,6 +15,7 @@ fc_core_module(clone
   retargeter.cpp
   face_analyser.cpp
   clone_pipeline.cpp
-  clone_evaluation.cpp)
+  clone_evaluation.cpp
+  clone_recorder.cpp)
 target_link_libraries(fc_clone PUBLIC fc_track fc_detect fc_synth fc_rig fc_features fc_pose fc_mesh
-  Eigen3::Eigen Threads::Threads opencv_core opencv_imgproc opencv_imgcodecs opencv_video opencv_videoio)
+  Eigen3::Eigen Threads::Threads nlohmann_json::nlohmann_json opencv_core opencv_imgproc opencv_imgcodecs opencv_video opencv_videoio)

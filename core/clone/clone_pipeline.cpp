@@ -95,7 +95,8 @@ void ClonePipeline::analysisLoop() {
     while (auto c = q1_.pop()) {
       if (recalibrate_.exchange(false)) analyser_.recalibrate();
       const CloneSettings s = settings();
-      Analysed a{std::move(*c), analyser_.analyse(c->frame, s.smoothing, s.filter)};
+      Analysis analysis = analyser_.analyse(c->frame, s.smoothing, s.filter);  // before *c is moved from
+      Analysed a{std::move(*c), std::move(analysis)};
       ++analysed_;
       if (!q2_.push(std::move(a))) break;
     }

@@ -2,10 +2,14 @@
 # (CI runs `xvfb-run -a ctest`).
 fc_add_gtest(fc_clone_tests
   SOURCES one_euro_filter_test.cpp bounded_queue_test.cpp frame_sources_test.cpp retargeter_test.cpp
-    face_analyser_test.cpp
+    face_analyser_test.cpp clone_pipeline_test.cpp
   LIBS fc_clone)
 
 if(TARGET fc_render)
+  fc_add_gtest(fc_clone_render_tests
+    SOURCES clone_accuracy_test.cpp
+    LIBS fc_clone fc_render)
+  vtk_module_autoinit(TARGETS fc_clone_render_tests MODULES ${VTK_LIBRARIES})
   # The program behind the accuracy tables of docs/cloning.md (not a test).
   add_executable(clone_report clone_report.cpp)
   target_include_directories(clone_report PRIVATE ${PROJECT_SOURCE_DIR})

@@ -4,9 +4,59 @@
 #include "core/rig/seed_correspondences.h"
 #include "core/rig/update_rig.h"
 #include "ui/render/vtk_synthetic_renderer.h"
+#include "core/clone/clone_pipeline.h"
+#include "core/clone/video_frame_source.h"
+
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+
 #include <iostream>
+#include <map>
+#include <set>
 using namespace fc;
+// clone_report side <video> <out-prefix> <frame>...: the source frame beside the cloned
+// avatar (rendered with the deformed vertices, turned by the avatar transform), one PNG per
+// listed frame, for docs/images/cloning-*.png.
+int sideBySide(int argc, char** argv) {
+  const auto path = builtinAvatarPath();
+  AvatarMesh mesh = loadAvatarMesh(path);
+  Rig rig = makeRig(mesh, path.string(), seedCorrespondences(mesh.vertexCount(), landmarksPathFor(path)), WidthRule::Constant);
+  VtkSyntheticRenderer renderer(mesh);
+  std::set<int> wanted;
+  for (int i = 4; i < argc; ++i) wanted.insert(std::atoi(argv[i]));
+  ClonePipeline p(std::make_unique<VideoFileSource>(argv[2]), std::make_shared<Retargeter>(rig, mesh),
+                  namedTracker("chm"), detectorInitialiser(), {}, std::make_shared<FaceShapePrior>(defaultFaceShapePrior()));
+  p.start();
+  std::map<std::string, int> counts;
+  while (auto f = p.next(std::chrono::milliseconds(60000))) {
+    ++counts[toString(f->status)];
+    if (!wanted.count(f->index)) continue;
+    SceneOptions scene;
+    scene.camera = PinholeCamera::forImage(480, 480);
+    const Positions def = f->positions.cast<double>();
+    // The avatar's pose: frontal at the default distance, turned by the head's relative rotation.
+    HeadPose pose = renderer.head().frontalPose(scene.camera);
+    const Eigen::Matrix3d F = Eigen::Vector3d(1, -1, -1).asDiagonal();  // mesh frame ↔ head frame
+    pose.rotation = Eigen::Quaterniond(Eigen::Matrix3d(F * f->avatarTransform.linear() * F));
+    cv::Mat avatar = renderer.render(&def, pose, scene);
+    cv::Mat src;
+    cv::resize(f->image, src, cv::Size(640, 480), 0, 0, cv::INTER_CUBIC);
+    for (const auto& q : f->imagePoints)
+      if (std::isfinite(q.x)) cv::circle(src, q * float(640.0 / f->image.cols), 4, cv::Scalar(0, 255, 0), -1);
+    cv::putText(src, std::string("frame ") + std::to_string(f->index) + "  " + toString(f->status), {10, 30},
+                cv::FONT_HERSHEY_SIMPLEX, 0.8, cv::Scalar(255, 255, 255), 2);
+    cv::Mat both;
+    cv::hconcat(src, avatar, both);
+    cv::imwrite(std::string(argv[3]) + std::to_string(f->index) + ".png", both);
+  }
+  p.stop();
+  for (auto& [k, v] : counts) std::cout << k << " " << v << "\n";
+  if (auto e = p.error()) std::cout << "error: " << *e << "\n";
+  return 0;
+}
+
 int main(int argc, char** argv) {
+  if (argc > 3 && std::string(argv[1]) == "side") return sideBySide(argc, argv);
   const auto path = builtinAvatarPath();
   AvatarMesh mesh = loadAvatarMesh(path);
   Rig rig = makeRig(mesh, path.string(), seedCorrespondences(mesh.vertexCount(), landmarksPathFor(path)), WidthRule::Constant);

@@ -1,0 +1,85 @@
+#include "core/clone/clone_recorder.h"
+
+#include "core/features/feature_points.h"
+
+#include <cmath>
+#include <stdexcept>
+
+namespace fc {
+namespace {
+
+double finiteOr0(double v) { return std::isfinite(v) ? v : 0.0; }
+
+}  // namespace
+
+CloneRecorder::CloneRecorder(std::filesystem::path jsonPath, const std::filesystem::path& csvPath,
+                             nlohmann::json header)
+    : jsonPath_(std::move(jsonPath)), doc_(std::move(header)) {
+  auto& names = doc_["features"] = nlohmann::json::array();
+  for (const auto& d : extendedFeaturePoints()) names.push_back(d.name);
+  doc_["units"] = {{"translation", "mm, camera frame (x right, y down, z forward)"},
+                   {"rotation", "quaternion w x y z, head -> camera"},
+                   {"dv", "inter-ocular distances, head frame (x right, y down, z away from camera)"}};
+  doc_["frames"] = nlohmann::json::array();
+  if (!csvPath.empty()) {
+    csv_.open(csvPath);
+    if (!csv_) throw std::runtime_error("cannot write " + csvPath.string());
+    csv_ << "frame,time,status,quality,qw,qx,qy,qz,tx,ty,tz,yaw,pitch,roll,latency_ms";
+    for (const auto& d : extendedFeaturePoints()) csv_ << "," << d.name << "_x," << d.name << "_y," << d.name << "_z";
+    csv_ << "\n";
+  }
+}
+
+nlohmann::json CloneRecorder::frameJson(const ClonedFrame& f) {
+  const auto& q = f.pose.rotation;
+  const EulerDeg e = f.pose.euler();
+  nlohmann::json dv = nlohmann::json::array(), conf = nlohmann::json::array();
+  for (int r = 0; r < f.dv.rows(); ++r) dv.push_back({f.dv(r, 0), f.dv(r, 1), f.dv(r, 2)});
+  for (float c : f.confidence) conf.push_back(c);
+  return {{"index", f.index},
+          {"time", f.timeSec},
+          {"status", toString(f.status)},
+          {"track_status", toString(f.trackStatus)},
+          {"quality", f.quality},
+          {"pose",
+           {{"rotation", {q.w(), q.x(), q.y(), q.z()}},
+            {"translation", {f.pose.translation.x(), f.pose.translation.y(), f.pose.translation.z()}},
+            {"euler_deg", {{"yaw", e.yaw}, {"pitch", e.pitch}, {"roll", e.roll}}}}},
+          {"dv", dv},
+          {"confidence", conf},
+          {"timing_ms",
+           {{"capture", f.timing.captureMs},
+            {"pose", f.timing.poseMs},
+            {"features", f.timing.featuresMs},
+            {"parameters", f.timing.parametersMs},
+            {"deformation", f.timing.deformMs},
+            {"latency", f.timing.latencyMs}}}};
+}
+
+void CloneRecorder::add(const ClonedFrame& f) {
+  doc_["frames"].push_back(frameJson(f));
+  if (!csv_.is_open()) return;
+  const auto& q = f.pose.rotation;
+  const EulerDeg e = f.pose.euler();
+  csv_ << f.index << "," << f.timeSec << "," << toString(f.status) << "," << f.quality << "," << q.w() << "," << q.x()
+       << "," << q.y() << "," << q.z() << "," << f.pose.translation.x() << "," << f.pose.translation.y() << ","
+       << f.pose.translation.z() << "," << e.yaw << "," << e.pitch << "," << e.roll << "," << f.timing.latencyMs;
+  for (int r = 0; r < f.dv.rows(); ++r)
+    csv_ << "," << finiteOr0(f.dv(r, 0)) << "," << finiteOr0(f.dv(r, 1)) << "," << finiteOr0(f.dv(r, 2));
+  csv_ << "\n";
+}
+
+void CloneRecorder::finish(const nlohmann::json& summary) {
+  doc_["summary"] = summary;
+  const auto tmp = jsonPath_.string() + ".tmp";
+  {
+    std::ofstream out(tmp);
+    if (!out) throw std::runtime_error("cannot write " + tmp);
+    out << doc_.dump(1) << "\n";
+    if (!out) throw std::runtime_error("write failed: " + tmp);
+  }
+  std::filesystem::rename(tmp, jsonPath_);
+  if (csv_.is_open()) csv_.close();
+}
+
+}  // namespace fc
