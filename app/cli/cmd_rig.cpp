@@ -5,6 +5,7 @@
 #include "core/mesh/load_avatar_mesh.h"
 #include "core/mesh/save_avatar_mesh.h"
 #include "core/rig/check_rig.h"
+#include "core/rig/recommended_settings.h"
 #include "core/rig/mesh_hash.h"
 #include "core/rig/rbf_deformer.h"
 #include "core/rig/rig_error.h"
@@ -46,17 +47,6 @@ WidthRule ruleArg(const Args& a, WidthRule fallback) {
   auto r = parseWidthRule(*v);
   if (!r || *r == WidthRule::Manual) throw UsageError("unknown width rule '" + *v + "'");
   return *r;
-}
-
-// Distance between the outer eye corners (3.12, 3.7): the face's own unit.
-double eyeCornerDistance(const Rig& rig, const Positions& rest) {
-  int a = -1, b = -1;
-  for (const auto& c : rig.correspondences) {
-    if (c.feature == kRightEyeOuter) a = c.vertex;
-    if (c.feature == kLeftEyeOuter) b = c.vertex;
-  }
-  if (a < 0 || b < 0) throw RigError("correspondences", "needs both outer eye corners to choose default widths");
-  return (rest.row(a) - rest.row(b)).norm();
 }
 
 void output(const Rig& rig, const std::string& out) {
@@ -105,24 +95,19 @@ int runInit(const Args& a) {
   auto corr = seedCorrespondences(mesh.vertexCount(), lm, !a.has("--no-eyelids"));
   const Positions rest = mesh.positions();
 
-  Rig probe;
-  probe.correspondences = corr;
-  const double eye = eyeCornerDistance(probe, rest);
-  KMeansOptions km;
-  km.influenceRadius = a.number("--influence", 0.2 * eye);
-  km.pinCentres = a.has("--pin-centres");
-  const double seed = a.number("--seed", 1);
-  if (seed < 0 || seed != double(std::uint64_t(seed))) throw UsageError("--seed expects a non-negative integer");
-  km.seed = std::uint64_t(seed);
-  if (km.influenceRadius < 0) throw UsageError("--influence must not be negative");
-
   Rig rig;
   const std::filesystem::path rigFile = out.empty() || out == "-" ? std::filesystem::path("rig.json") : std::filesystem::path(out);
   rig.mesh = MeshReference{rigMeshPathFor(meshPath, rigFile), meshHash(mesh), mesh.vertexCount()};
   rig.correspondences = std::move(corr);
-  rig.clustering = km;
-  rig.widthRule = ruleArg(a, WidthRule::Constant);
-  rig.widthOptions.constantSigma = a.number("--sigma", 0.09 * eye);
+  applyRecommendedSettings(rig, rest);
+  rig.clustering.influenceRadius = a.number("--influence", rig.clustering.influenceRadius);
+  if (rig.clustering.influenceRadius < 0) throw UsageError("--influence must not be negative");
+  rig.clustering.pinCentres = a.has("--pin-centres");
+  const double seed = a.number("--seed", 1);
+  if (seed < 0 || seed != double(std::uint64_t(seed))) throw UsageError("--seed expects a non-negative integer");
+  rig.clustering.seed = std::uint64_t(seed);
+  rig.widthRule = ruleArg(a, rig.widthRule);
+  rig.widthOptions.constantSigma = a.number("--sigma", rig.widthOptions.constantSigma);
   if (!(rig.widthOptions.constantSigma > 0)) throw UsageError("--sigma must be positive");
   reclusterRig(rig, rest);
   RbfDeformer(rest, rigBasis(rig, rest), rig.rbf);  // refuse to write a rig whose RBF cannot be solved

@@ -1,4 +1,6 @@
 #include "core/rig/compute_widths.h"
+#include "core/rig/recommended_settings.h"
+#include "core/rig/rig_error.h"
 #include "tests/rig/rig_test_util.h"
 
 #include <gtest/gtest.h>
@@ -84,6 +86,25 @@ TEST(ComputeWidths, TinyClusterFallsBackAndSaysSo) {
   EXPECT_NEAR(w[0].sigma, 2.0, 1e-12);
   EXPECT_EQ(w[1].rule, WidthRule::AverageDistance);  // cluster 1 is its feature point alone
   EXPECT_NEAR(w[1].sigma, 10.0, 1e-12);
+}
+
+TEST(RecommendedSettings, ScaleWithTheFace) {
+  const Positions rest = test::defaultAvatar().positions();
+  Rig rig;
+  rig.correspondences = test::defaultCorrespondences();
+  applyRecommendedSettings(rig, rest);
+  EXPECT_EQ(rig.widthRule, WidthRule::Constant);
+  EXPECT_NEAR(rig.widthOptions.constantSigma, 8.1, 1e-3);  // the eye corners are 90 units apart
+  EXPECT_NEAR(rig.clustering.influenceRadius, 18.0, 1e-3);
+  Rig big = rig;
+  applyRecommendedSettings(big, rest * 10.0);
+  EXPECT_NEAR(big.widthOptions.constantSigma, 10 * rig.widthOptions.constantSigma, 1e-9);
+  Rig noEyes;  // no eye corners yet: the bounding box stands in for the face size
+  noEyes.correspondences = {{0, 70}, {1, 107}};
+  EXPECT_FALSE(eyeCornerDistance(noEyes, rest));
+  applyRecommendedSettings(noEyes, rest);
+  EXPECT_GT(noEyes.widthOptions.constantSigma, 4.0);
+  EXPECT_LT(noEyes.widthOptions.constantSigma, 16.0);
 }
 
 }  // namespace
