@@ -20,6 +20,7 @@ endif()
 option(FC_BUILD_STUDIO "Build the Qt6 studio (needs Qt6 + VTK)" ON)
 option(FC_BUILD_TESTS "Build the tests" ON)
 option(FC_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
+option(FC_BUILD_FUZZERS "Build the libFuzzer targets of tests/fuzz (clang only)" OFF)
 
 # The core modules, in dependency order. A developer may build a subset
 # (-DFC_CORE_MODULES="mesh;pose") while another module is in progress.
@@ -60,6 +61,9 @@ if(FC_BUILD_TESTS)
   find_package(GTest REQUIRED)
   include(GoogleTest)
   add_subdirectory(tests)
+endif()
+if(FC_BUILD_FUZZERS AND CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+  add_subdirectory(tests/fuzz)
 endif()
 if(FC_BUILD_BENCHMARKS AND EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/bench/CMakeLists.txt")
   find_package(benchmark REQUIRED)

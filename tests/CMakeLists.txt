@@ -13,7 +13,14 @@ function(fc_add_gtest name)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "${name}")
 endfunction()
 
-foreach(module ${FC_CORE_MODULES} render cli ui deps)
+# render/ and ui/ test fc_render and the studio, which exist only with FC_BUILD_STUDIO.
+# deps/ comes after ui/: it checks the binaries the folders before it defined.
+if(FC_BUILD_STUDIO)
+  set(FC_TEST_DIRS ${FC_CORE_MODULES} render cli ui deps reliability)
+else()
+  set(FC_TEST_DIRS ${FC_CORE_MODULES} cli deps reliability)
+endif()
+foreach(module ${FC_TEST_DIRS})
   if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/${module}/CMakeLists.txt" AND (TARGET fc_${module} OR NOT module IN_LIST FC_ALL_CORE_MODULES))
     add_subdirectory(${module})
   endif()

@@ -2,6 +2,8 @@ fc_core_module(mesh
   avatar_mesh.cpp
   mesh_error.cpp
   load_avatar_mesh.cpp
+  check_connectivity.cpp
+  check_mesh_file.cpp
   save_avatar_mesh.cpp
   builtin_avatars.cpp)
 target_link_libraries(fc_mesh PUBLIC Eigen3::Eigen OpenMeshCore)

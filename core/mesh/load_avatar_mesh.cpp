@@ -1,7 +1,12 @@
 #include "core/mesh/load_avatar_mesh.h"
 
+#include "core/mesh/check_connectivity.h"
+#include "core/mesh/check_mesh_file.h"
+#include "core/mesh/guarded_importer.h"
+
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <fstream>
 #include <sstream>
 
@@ -62,6 +67,22 @@ bool textHasNonFiniteToken(const std::filesystem::path& p) {
   return false;
 }
 
+// OpenMesh's STL reader merges corners through an ordered map, where a NaN compares equal to
+// everything: NaN corners silently vanish into other vertices. Look for them in the file.
+bool stlHasNonFinite(const std::filesystem::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  char header[80];
+  std::uint32_t n = 0;
+  if (!in.read(header, 80) || !in.read(reinterpret_cast<char*>(&n), 4)) return false;
+  std::error_code ec;
+  if (std::filesystem::file_size(p, ec) != 84 + 50 * std::uintmax_t(n)) return textHasNonFiniteToken(p);  // ASCII STL
+  float tri[12];
+  for (std::uint32_t i = 0; i < n && in.read(reinterpret_cast<char*>(tri), sizeof tri) && in.ignore(2); ++i)
+    for (int k = 3; k < 12; ++k)  // skip the facet normal: only corners become vertices
+      if (!std::isfinite(tri[k])) return true;
+  return false;
+}
+
 }  // namespace
 
 const std::vector<std::string>& supportedMeshExtensions() {
@@ -80,21 +101,38 @@ AvatarMesh loadAvatarMesh(const std::filesystem::path& path) {
   if (std::filesystem::file_size(path, ec) == 0)
     throw MeshError(MeshErrorCode::ReadFailed, path, "file is empty");
 
+  if (const std::string why = meshFileProblem(path, ext); !why.empty())
+    throw MeshError(MeshErrorCode::ReadFailed, path, why);
+
   AvatarMesh out;
   out.sourcePath = std::filesystem::absolute(path);
   OpenMesh::IO::Options opt = OpenMesh::IO::Options::VertexTexCoord;
   bool ok = false;
+  std::size_t badRefs = 0;
   try {
-    ok = OpenMesh::IO::read_mesh(out.mesh, path.string(), opt);
+    // read_mesh() with a GuardedImporter in place of OpenMesh's unchecked one (see its header).
+    out.mesh.clear();
+    GuardedImporter importer(out.mesh, std::filesystem::file_size(path, ec));
+    ok = OpenMesh::IO::IOManager().read(path.string(), importer, opt);
+    badRefs = importer.badReferences();
+  } catch (const std::bad_alloc&) {
+    throw MeshError(MeshErrorCode::ReadFailed, path, "out of memory: the file declares more than can be loaded");
   } catch (const std::exception& e) {
     throw MeshError(MeshErrorCode::ReadFailed, path, e.what());
   }
   const bool text = ext == ".obj" || ext == ".off" || ext == ".ply";
-  if ((!ok || out.mesh.n_faces() == 0) && text && textHasNonFiniteToken(path))
+  if ((!ok || out.mesh.n_faces() == 0 || badRefs > 0) && text && textHasNonFiniteToken(path))
     throw MeshError(MeshErrorCode::NonFiniteCoordinates, path, "a coordinate is NaN or Inf");
+  if (ext == ".stl" && stlHasNonFinite(path))
+    throw MeshError(MeshErrorCode::NonFiniteCoordinates, path, "a corner coordinate is NaN or Inf");
   if (!ok) throw MeshError(MeshErrorCode::ReadFailed, path, "the reader rejected the content");
+  if (badRefs > 0)
+    throw MeshError(MeshErrorCode::ReadFailed, path,
+                    std::to_string(badRefs) + " reference(s) to vertices or faces the file does not have");
   if (out.mesh.n_faces() == 0)
     throw MeshError(MeshErrorCode::NoFaces, path, std::to_string(out.mesh.n_vertices()) + " vertices, 0 faces");
+  if (const std::string why = connectivityProblem(out.mesh); !why.empty())
+    throw MeshError(MeshErrorCode::ReadFailed, path, "inconsistent connectivity: " + why);
   for (auto v : out.mesh.vertices()) {
     const auto& p = out.mesh.point(v);
     if (!std::isfinite(p[0]) || !std::isfinite(p[1]) || !std::isfinite(p[2]))

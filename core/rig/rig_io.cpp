@@ -199,6 +199,8 @@ Rig readRig(const std::filesystem::path& path) {
   } catch (const json::exception& e) {
     throw RigError("", std::string("not valid JSON: ") + e.what(), path.string());
   }
+  // operator>> stops after the first value: text after it means a damaged or concatenated file.
+  if (!(in >> std::ws).eof()) throw RigError("", "not valid JSON: text after the end of the document", path.string());
   try {
     return rigFromJson(j);
   } catch (const RigError& e) {

@@ -1,0 +1,274 @@
+#include "core/mesh/check_mesh_file.h"
+
+#include <cstdint>
+#include <cstring>
+#include <fstream>
+#include <sstream>
+#include <vector>
+
+namespace fc {
+namespace {
+
+using Bytes = std::uintmax_t;
+
+// One PLY property: a scalar of `size` bytes, or a list (count of countSize bytes, then items).
+struct PlyProperty {
+  int size = 0;
+  bool list = false;
+  int countSize = 0;
+  bool countSigned = false;
+};
+struct PlyElement {
+  std::string name;
+  Bytes count = 0;
+  std::vector<PlyProperty> properties;
+};
+
+int plyScalarSize(const std::string& t, bool* isSigned = nullptr) {
+  static const struct { const char* name; int size; bool sign; } types[] = {
+      {"char", 1, true},    {"int8", 1, true},    {"uchar", 1, false},  {"uint8", 1, false},
+      {"short", 2, true},   {"int16", 2, true},   {"ushort", 2, false}, {"uint16", 2, false},
+      {"int", 4, true},     {"int32", 4, true},   {"uint", 4, false},   {"uint32", 4, false},
+      {"float", 4, true},   {"float32", 4, true}, {"double", 8, true},  {"float64", 8, true}};
+  for (const auto& e : types)
+    if (t == e.name) {
+      if (isSigned) *isSigned = e.sign;
+      return e.size;
+    }
+  return 0;
+}
+
+bool parseCount(const std::string& s, Bytes& out) {
+  if (s.empty() || s.size() > 12) return false;
+  out = 0;
+  for (char c : s) {
+    if (c < '0' || c > '9') return false;
+    out = out * 10 + Bytes(c - '0');
+  }
+  return true;
+}
+
+std::string trimmed(std::string s) {
+  while (!s.empty() && (s.back() == '\r' || s.back() == ' ' || s.back() == '\t')) s.pop_back();
+  return s;
+}
+
+// Reads a little/big-endian integer of n bytes; false at end of file.
+bool readInt(std::istream& in, int n, bool bigEndian, bool isSigned, long long& out) {
+  unsigned char b[8];
+  if (!in.read(reinterpret_cast<char*>(b), n)) return false;
+  std::uint64_t v = 0;
+  for (int i = 0; i < n; ++i) v |= std::uint64_t(b[bigEndian ? n - 1 - i : i]) << (8 * i);
+  if (isSigned && n < 8 && (v >> (8 * n - 1)) & 1) v |= ~std::uint64_t(0) << (8 * n);  // sign-extend
+  out = static_cast<long long>(v);
+  return true;
+}
+
+std::string plyProblem(std::istream& in, Bytes fileBytes) {
+  std::string line;
+  if (!std::getline(in, line) || trimmed(line) != "ply") return "does not start with 'ply'";
+  std::string format;
+  std::vector<PlyElement> elements;
+  bool ended = false;
+  for (int n = 2; !ended && n < 100000 && std::getline(in, line); ++n) {
+    std::istringstream ls(trimmed(line));
+    std::string key;
+    ls >> key;
+    const std::string at = "header line " + std::to_string(n) + ": ";
+    if (key == "end_header") {
+      ended = true;
+    } else if (key == "comment" || key == "obj_info" || key.empty()) {
+    } else if (key == "format") {
+      std::string version;
+      ls >> format >> version;
+      if (format != "ascii" && format != "binary_little_endian" && format != "binary_big_endian")
+        return at + "unknown format '" + format + "'";
+      // OpenMesh's header parser spins forever on a version that is not a number.
+      if (version != "1.0") return at + "unknown PLY version '" + version + "'";
+    } else if (key == "element") {
+      PlyElement e;
+      std::string count;
+      ls >> e.name >> count;
+      if (e.name.empty()) return at + "element without a name";
+      // Every record takes at least one byte, so no honest file declares more records than bytes.
+      if (!parseCount(count, e.count) || e.count > fileBytes)
+        return at + "element '" + e.name + "' declares an impossible count '" + count + "'";
+      elements.push_back(e);
+    } else if (key == "property") {
+      if (elements.empty()) return at + "property before any element";
+      std::string type, countType, itemType;
+      ls >> type;
+      PlyProperty p;
+      if (type == "list") {
+        ls >> countType >> itemType;
+        p.list = true;
+        p.countSize = plyScalarSize(countType, &p.countSigned);
+        p.size = plyScalarSize(itemType);
+        if (p.countSize == 0 || p.size == 0) return at + "unknown list type '" + countType + " " + itemType + "'";
+      } else {
+        p.size = plyScalarSize(type);
+        if (p.size == 0) return at + "unknown property type '" + type + "'";
+      }
+      std::string name;
+      if (!(ls >> name)) return at + "property without a name";
+      elements.back().properties.push_back(p);
+    } else {
+      return at + "unknown keyword '" + key + "'";
+    }
+  }
+  if (!ended) return "no end_header";
+  if (format.empty()) return "no format line";
+
+  const bool binary = format != "ascii";
+  const bool big = format == "binary_big_endian";
+  // Position kept by hand and records skipped with ignore(): tellg()/seekg() per record drop
+  // the stream buffer, which made this walk slower than OpenMesh's own read on large files.
+  Bytes pos = Bytes(std::max<std::streamoff>(0, in.tellg()));
+  const auto skip = [&](Bytes n) {
+    if (n > fileBytes - std::min(pos, fileBytes)) return false;
+    in.ignore(std::streamsize(n));
+    pos += n;
+    return bool(in);
+  };
+  for (const auto& e : elements) {
+    bool hasList = false;
+    Bytes recordBytes = 0;
+    for (const auto& p : e.properties) {
+      hasList |= p.list;
+      recordBytes += Bytes(p.list ? p.countSize : p.size);
+    }
+    const std::string cut = "element '" + e.name + "' is cut off (" + std::to_string(e.count) + " declared)";
+    if (binary && !hasList) {  // fixed-size records: skip them in one step
+      if (!skip(recordBytes * e.count)) return cut;
+      continue;
+    }
+    std::string tok;
+    for (Bytes r = 0; r < e.count; ++r) {
+      for (const auto& p : e.properties) {
+        long long items = 0;
+        if (binary) {
+          if (!p.list) {
+            if (!skip(Bytes(p.size))) return cut;
+            continue;
+          }
+          if (!readInt(in, p.countSize, big, p.countSigned, items)) return cut;
+          pos += Bytes(p.countSize);
+        } else {
+          if (!(in >> tok)) return cut;
+          if (!p.list) continue;
+          Bytes u = 0;
+          if (!parseCount(tok, u)) return "element '" + e.name + "' record " + std::to_string(r) + ": list length '" + tok + "'";
+          items = static_cast<long long>(u);
+        }
+        // A list longer than the bytes left is a lie, however it would be read.
+        if (items < 0 || Bytes(items) > fileBytes - std::min(pos, fileBytes))
+          return "element '" + e.name + "' record " + std::to_string(r) + " declares a list of " + std::to_string(items);
+        if (binary) {
+          if (!skip(Bytes(items) * Bytes(p.size))) return cut;
+        } else {
+          for (long long i = 0; i < items; ++i)
+            if (!(in >> tok)) return cut;
+        }
+      }
+    }
+  }
+  return {};
+}
+
+// OFF: "[ST][C][N][4][n]OFF [BINARY]", then vertex, face and edge counts.
+std::string offProblem(std::istream& in, Bytes fileBytes) {
+  std::string line;
+  do {
+    if (!std::getline(in, line)) return "no header";
+    line = trimmed(line);
+  } while (line.empty() || line[0] == '#');
+  std::istringstream hs(line);
+  std::string magic, binaryWord;
+  hs >> magic >> binaryWord;
+  if (magic.size() < 3 || magic.compare(magic.size() - 3, 3, "OFF") != 0) return "does not start with an OFF keyword";
+  const bool binary = binaryWord == "BINARY";
+  long long nv = 0, nf = 0;
+  if (binary) {
+    long long ne = 0;
+    if (!readInt(in, 4, false, true, nv) || !readInt(in, 4, false, true, nf) || !readInt(in, 4, false, true, ne))
+      return "header is cut off";
+  } else {
+    // The counts may follow on the keyword's line or on the next non-comment line.
+    std::string rest;
+    std::getline(hs >> std::ws, rest);
+    if (!binaryWord.empty()) rest = binaryWord + " " + rest;
+    while (trimmed(rest).empty() || rest[0] == '#') {
+      if (!std::getline(in, rest)) return "no vertex and face counts";
+    }
+    std::istringstream cs(rest);
+    if (!(cs >> nv >> nf)) return "no vertex and face counts";
+  }
+  if (nv < 0 || nf < 0 || Bytes(nv) > fileBytes || Bytes(nf) > fileBytes)
+    return "declares " + std::to_string(nv) + " vertices and " + std::to_string(nf) + " faces in " +
+           std::to_string(fileBytes) + " bytes";
+  if (binary) {
+    // Colour layouts of binary OFF vary; without them a vertex is xyz [+ normal] [+ uv] floats.
+    if (magic.find('C') != std::string::npos || magic.find('4') != std::string::npos || magic[0] == 'n') return {};
+    const int vertexBytes = 12 + (magic.find('N') != std::string::npos ? 12 : 0) +
+                            (magic.compare(0, 2, "ST") == 0 ? 8 : 0);
+    Bytes pos = Bytes(std::max<std::streamoff>(0, in.tellg())) + Bytes(nv) * Bytes(vertexBytes);
+    if (pos > fileBytes) return "vertices are cut off";
+    in.ignore(std::streamsize(Bytes(nv) * Bytes(vertexBytes)));
+    for (long long f = 0; f < nf; ++f) {
+      long long corners = 0;
+      if (!readInt(in, 4, false, true, corners)) return "face " + std::to_string(f) + " is cut off";
+      pos += 4;
+      if (corners < 0 || Bytes(corners) * 4 > fileBytes - std::min(pos, fileBytes))
+        return "face " + std::to_string(f) + " declares " + std::to_string(corners) + " corners";
+      in.ignore(std::streamsize(corners) * 4);
+      pos += Bytes(corners) * 4;
+    }
+    return {};
+  }
+  // ASCII: skip the vertex lines, then every face line must hold the corners it declares.
+  for (long long v = 0; v < nv;) {
+    if (!std::getline(in, line)) return "vertices are cut off";
+    line = trimmed(line);
+    if (!line.empty() && line[0] != '#') ++v;
+  }
+  for (long long f = 0; f < nf;) {
+    if (!std::getline(in, line)) return "faces are cut off (" + std::to_string(f) + " of " + std::to_string(nf) + ")";
+    line = trimmed(line);
+    if (line.empty() || line[0] == '#') continue;
+    std::istringstream fs(line);
+    long long corners = 0;
+    std::string tok;
+    if (!(fs >> corners)) return "face " + std::to_string(f) + " does not start with its corner count";
+    long long tokens = 0;
+    while (fs >> tok) ++tokens;
+    if (corners < 0 || corners > tokens) return "face " + std::to_string(f) + " declares " + std::to_string(corners) + " corners";
+    ++f;
+  }
+  return {};
+}
+
+// OBJ: OpenMesh asserts (abort) on a face corner with no vertex index ("f /2 /3 /4").
+std::string objProblem(std::istream& in) {
+  std::string line, tok;
+  for (long long n = 1; std::getline(in, line); ++n) {
+    std::istringstream ls(line);
+    if (!(ls >> tok) || tok != "f") continue;
+    while (ls >> tok)
+      if (tok[0] == '/') return "line " + std::to_string(n) + ": face corner '" + tok + "' has no vertex index";
+  }
+  return {};
+}
+
+}  // namespace
+
+std::string meshFileProblem(const std::filesystem::path& path, const std::string& ext) {
+  if (ext != ".ply" && ext != ".off" && ext != ".obj") return {};
+  std::error_code ec;
+  const Bytes bytes = std::filesystem::file_size(path, ec);
+  std::ifstream in(path, std::ios::binary);
+  if (!in || ec) return "cannot open";
+  if (ext == ".obj") return objProblem(in);
+  return ext == ".ply" ? plyProblem(in, bytes) : offProblem(in, bytes);
+}
+
+}  // namespace fc

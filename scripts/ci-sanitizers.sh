@@ -1,0 +1,102 @@
+#!/usr/bin/env bash
+# Face Cloner Studio — the sanitizer + fuzzing CI job (core only, no Qt/VTK):
+#   1. configures core + tests + tests/fuzz with clang, ASan + UBSan (any UB report aborts),
+#      FC_BUILD_STUDIO=OFF, FC_BUILD_BENCHMARKS=OFF, in build-asan/, and builds it;
+#   2. runs the core ctest suite under the sanitizers;
+#   3. runs every libFuzzer target of tests/fuzz for a bounded time on its seed corpus
+#      (tests/fuzz/corpus/<target>; new inputs go to a scratch copy, never into the repo),
+#      printing each target's executions.
+# Exits non-zero on any failing test, sanitizer report or fuzzer finding (crash, leak,
+# timeout, out-of-memory); the input that triggered a finding is kept in
+# <build>/fuzz-artifacts/ — add it to the target's corpus once fixed.
+#   scripts/ci-sanitizers.sh [--build-dir DIR] [--fuzz-seconds N] [--jobs N] [--modules "mesh;pose;..."]
+set -euo pipefail
+
+here=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
+build_dir="$here/build-asan"
+fuzz_seconds=20
+jobs=2
+modules=""   # empty: every core module (FC_CORE_MODULES' default)
+# Targets with a known finding that is not guarded yet (docs/reliability.md says which and why):
+# built, but not run here, so the job stays a regression gate. FC_FUZZ_SKIP="" runs them all.
+skip_targets=${FC_FUZZ_SKIP-fuzz_mesh_om}
+while [ $# -gt 0 ]; do
+  case "$1" in
+    --build-dir) build_dir=$2; shift ;;
+    --fuzz-seconds) fuzz_seconds=$2; shift ;;
+    --jobs) jobs=$2; shift ;;
+    --modules) modules=$2; shift ;;
+    -h|--help) sed -n '2,13p' "$0"; exit 0 ;;
+    *) echo "ci-sanitizers.sh: unknown option $1" >&2; exit 2 ;;
+  esac
+  shift
+done
+
+start=$(date +%s)
+command -v clang++ >/dev/null || { echo "ci-sanitizers.sh: clang++ not found (apt-get install clang)" >&2; exit 1; }
+# libFuzzer and the sanitizer runtimes are Debian's libclang-rt-<version>-dev.
+clang_major=$(clang++ -dumpversion | cut -d. -f1)
+if ! dpkg-query -W -f='${Status}' "libclang-rt-$clang_major-dev" 2>/dev/null | grep -q "install ok installed"; then
+  echo "ci-sanitizers.sh: installing libclang-rt-$clang_major-dev (libFuzzer, ASan, UBSan runtimes)"
+  sudo=""; [ "$(id -u)" -eq 0 ] || sudo=sudo
+  DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -q --no-install-recommends "libclang-rt-$clang_major-dev"
+fi
+if [ -x "$here/scripts/fetch-test-data.sh" ]; then
+  "$here/scripts/fetch-test-data.sh" "$here/tests/data/external"
+fi
+
+# -fno-sanitize-recover: UBSan otherwise prints and carries on, and the job would pass.
+flags="-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer"
+module_args=()
+[ -z "$modules" ] || module_args=(-DFC_CORE_MODULES="$modules")
+CC=clang CXX=clang++ cmake -S "$here" -B "$build_dir" -G Ninja \
+  -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+  -DCMAKE_C_FLAGS="$flags" -DCMAKE_CXX_FLAGS="$flags" \
+  -DCMAKE_EXE_LINKER_FLAGS="-fsanitize=address,undefined" \
+  -DFC_BUILD_STUDIO=OFF -DFC_BUILD_BENCHMARKS=OFF -DFC_BUILD_TESTS=ON -DFC_BUILD_FUZZERS=ON \
+  "${module_args[@]}" >/dev/null
+cmake --build "$build_dir" -j "$jobs"
+built=$(date +%s)
+echo "ci-sanitizers.sh: build took $(( built - start )) s"
+
+export ASAN_OPTIONS="detect_leaks=1:abort_on_error=1:strict_string_checks=1:detect_stack_use_after_return=1"
+export UBSAN_OPTIONS="halt_on_error=1:print_stacktrace=1"
+ctest --test-dir "$build_dir" --output-on-failure --timeout 600 -j "$jobs"
+tested=$(date +%s)
+echo "ci-sanitizers.sh: sanitized ctest took $(( tested - built )) s"
+
+# Fuzzing: each target for fuzz_seconds on a scratch copy of its seed corpus.
+# -rss_limit_mb/-malloc_limit_mb make an input that makes the loader allocate without
+# bound a finding, not a machine that swaps; -timeout does the same for one that hangs.
+artifacts="$build_dir/fuzz-artifacts"
+mkdir -p "$artifacts"
+failed=0
+report=()
+for fuzzer in "$build_dir"/tests/fuzz/fuzz_*; do
+  name=$(basename "$fuzzer")
+  [ "$name" != fuzz_make_seeds ] && [ -f "$fuzzer" ] && [ -x "$fuzzer" ] || continue
+  if [[ " $skip_targets " == *" $name "* ]]; then
+    report+=("$(printf '%-16s %10s' "$name" "skipped (known open finding, see docs/reliability.md)")")
+    continue
+  fi
+  seeds="$here/tests/fuzz/corpus/$name"
+  work="$build_dir/fuzz-corpus/$name"
+  rm -rf "$work"; mkdir -p "$work"
+  log="$build_dir/fuzz-$name.log"
+  status=ok
+  "$fuzzer" -max_total_time="$fuzz_seconds" -timeout=10 -rss_limit_mb=2048 -malloc_limit_mb=1024 \
+    -print_final_stats=1 -artifact_prefix="$artifacts/$name-" "$work" "$seeds" >"$log" 2>&1 || status=FINDING
+  execs=$(sed -n 's/^stat::number_of_executed_units: *//p' "$log" | tail -1)
+  seeds_n=$(find "$seeds" -type f | wc -l)
+  corpus_n=$(( $(find "$work" -type f | wc -l) + seeds_n ))
+  report+=("$(printf '%-16s %10s execs  %4s seeds  %5s corpus  %s' "$name" "${execs:-?}" "$seeds_n" "$corpus_n" "$status")")
+  if [ "$status" != ok ]; then
+    failed=1
+    echo "ci-sanitizers.sh: $name found a problem; its log ($log) ends:"
+    tail -40 "$log"
+  fi
+done
+echo "ci-sanitizers.sh: fuzzing, ${fuzz_seconds} s per target:"
+printf '  %s\n' "${report[@]}"
+echo "ci-sanitizers.sh: total $(( $(date +%s) - start )) s"
+exit $failed

@@ -1,0 +1,48 @@
+# tests/fuzz: libFuzzer targets for the mesh loaders and the rig JSON reader, with their
+# seed corpora in corpus/<target>/. Included from the top level only with
+# FC_BUILD_FUZZERS=ON and clang. Run one with e.g.
+#   build-fuzz/tests/fuzz/fuzz_rig_json -max_total_time=60 tests/fuzz/corpus/fuzz_rig_json
+# (scripts/ci-sanitizers.sh does a short bounded run of every target).
+#
+# libFuzzer steers by coverage, so the code under test (not only the harness) must carry
+# the coverage hooks: the core libraries the targets reach get -fsanitize=fuzzer-no-link.
+# Those hooks need a sanitizer runtime at link time, so the same libraries also carry
+# ASan + UBSan and pass them on to everything that links them (tests and CLI included):
+# a fuzzing build is always a sanitizer build.
+set(FC_FUZZ_SANITIZERS -fsanitize=address,undefined -fno-omit-frame-pointer)
+set(FC_FUZZ_CORPUS_DIR "${CMAKE_CURRENT_SOURCE_DIR}/corpus" CACHE INTERNAL "seed corpora of tests/fuzz")
+
+foreach(lib fc_mesh fc_features fc_rig)
+  if(TARGET ${lib})
+    target_compile_options(${lib} PRIVATE -fsanitize=fuzzer-no-link ${FC_FUZZ_SANITIZERS})
+    target_link_options(${lib} INTERFACE ${FC_FUZZ_SANITIZERS})
+  endif()
+endforeach()
+
+# fc_add_fuzzer(<name> SOURCES ... LIBS ... [DEFINITIONS ...])
+function(fc_add_fuzzer name)
+  cmake_parse_arguments(F "" "" "SOURCES;LIBS;DEFINITIONS" ${ARGN})
+  add_executable(${name} ${F_SOURCES})
+  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR})
+  target_link_libraries(${name} PRIVATE ${F_LIBS})
+  target_compile_definitions(${name} PRIVATE ${F_DEFINITIONS})
+  target_compile_options(${name} PRIVATE -fsanitize=fuzzer ${FC_FUZZ_SANITIZERS})
+  target_link_options(${name} PRIVATE -fsanitize=fuzzer ${FC_FUZZ_SANITIZERS})
+endfunction()
+
+if(TARGET fc_mesh)
+  foreach(format obj ply off stl om)
+    fc_add_fuzzer(fuzz_mesh_${format} SOURCES fuzz_mesh_loader.cpp LIBS fc_mesh
+                  DEFINITIONS FC_FUZZ_MESH_EXT=".${format}")
+  endforeach()
+endif()
+if(TARGET fc_rig)
+  fc_add_fuzzer(fuzz_rig_json SOURCES fuzz_rig_json.cpp LIBS fc_rig)
+endif()
+
+# Regenerates the binary mesh seeds and the valid rig seeds (see make_seeds.cpp); not a test.
+if(TARGET fc_rig)
+  add_executable(fuzz_make_seeds make_seeds.cpp)
+  target_include_directories(fuzz_make_seeds PRIVATE ${PROJECT_SOURCE_DIR})
+  target_link_libraries(fuzz_make_seeds PRIVATE fc_rig)
+endif()
