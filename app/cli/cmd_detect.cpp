@@ -160,6 +160,10 @@ int runEval(const Args& args) {
             << ev.detectedCount() << "/" << ev.faces.size() << " faces (" << 100 * ev.detectionRate() << "%), "
             << ev.falsePositives << " false positives in " << ev.images << " images, eyes aligned on " << eyes
             << "\n";
+  for (const auto& f : ev.faces)
+    if (!f.detected)
+      std::cout << "missed: box " << f.truthBox.x << " " << f.truthBox.y << " " << f.truthBox.width << " "
+                << f.truthBox.height << (f.frontal ? " (frontal)" : " (turned)") << "\n";
   for (bool fr : {false, true}) {
     const auto per = ev.meanErrorPerPoint(fr);
     std::cout << (fr ? "frontal" : "all") << " (" << (fr ? frontal : int(ev.faces.size())) << " faces): mean "

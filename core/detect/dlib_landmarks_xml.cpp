@@ -11,11 +11,22 @@ namespace fc {
 
 namespace {
 
-// Attribute value of a tag (single or double quotes), empty if absent.
+// Attribute value of a tag (single or double quotes), empty if absent. A plain scan, not a
+// regex: it runs for every attribute of thousands of <part> tags.
 std::string attr(const std::string& tag, const std::string& name) {
-  const std::regex re("\\b" + name + "\\s*=\\s*['\"]([^'\"]*)['\"]");
-  std::smatch m;
-  return std::regex_search(tag, m, re) ? m[1].str() : std::string();
+  for (size_t at = tag.find(name); at != std::string::npos; at = tag.find(name, at + 1)) {
+    const bool wordStart = at > 0 && (tag[at - 1] == ' ' || tag[at - 1] == '\t' || tag[at - 1] == '\n');
+    size_t i = at + name.size();
+    while (i < tag.size() && tag[i] == ' ') ++i;
+    if (!wordStart || i >= tag.size() || tag[i] != '=') continue;
+    ++i;
+    while (i < tag.size() && tag[i] == ' ') ++i;
+    if (i >= tag.size() || (tag[i] != '\'' && tag[i] != '"')) continue;
+    const size_t end = tag.find(tag[i], i + 1);
+    if (end == std::string::npos) return {};
+    return tag.substr(i + 1, end - i - 1);
+  }
+  return {};
 }
 
 int intAttr(const std::string& tag, const std::string& name) {

@@ -57,7 +57,7 @@ TEST(DlibFaces, CascadeDetectsNearlyAllAndPlacesThePoints) {
   std::cout << "cascade: detection " << ev.detectionRate() << ", false positives " << ev.falsePositives
             << ", 12-point error/IOD mean " << ev.meanError() << " (frontal " << ev.meanError(true) << ", worst "
             << ev.worstError(true) << "), proportions only " << boxOnly.meanError() << "\n";
-  // Measured 24/25 (the miss is a face turned ~60° away). The accuracy goal
+  // Measured 24/25 (the miss is a small, blurry 37-px face). The accuracy goal
   // (≤ 5% mean, ≤ 10% worst) is NOT reached (docs/detection.md): these bounds pin what is
   // measured now so a regression fails.
   EXPECT_GE(ev.detectionRate(), 0.92);
@@ -71,12 +71,12 @@ TEST(DlibFaces, CascadeDetectsNearlyAllAndPlacesThePoints) {
 TEST(DlibFaces, SkinPcaDetectorIsMeasuredToo) {
   FC_REQUIRE_FILE(test::dlibDir() / "testing_with_face_landmarks.xml");
   auto det = SkinPcaFaceDetector::fromResources();
-  const auto ev = evaluateLandmarks(testingSet(), det);
+  const auto ev = evaluateLandmarks(testingSet(), det, {false, false, false, false});
   std::cout << "skin-pca: detection " << ev.detectionRate() << ", false positives " << ev.falsePositives << "\n";
-  // One person's skin and face, 30-px faces: it finds few. The cascade is the default.
+  // One person's skin and face, 30-px faces: it finds few (measured 4/25, against the
+  // cascade's 24/25 above), which is why the cascade is the default.
   EXPECT_GT(ev.detectionRate(), 0.0);
-  auto cascade = smallFaceCascade();
-  EXPECT_LT(ev.detectionRate(), evaluateLandmarks(testingSet(), cascade).detectionRate());
+  EXPECT_LT(ev.detectionRate(), 0.5);
 }
 
 }  // namespace
