@@ -44,7 +44,10 @@ chmod 0777 "$tmp"
 fetch() {  # fetch <package> <path inside the package> <subdir> <files...>
   pkg=$1; src=$2; sub=$3; shift 3
   echo "fetch-test-data: apt-get download $pkg"
-  (cd "$tmp" && apt-get download "$pkg" >/dev/null)
+  if ! (cd "$tmp" && apt-get download "$pkg" >/dev/null); then
+    echo "fetch-test-data: apt-get download $pkg failed (run apt-get update first?)" >&2
+    exit 1
+  fi
   deb=$(ls "$tmp"/"${pkg}"_*.deb)
   echo "fetch-test-data: extracting $(basename "$deb") (not installing it)"
   mkdir -p "$tmp/x-$pkg"
