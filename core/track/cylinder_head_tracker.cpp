@@ -31,8 +31,8 @@ TrackResult CylinderHeadTracker::initialise(const cv::Mat& frame, const cv::Rect
   pose_ = fit.pose;
   const TrackingPyramid pyr =
       buildTrackingPyramid(frame, camera_, opt_.pyramidLevels, projectedFaceRect(cylinder_, pose_, camera_, 4));
-  keyFrame_ = sampleCylinderTemplate(pyr, cylinder_, pose_, opt_.templ);
-  if (keyFrame_.empty()) throw std::invalid_argument("CHM: the face box gives no template (outside the image?)");
+  keyFrames_ = {sampleCylinderTemplate(pyr, cylinder_, pose_, opt_.templ)};
+  if (keyFrames_[0].empty()) throw std::invalid_argument("CHM: the face box gives no template (outside the image?)");
   adoptTemplate(pyr, pose_);
   lost_ = false;
   initialised_ = true;
@@ -76,13 +76,19 @@ TrackResult CylinderHeadTracker::track(const cv::Mat& frame) {
   // Re-registration against the key frame: its appearance carries no accumulated error,
   // so near its pose the pose is taken from it when it matches at least as well. Only the
   // finer levels: the frame-to-frame result is already within a pixel or two.
-  if (opt_.reregister && rotationErrorDeg(reg.pose, keyFrame_.pose) < opt_.keyFrameMaxAngleDeg) {
+  const CylinderTemplate* key = nullptr;
+  double keyAngle = 1e9;
+  for (const auto& k : keyFrames_) {
+    const double a = rotationErrorDeg(reg.pose, k.pose);
+    if (a < keyAngle) keyAngle = a, key = &k;
+  }
+  if (opt_.reregister && keyAngle < opt_.keyFrameMaxAngleDeg) {
     RegistrationOptions ro = opt_.registration;
     ro.coarsestLevel = 1;
-    const RegistrationResult key = registerTemplate(keyFrame_, pyr, reg.pose, ro);
-    if (key.visibleFraction >= opt_.minVisible &&
-        key.quality >= std::max(opt_.keyFrameMinQuality, reg.quality - opt_.keyFrameMaxQualityDrop)) {
-      reg.pose = key.pose;
+    const RegistrationResult kr = registerTemplate(*key, pyr, reg.pose, ro);
+    if (kr.visibleFraction >= opt_.minVisible &&
+        kr.quality >= std::max(opt_.keyFrameMinQuality, reg.quality - opt_.keyFrameMaxQualityDrop)) {
+      reg.pose = kr.pose;
       out.reregistered = true;
     }
   }
@@ -95,6 +101,11 @@ TrackResult CylinderHeadTracker::track(const cv::Mat& frame) {
   } else if (opt_.dynamicTemplate) {
     adoptTemplate(pyr, pose_, opt_.excludeOutliers ? reg.outlierPixels : std::vector<cv::Point2f>{});
     ++updates_;
+  }
+  if (out.reregistered && !out.occluded && opt_.keyFrameSpacingDeg > 0 && int(keyFrames_.size()) < opt_.maxKeyFrames) {
+    double nearest = 1e9;
+    for (const auto& k : keyFrames_) nearest = std::min(nearest, rotationErrorDeg(pose_, k.pose));
+    if (nearest >= opt_.keyFrameSpacingDeg) keyFrames_.push_back(sampleCylinderTemplate(pyr, cylinder_, pose_, opt_.templ));
   }
   return out;
 }
@@ -118,7 +129,7 @@ TrackResult CylinderHeadTracker::tryRecover(const cv::Mat& frame) {
   const TrackingPyramid pyr = buildTrackingPyramid(frame, camera_, opt_.pyramidLevels, searchBox);
   RegistrationResult best;
   for (const HeadPose& s : seeds) {
-    for (const CylinderTemplate* t : {&keyFrame_, &lastGood_}) {
+    for (const CylinderTemplate* t : {&keyFrames_.front(), &lastGood_}) {
       const RegistrationResult r = registerTemplate(*t, pyr, s, opt_.registration);
       if (r.visibleFraction >= opt_.minVisible && r.quality > best.quality) best = r;
     }

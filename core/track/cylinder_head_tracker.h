@@ -40,6 +40,10 @@ struct ChmOptions {
   // previous frame's template (which, one frame old, nearly always matches better).
   double keyFrameMinQuality = 0.7;
   double keyFrameMaxQualityDrop = 0.15;
+  // More key frames (Xiao et al.): a frame whose pose was just confirmed against a key frame,
+  // at least this far in rotation from every key frame, becomes one (0 = only the first).
+  double keyFrameSpacingDeg = 0;
+  int maxKeyFrames = 16;
   int searchMarginPx = 40;          // level-0 pixels the head may move between frames
 };
 
@@ -55,7 +59,8 @@ class CylinderHeadTracker : public HeadTracker {
   std::string name() const override { return "chm"; }
 
   const ChmOptions& options() const { return opt_; }
-  const HeadPose& referencePose() const { return keyFrame_.pose; }
+  const HeadPose& referencePose() const { return keyFrames_.front().pose; }
+  int keyFrameCount() const { return int(keyFrames_.size()); }
   // How many frames' regions became the template (dynamic updates) and how many times the
   // last good template was restored instead (rollbacks): observable for tests and views.
   int templateUpdates() const { return updates_; }
@@ -69,7 +74,7 @@ class CylinderHeadTracker : public HeadTracker {
   PinholeCamera camera_;
   ChmOptions opt_;
   CylinderModel cylinder_;
-  CylinderTemplate keyFrame_;  // reference key frame (the first frame)
+  std::vector<CylinderTemplate> keyFrames_;  // [0] = the reference (first frame)
   CylinderTemplate current_;   // the template the next frame is registered to
   CylinderTemplate lastGood_;  // restored on occlusion
   HeadPose pose_;              // last estimate (last good one while lost)

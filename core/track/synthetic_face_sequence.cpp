@@ -153,9 +153,10 @@ SyntheticCase makeSyntheticCase(const std::string& name, const ProjectedFace& fa
     else if (name == "pitch") e.pitch = 30 * s;
     else if (name == "roll") e.roll = 30 * s;
     else if (name == "depth") t.z() += 150 * s;  // back and forth
-    else if (name == "combined") {
-      e = {30 * s, 15 * std::sin(2 * M_PI * k / n + 1.0), 15 * s2};
-      t += Eigen::Vector3d(30 * s2, 15 * s, 60 * std::sin(2 * M_PI * k / n + 2.0));
+    else if (name == "combined") {  // all six at once, starting frontal like every case
+      const double s3 = std::sin(6 * M_PI * k / n);
+      e = {30 * s, 15 * s3, 15 * s2};
+      t += Eigen::Vector3d(30 * s2, 15 * s, 60 * s3);
     } else if (name == "lighting") {
       e.yaw = 20 * s;
       c.lightGain[k] = 1.0 - 0.4 * ramp;
