@@ -11,6 +11,7 @@
 #include "core/detect/landmark_evaluation.h"
 
 #include <chrono>
+#include <filesystem>
 #include <fstream>
 #include <iomanip>
 #include <iostream>
@@ -33,14 +34,16 @@ const char* kUsage =
     "Find faces and place the 12 MPEG-4 feature points (+4 eyelid points) in each. Prints one\n"
     "line per face: frame, box, score, then the points with their confidence. --draw writes the\n"
     "first frame with boxes and points drawn; --json writes everything. For a video, every frame\n"
-    "is processed (up to --max-frames) and the number of frames with a face is reported.\n\n"
+    "is processed (up to --max-frames) and the number of frames with a face is reported.\n"
+    "Exit status 1 when no frame had a face.\n\n"
     "Stages of the feature points can be switched for comparison: --no-eyes (eye cascade\n"
     "alignment), --no-eye-match and --no-mouth (part templates), --brows (brow templates, off\n"
     "by default). --cascade picks another OpenCV cascade (path relative to /usr/share/opencv4).\n\n"
     "eval measures on dlib-style annotations (68 iBUG points per face): detection rate and\n"
     "point errors normalised by the inter-ocular distance.\n"
-    "train rebuilds resources/detect (skin model and average face from the astronaut photo; the\n"
-    "mean shape from dlib's training annotations, see scripts/fetch-test-data.sh).\n";
+    "train rebuilds resources/detect (skin model, average face and part templates from the\n"
+    "astronaut photo; the mean shape from dlib's training annotations, see\n"
+    "scripts/fetch-test-data.sh).\n";
 
 std::unique_ptr<FaceDetector> makeDetector(const Args& a);
 
@@ -90,6 +93,8 @@ int runDetectFile(const Args& args) {
   opts.refineBrows = args.has("--brows");
   auto detector = makeDetector(args);
 
+  // Checked first: OpenCV would otherwise try every video backend and log each failure.
+  if (!std::filesystem::is_regular_file(input)) throw std::runtime_error("no such file: " + input);
   cv::Mat first = cv::imread(input, cv::IMREAD_COLOR);
   cv::VideoCapture video;
   if (first.empty()) {
