@@ -86,6 +86,7 @@ bool FaceAnalyser::start(const SourceFrame& frame, Analysis& a) {
   iodMm_ = faceInterOcularMm(*face_, neutralStab_);
   face_->warp(grey_, neutralPose_, stab_);
   features_.reset(stab_, neutralStab_);
+  neutralImage_ = stab_.clone();
   calibration_.setFrames(opt_.calibrationFrames);
   calibration_.restart();
   filter_.reset();
@@ -144,7 +145,7 @@ Analysis FaceAnalyser::analyse(const SourceFrame& frame, bool smoothing, const O
   }
 
   t0 = std::chrono::steady_clock::now();
-  if (!first) face_->warp(grey_, a.pose, stab_);
+  if (!first) face_->warp(grey_, a.pose, stab_, opt_.occlusionFill ? &neutralImage_ : nullptr);
   const auto& tracked = first ? features_.points() : features_.track(stab_);
   a.featuresMs = msSince(t0);
 

@@ -47,6 +47,11 @@ struct AnalyserOptions {
   // moves them), so their mean δv is taken as that residual rigid motion and subtracted
   // from every point. Off: δv is exactly eq. 16 on the tracker's pose.
   bool removeResidualMotion = true;
+  // Face-prior pixels hidden at the current pose (behind the nose) show the neutral template
+  // instead of whatever covers them (StabilisedFace::warp's fill). Off by default: measured,
+  // it helps a little on fc_render frames (yaw ±30° cross-talk 1.87 → 1.74 % IOD) and hurts on
+  // core/track's drawn face (face_analyser_test's turn: 2.4 % instead of < 2 %).
+  bool occlusionFill = false;
   // Ground-truth runs only: take the pose from SourceFrame::truePose instead of the tracker,
   // with this cylinder (so the feature stage is measured apart from the pose stage).
   bool poseFromTruth = false;
@@ -96,7 +101,7 @@ class FaceAnalyser {
   double iodMm_ = 0;
   FeatureTable lastDv_ = zeroFeatureTable();
   double lastT_ = 0;
-  cv::Mat grey_, stab_;
+  cv::Mat grey_, stab_, neutralImage_;
 };
 
 }  // namespace fc

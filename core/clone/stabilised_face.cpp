@@ -16,8 +16,9 @@ constexpr float kNaN = std::numeric_limits<float>::quiet_NaN();
 // space: the triangles are 2–6 px, where the perspective error is far below a pixel).
 // Hand-written because OpenCV has no z-buffer and VTK is not allowed in core/.
 int rasterisePrior(const Positions& camVerts, const Triangles& tris, const PinholeCamera& cam, const cv::Point2d& origin,
-                   double scale, cv::Mat& camPts) {
-  cv::Mat depth(camPts.size(), CV_32F, cv::Scalar(std::numeric_limits<float>::infinity()));
+                   double scale, cv::Mat& camPts, cv::Mat& depth, bool depthOnly = false) {
+  depth.create(camPts.size(), CV_32F);
+  depth.setTo(cv::Scalar(std::numeric_limits<float>::infinity()));
   std::vector<Eigen::Vector2d> q(size_t(camVerts.rows()));
   for (int i = 0; i < camVerts.rows(); ++i) {
     const Eigen::Vector2d p = cam.project(camVerts.row(i).transpose());
@@ -45,7 +46,7 @@ int rasterisePrior(const Positions& camVerts, const Triangles& tris, const Pinho
         if (X.z() >= d) continue;
         if (!std::isfinite(d)) ++covered;
         d = float(X.z());
-        camPts.at<cv::Vec3f>(y, x) = cv::Vec3f(float(X.x()), float(X.y()), float(X.z()));
+        if (!depthOnly) camPts.at<cv::Vec3f>(y, x) = cv::Vec3f(float(X.x()), float(X.y()), float(X.z()));
       }
   }
   return covered;
@@ -69,7 +70,11 @@ StabilisedFace::StabilisedFace(const CylinderModel& cylinder, const HeadPose& ne
     const Eigen::Vector3d front = neutralPose.apply(Eigen::Vector3d(0, 0, -cylinder.radius));
     const PlacedPrior placed = placePrior(*prior, neutralPoints, camera, front.z());
     priorRmsPx_ = placed.rmsPx;
-    priorPixels_ = rasterisePrior(placed.cameraVertices, prior->triangles, camera, origin_, scale_, camPts);
+    cv::Mat depth;
+    priorPixels_ = rasterisePrior(placed.cameraVertices, prior->triangles, camera, origin_, scale_, camPts, depth);
+    // Kept for the visibility test of later frames, in the head frame.
+    priorHead_ = (placed.cameraVertices.rowwise() - neutralPose.translation.transpose()) * neutralPose.R();
+    priorTris_ = prior->triangles;
   }
   head_.create(size_, CV_32FC3);
   const Eigen::Matrix3d Rt = neutralPose.R().transpose();
@@ -87,6 +92,7 @@ StabilisedFace::StabilisedFace(const CylinderModel& cylinder, const HeadPose& ne
         head_.at<cv::Vec3f>(y, x) = cv::Vec3f(float(X->x()), float(X->y()), float(X->z()));
         validIdx_.push_back(y * size_.width + x);
         validPts_.emplace_back(X->cast<float>());
+        onPrior_.push_back(std::isfinite(c[0]));
       } else {
         head_.at<cv::Vec3f>(y, x) = cv::Vec3f(kNaN, kNaN, kNaN);
       }
@@ -120,7 +126,7 @@ cv::Point2f StabilisedFace::imagePoint(const Eigen::Vector3d& X, const HeadPose&
   return {float(p.x()), float(p.y())};
 }
 
-void StabilisedFace::warp(const cv::Mat& grey, const HeadPose& pose, cv::Mat& out) const {
+void StabilisedFace::warp(const cv::Mat& grey, const HeadPose& pose, cv::Mat& out, const cv::Mat* fill) const {
   mapX_.create(size_, CV_32F);
   mapY_.create(size_, CV_32F);
   mapX_.setTo(-1);
@@ -137,6 +143,36 @@ void StabilisedFace::warp(const cv::Mat& grey, const HeadPose& pose, cv::Mat& ou
     my[validIdx_[i]] = fy * c.y() / c.z() + cy;
   }
   cv::remap(grey, out, mapX_, mapY_, cv::INTER_LINEAR, cv::BORDER_CONSTANT, cv::Scalar(0));
+  if (!fill || priorHead_.rows() == 0 || fill->size() != size_ || fill->type() != out.type()) return;
+
+  // Visibility: the face prior is z-buffered at this pose over the face's image region; a
+  // surface point more than kOcclusionMm behind the nearest surface on its ray is hidden
+  // (the far flank of the nose at 30° of yaw) and takes the neutral template's value, so LK
+  // sees "no change" there instead of the nose's edge sliding over the cheek.
+  constexpr float kOcclusionMm = 3.0f;
+  const Positions camV = (priorHead_ * pose.R().transpose()).rowwise() + pose.translation.transpose();
+  double x0 = 1e9, y0 = 1e9, x1 = -1e9, y1 = -1e9;
+  for (int i = 0; i < camV.rows(); ++i) {
+    const Eigen::Vector2d q = cam_.project(camV.row(i).transpose());
+    x0 = std::min(x0, q.x()); y0 = std::min(y0, q.y()); x1 = std::max(x1, q.x()); y1 = std::max(y1, q.y());
+  }
+  const cv::Point2d o(std::floor(x0) - 1, std::floor(y0) - 1);
+  const cv::Size zs(int(x1 - o.x) + 3, int(y1 - o.y) + 3);
+  if (zs.width <= 0 || zs.height <= 0 || zs.area() > 4 * cam_.width * cam_.height) return;
+  zScratch_.create(zs, CV_32FC3);
+  rasterisePrior(camV, priorTris_, cam_, o, 1.0, zScratch_, zBuffer_, true);
+  uchar* po = out.ptr<uchar>();
+  const uchar* pf = fill->ptr<uchar>();
+  for (size_t i = 0; i < validIdx_.size(); ++i) {
+    if (!onPrior_[i]) continue;
+    const int k = validIdx_[i];
+    const float u = mx[k], v = my[k];
+    if (u < 0) continue;
+    const int zx = int(std::lround(u - o.x)), zy = int(std::lround(v - o.y));
+    if (zx < 0 || zy < 0 || zx >= zs.width || zy >= zs.height) continue;
+    const float z = (R * validPts_[i] + t).z();
+    if (z > zBuffer_.at<float>(zy, zx) + kOcclusionMm) po[k] = pf[k];
+  }
 }
 
 }  // namespace fc

@@ -45,8 +45,10 @@ class StabilisedFace {
   cv::Point2f imagePoint(const Eigen::Vector3d& headPoint, const HeadPose& pose) const;
 
   // `grey` (8-bit, the camera's size) taken at `pose` → the stabilised image (CV_8U, size()).
-  // Surface points that fall behind the camera or outside the image come out black.
-  void warp(const cv::Mat& grey, const HeadPose& pose, cv::Mat& out) const;
+  // Surface points that fall behind the camera or outside the image come out black. With
+  // `fill` (a stabilised image, normally the neutral one), face-prior points hidden at this
+  // pose by a nearer part of the face take fill's value instead (self-occlusion).
+  void warp(const cv::Mat& grey, const HeadPose& pose, cv::Mat& out, const cv::Mat* fill = nullptr) const;
 
   bool usesShapePrior() const { return priorPixels_ > 0; }
   double priorFitRmsPx() const { return priorRmsPx_; }
@@ -60,7 +62,10 @@ class StabilisedFace {
   cv::Mat head_;        // CV_32FC3 head-frame points, NaN where invalid
   std::vector<int> validIdx_;  // row-major indices of the valid pixels (the warp's work list)
   std::vector<Eigen::Vector3f> validPts_;
-  mutable cv::Mat mapX_, mapY_;  // warp scratch (the warp runs on one thread)
+  std::vector<bool> onPrior_;  // per valid pixel: its point is on the face prior (not the cylinder)
+  Positions priorHead_;        // the placed prior's vertices, head frame (for the visibility test)
+  Triangles priorTris_;
+  mutable cv::Mat mapX_, mapY_, zScratch_, zBuffer_;  // warp scratch (the warp runs on one thread)
   int priorPixels_ = 0;
   double priorRmsPx_ = 0;
 };
