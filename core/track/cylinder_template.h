@@ -31,8 +31,9 @@ struct TemplateOptions {
   // unit circle. It keeps the box corners (background, hair) out of the template.
   double thetaMaxDeg = 75;
   // The oval's vertical half-axis as a share of the half height: the forehead top and the
-  // chin recede from any vertical cylinder, and leaving them out halved the yaw→pitch
-  // coupling on the astronaut face (measured, docs/head-pose.md).
+  // chin recede from any vertical cylinder; leaving them out cut the yaw→pitch coupling on
+  // the astronaut yaw case from 3.7° to 3.0° mean (320×240). 0.6 cut it further in that
+  // one case but was not measured on the others, so the milder 0.8.
   double heightFraction = 0.8;
 };
 
