@@ -53,6 +53,8 @@ int runTrack(const std::vector<std::string>& argv) {
   const double focal = args.number("--focal", 0);
   const double faceWidth = args.number("--face-width", 150);
   if (focal < 0 || faceWidth <= 0) throw UsageError("--focal and --face-width must be positive");
+  const std::optional<cv::Rect> givenBox =
+      args.value("--box") ? std::optional<cv::Rect>(parseBox(*args.value("--box"))) : std::nullopt;
 
   cv::VideoCapture cap(args.positional()[0]);
   if (!cap.isOpened()) throw std::runtime_error("cannot open '" + args.positional()[0] + "'");
@@ -79,8 +81,8 @@ int runTrack(const std::vector<std::string>& argv) {
     std::cerr << "track: no face detector (" << e.what() << ")\n";
   }
   cv::Rect box;
-  if (const auto b = args.value("--box")) {
-    box = parseBox(*b);
+  if (givenBox) {
+    box = *givenBox;
   } else if (detector) {
     const auto faces = detector->detect(frame);
     if (!faces.empty()) box = cv::Rect(faces[0].box);

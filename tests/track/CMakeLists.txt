@@ -6,6 +6,11 @@ fc_add_gtest(fc_track_tests
     chm_tracker_test.cpp
   LIBS fc_track)
 
+# The command line end to end (runs the built facecloner).
+fc_add_gtest(fc_track_cli_tests SOURCES track_cli_test.cpp LIBS fc_track)
+add_dependencies(fc_track_cli_tests facecloner)
+target_compile_definitions(fc_track_cli_tests PRIVATE FC_FACECLONER_EXE="$<TARGET_FILE:facecloner>")
+
 # On frames from the VTK ground-truth renderer: only when it is built (FC_BUILD_STUDIO=ON),
 # and under an X display (`xvfb-run -a ctest`).
 if(TARGET fc_render)

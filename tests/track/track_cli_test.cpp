@@ -1,0 +1,82 @@
+// `facecloner track` end to end: an image sequence in, poses.csv out (header and one row per
+// frame as the issue specifies), accuracy printed against a truth file; bad usage exits 2.
+#include "core/mesh/builtin_avatars.h"
+#include "core/mesh/load_avatar_mesh.h"
+#include "core/track/synthetic_face_sequence.h"
+
+#include <gtest/gtest.h>
+#include <opencv2/imgcodecs.hpp>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sys/wait.h>
+
+namespace fc {
+namespace {
+
+namespace fs = std::filesystem;
+
+int run(const std::string& args, std::string* output = nullptr) {
+  const std::string cmd = std::string(FC_FACECLONER_EXE) + " " + args + " 2>&1";
+  FILE* p = popen(cmd.c_str(), "r");
+  if (!p) return -1;
+  char buf[512];
+  std::string out;
+  while (fgets(buf, sizeof buf, p)) out += buf;
+  const int status = pclose(p);
+  if (output) *output = out;
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+TEST(TrackCli, WritesOnePoseRowPerFrameAndReportsAccuracy) {
+  const fs::path dir = fs::temp_directory_path() / "fc_track_cli_test";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const PinholeCamera cam = PinholeCamera::forImage(320, 240);
+  const ProjectedFace face = makeProjectedFace(loadAvatarMesh(builtinAvatarPath()));
+  const SyntheticCase c = makeSyntheticCase("roll", face, cam, 12);
+  const cv::Mat bg = trackingTestBackground(cv::Size(320, 240));
+  std::ofstream truth(dir / "truth.csv");
+  truth << "frame,qw,qx,qy,qz,tx,ty,tz,yaw_deg,pitch_deg,roll_deg,status\n";
+  for (int k = 0; k < 12; ++k) {
+    char name[64];
+    std::snprintf(name, sizeof name, "f_%03d.png", k);
+    ASSERT_TRUE(cv::imwrite((dir / name).string(), renderSyntheticFrame(c, k, face, cam, bg)));
+    const HeadPose& p = c.truth[k];
+    const EulerDeg e = p.euler();
+    truth << k << "," << p.rotation.w() << "," << p.rotation.x() << "," << p.rotation.y() << "," << p.rotation.z()
+          << "," << p.translation.x() << "," << p.translation.y() << "," << p.translation.z() << "," << e.yaw << ","
+          << e.pitch << "," << e.roll << ",tracked\n";
+  }
+  truth.close();
+  const cv::Rect box = faceBoxAt(face, c.truth[0], cam);
+  const std::string boxArg = std::to_string(box.x) + "," + std::to_string(box.y) + "," + std::to_string(box.width) +
+                             "," + std::to_string(box.height);
+  std::string out;
+  ASSERT_EQ(run("track " + (dir / "f_%03d.png").string() + " --out " + (dir / "poses.csv").string() + " --box " + boxArg +
+                    " --face-width 135 --truth " + (dir / "truth.csv").string(),
+                &out),
+            0)
+      << out;
+  std::ifstream csv(dir / "poses.csv");
+  std::string line;
+  std::getline(csv, line);
+  EXPECT_EQ(line, "frame,qw,qx,qy,qz,tx,ty,tz,yaw_deg,pitch_deg,roll_deg,status");
+  int rows = 0;
+  while (std::getline(csv, line))
+    if (!line.empty()) ++rows;
+  EXPECT_EQ(rows, 12);
+  EXPECT_NE(out.find("error (mean/max)"), std::string::npos) << out;
+  fs::remove_all(dir);
+}
+
+TEST(TrackCli, BadUsageExitsWithTwo) {
+  EXPECT_EQ(run("track"), 2);
+  EXPECT_EQ(run("track some.avi --out x.csv --method kalman"), 2);
+  EXPECT_EQ(run("track some.avi --out x.csv --box 1,2,3"), 2);
+  EXPECT_EQ(run("track /nonexistent/video.avi --out x.csv"), 1);
+}
+
+}  // namespace
+}  // namespace fc
