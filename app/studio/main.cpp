@@ -2,6 +2,7 @@
 // default avatar (the astronaut face) when none is given.
 #include "core/mesh/builtin_avatars.h"
 #include "ui/studio/language.h"
+#include "ui/studio/live_workspace.h"
 #include "ui/studio/main_window.h"
 #include "ui/vtkqt/vtk_opengl_widget.h"
 
@@ -21,12 +22,24 @@ int main(int argc, char** argv) {
   parser.setApplicationDescription(QApplication::translate("main", "Rig 3D avatars and drive them with your face."));
   parser.addHelpOption();
   parser.addVersionOption();
-  parser.addPositionalArgument("mesh", QApplication::translate("main", "Avatar mesh to open (default: built-in face)."));
+  parser.addPositionalArgument("mesh", QApplication::translate("main", "Avatar mesh or rig (.json) to open (default: built-in face)."));
+  QCommandLineOption noDemo("no-demo", QApplication::translate("main", "Do not start the synthetic live demo at launch."));
+  QCommandLineOption demo("demo", QApplication::translate("main", "Start the synthetic live demo once the avatar is loaded."));
+  parser.addOption(noDemo);
+  parser.addOption(demo);
   parser.process(app);
 
   fc::ui::MainWindow window;
   window.show();
   const QStringList args = parser.positionalArguments();
-  window.openAvatar(args.isEmpty() ? QString::fromStdString(fc::builtinAvatarPath().string()) : args.first());
+  // With no file, the studio demonstrates itself: default avatar driven by the synthetic source.
+  const bool startDemo = parser.isSet(demo) || (args.isEmpty() && !parser.isSet(noDemo));
+  if (startDemo)
+    QObject::connect(&window, &fc::ui::MainWindow::avatarLoaded, &window, [&window] { window.liveWorkspace()->start(); },
+                     Qt::SingleShotConnection);
+  if (!args.isEmpty() && args.first().endsWith(".json", Qt::CaseInsensitive))
+    window.openRig(args.first());
+  else
+    window.openAvatar(args.isEmpty() ? QString::fromStdString(fc::builtinAvatarPath().string()) : args.first());
   return app.exec();
 }

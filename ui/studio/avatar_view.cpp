@@ -4,6 +4,8 @@
 
 #include <vtkActor.h>
 #include <vtkCamera.h>
+#include <vtkMatrix4x4.h>
+#include <vtkNew.h>
 #include <vtkFloatArray.h>
 #include <vtkPointData.h>
 #include <vtkPoints.h>
@@ -27,6 +29,8 @@ AvatarView::~AvatarView() = default;
 
 void AvatarView::setAvatar(const AvatarMesh& mesh) {
   if (actor_) renderer()->RemoveActor(actor_);
+  posed_ = std::make_unique<AvatarMesh>(mesh);
+  rest_ = std::make_unique<AvatarMesh>(mesh);
   poly_ = makeAvatarPolyData(mesh);
   auto mapper = vtkSmartPointer<vtkPolyDataMapper>::New();
   mapper->SetInputData(poly_);
@@ -65,6 +69,30 @@ void AvatarView::updateAvatarPositions(const float* xyz, const float* normals, i
   nrm->Modified();
   poly_->GetPoints()->Modified();
   poly_->Modified();
+  requestRender();
+}
+
+bool AvatarView::showDeformed(const Eigen::Matrix<float, Eigen::Dynamic, 3, Eigen::RowMajor>& p) {
+  if (!posed_ || p.rows() != posed_->vertexCount()) return false;
+  TriMesh& m = posed_->mesh;
+  // OpenMesh keeps points as packed Vec3f: copy the frame in, let it recompute normals.
+  static_assert(sizeof(TriMesh::Point) == 3 * sizeof(float), "packed points");
+  std::copy(p.data(), p.data() + p.size(), &m.point(TriMesh::VertexHandle(0))[0]);
+  m.update_normals();
+  updateAvatarPositions(p.data(), &m.normal(TriMesh::VertexHandle(0))[0], int(m.n_vertices()));
+  return true;
+}
+
+void AvatarView::showRest() {
+  if (rest_) updateAvatarPositions(*rest_);
+}
+
+void AvatarView::setAvatarTransform(const Eigen::Affine3d& t) {
+  if (!actor_) return;
+  vtkNew<vtkMatrix4x4> m;
+  for (int r = 0; r < 4; ++r)
+    for (int c = 0; c < 4; ++c) m->SetElement(r, c, t.matrix()(r, c));
+  actor_->SetUserMatrix(m);
   requestRender();
 }
 

@@ -5,6 +5,8 @@
 #include "core/mesh/avatar_mesh.h"
 #include "ui/vtkqt/vtk_opengl_widget.h"
 
+#include <memory>
+
 #include <vtkActor.h>
 #include <vtkPolyData.h>
 #include <vtkTexture.h>
@@ -23,6 +25,12 @@ class AvatarView : public VtkOpenGLWidget {
   // The per-frame fast path: n×3 positions and normals, packed floats (row i = vertex i),
   // copied straight into VTK's arrays.
   void updateAvatarPositions(const float* xyz, const float* normals, int n);
+  // Show the avatar deformed to `positions` (N×3 float, the mesh frame): normals are
+  // recomputed on a private copy of the topology. Returns false if N does not match.
+  bool showDeformed(const Eigen::Matrix<float, Eigen::Dynamic, 3, Eigen::RowMajor>& positions);
+  void showRest();  // back to the loaded shape
+  // Rigid transform of the avatar (head pose in the live view); identity = as modelled.
+  void setAvatarTransform(const Eigen::Affine3d& t);
   bool hasAvatar() const { return actor_ != nullptr; }
   vtkActor* avatarActor() const { return actor_; }
   vtkPolyData* avatarPolyData() const { return poly_; }
@@ -40,6 +48,8 @@ class AvatarView : public VtkOpenGLWidget {
 
  private:
   vtkSmartPointer<vtkTexture> texture_;
+  std::unique_ptr<AvatarMesh> posed_;  // topology copy for normals of deformed frames
+  std::unique_ptr<AvatarMesh> rest_;
   vtkSmartPointer<vtkActor> actor_;
   vtkSmartPointer<vtkPolyData> poly_;
 };

@@ -10,6 +10,7 @@
 #include "ui/studio/rig_view.h"
 #include "ui/studio/rig_workspace.h"
 #include "ui/studio/language.h"
+#include "ui/studio/live_workspace.h"
 #include "ui/studio/recent_files.h"
 
 #include <QAction>
@@ -80,6 +81,11 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   connect(workspace_, &RigWorkspace::message, this, [this](const QString& m) { statusBar()->showMessage(m, 6000); });
   connect(workspace_->document()->undoStack(), &QUndoStack::cleanChanged, this,
           [this](bool clean) { setWindowModified(!clean); });
+  live_ = new LiveWorkspace(this, view_, workspace_->document());
+  for (QDockWidget* d : workspace_->docks())
+    if (d->objectName() == "widthDock") tabifyDockWidget(d, live_->dock());
+  connect(live_, &LiveWorkspace::message, this, [this](const QString& m, int ms) { statusBar()->showMessage(m, ms); });
+  connect(live_, &LiveWorkspace::errorOccurred, this, [this](const QString& m) { showError(tr("Live"), m, "liveErrorBox"); });
 
   meshLabel_ = new QLabel(this);
   busy_ = new QProgressBar(this);
@@ -87,17 +93,21 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   busy_->setMaximumWidth(120);
   busy_->setVisible(false);
   statusBar()->addPermanentWidget(busy_);
+  liveStats_ = new QLabel(this);
+  liveStats_->setObjectName("liveStatsLabel");
+  statusBar()->addPermanentWidget(liveStats_);
   statusBar()->addPermanentWidget(meshLabel_);
 
   createActions();
   createMenus();
+  connect(live_, &LiveWorkspace::statsText, liveStats_, &QLabel::setText);
   retranslateUi();
   connect(&watcher_, &QFutureWatcher<AvatarLoadResult>::finished, this, &MainWindow::onLoadFinished);
 
   QSettings s;
   if (!restoreGeometry(s.value("window/geometry").toByteArray())) {
     resize(1400, 860);
-    resizeDocks(workspace_->docks(), {360, 380, 380}, Qt::Horizontal);
+    resizeDocks(workspace_->docks(), {360, 420, 420}, Qt::Horizontal);
   }
   restoreState(s.value("window/state").toByteArray());
 }
@@ -207,6 +217,7 @@ void MainWindow::createMenus() {
   viewMenu_->addAction(wireframeAct_);
   viewMenu_->addSeparator();
   for (QDockWidget* d : workspace_->docks()) viewMenu_->addAction(d->toggleViewAction());
+  viewMenu_->addAction(live_->dock()->toggleViewAction());
 
   settingsMenu_ = menuBar()->addMenu(QString());
   languageMenu_ = settingsMenu_->addMenu(QString());

@@ -21,6 +21,7 @@ namespace fc::ui {
 class AvatarView;
 class RigView;
 class RigWorkspace;
+class LiveWorkspace;
 
 // Result of loading a mesh off the GUI thread: a mesh or a message for people.
 struct AvatarLoadResult {
@@ -40,6 +41,7 @@ class MainWindow : public QMainWindow {
   AvatarView* avatarView() const;
   RigView* rigView() const { return view_; }
   RigWorkspace* rigWorkspace() const { return workspace_; }
+  LiveWorkspace* liveWorkspace() const { return live_; }
   const AvatarMesh* avatar() const { return avatar_.get(); }
   bool isLoading() const { return watcher_.isRunning(); }
 
@@ -82,6 +84,8 @@ class MainWindow : public QMainWindow {
 
   RigView* view_ = nullptr;
   RigWorkspace* workspace_ = nullptr;
+  LiveWorkspace* live_ = nullptr;
+  QLabel* liveStats_ = nullptr;
   std::shared_ptr<AvatarMesh> avatar_;
   QFutureWatcher<AvatarLoadResult> watcher_;
   QString pendingPath_;

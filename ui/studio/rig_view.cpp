@@ -64,6 +64,7 @@ void RigView::updateMarkerActors() {
     actor->GetProperty()->SetColor(m.colour.redF(), m.colour.greenF(), m.colour.blueF());
     actor->GetProperty()->SetAmbient(0.4);
     actor->PickableOff();  // picking goes through markers to the surface
+    actor->SetVisibility(markersVisible_);
     renderer()->AddActor(actor);
     markerActors_.push_back(actor);
     markerSpheres_.push_back(sphere);
@@ -77,6 +78,7 @@ void RigView::updateMarkerActors() {
     label->GetTextProperty()->SetShadow(true);
     label->GetTextProperty()->SetJustificationToCentered();
     label->PickableOff();
+    label->SetVisibility(markersVisible_);
     labelLayer_->AddActor(label);
     labelActors_.push_back(label);
   }
@@ -95,6 +97,13 @@ void RigView::moveFeatureMarkers() {
     labelActors_[i]->SetPosition(p.x(), p.y() + dy, p.z());
     ++i;
   }
+  requestRender();
+}
+
+void RigView::setMarkersVisible(bool on) {
+  markersVisible_ = on;
+  for (auto& a : markerActors_) a->SetVisibility(on);
+  for (auto& a : labelActors_) a->SetVisibility(on);
   requestRender();
 }
 

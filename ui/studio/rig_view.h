@@ -37,6 +37,7 @@ class RigView : public AvatarView {
   void setFeatureMarkers(const std::vector<FeatureMarker>& markers);
   // Move the markers to where their vertices are now (after a deformation): no new actors.
   void moveFeatureMarkers();
+  void setMarkersVisible(bool on);
   // Per-vertex colours (one per vertex); empty = show the texture (or clay).
   void setVertexColours(const std::vector<QRgb>& colours);
   void setGesture(Gesture g) { gesture_ = g; }
@@ -73,6 +74,7 @@ class RigView : public AvatarView {
 
   vtkSmartPointer<vtkRenderer> labelLayer_;  // layer 1, same camera: labels never hidden by the face
   Gesture gesture_ = Gesture::Navigate;
+  bool markersVisible_ = true;
   double brushRadius_ = 6.0;
   std::vector<FeatureMarker> markers_;
   std::vector<vtkSmartPointer<vtkActor>> markerActors_;

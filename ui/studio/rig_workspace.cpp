@@ -92,7 +92,6 @@ void RigWorkspace::retranslateDocks() {
 void RigWorkspace::onRigChanged() {
   if (!doc_->hasAvatar()) return;
   rebuildDeformer();
-  posed_.reset();
   displacements_ = FeatureDisplacementsF::Zero(doc_->rig().featureCount(), 3);
   dragBase_ = displacements_;
   view_->updateAvatarPositions(doc_->mesh());
@@ -203,14 +202,8 @@ void RigWorkspace::applyPose() {
   if (!deformer_) return;
   QElapsedTimer t;
   t.start();
-  if (!posed_) posed_ = std::make_unique<AvatarMesh>(doc_->mesh());
   deformer_->deform(displacements_, posedF_);  // one (N×K)·(K×3) product
-  // OpenMesh keeps points as packed Vec3f: copy the frame in, let it recompute normals.
-  TriMesh& m = posed_->mesh;
-  static_assert(sizeof(TriMesh::Point) == 3 * sizeof(float), "packed points");
-  std::copy(posedF_.data(), posedF_.data() + posedF_.size(), &m.point(TriMesh::VertexHandle(0))[0]);
-  m.update_normals();
-  view_->updateAvatarPositions(posedF_.data(), &m.normal(TriMesh::VertexHandle(0))[0], int(m.n_vertices()));
+  view_->showDeformed(posedF_);
   view_->moveFeatureMarkers();
   lastDeformMs_ = t.nsecsElapsed() / 1e6;
 }
@@ -219,8 +212,7 @@ void RigWorkspace::resetPose() {
   if (!doc_->hasAvatar()) return;
   displacements_.setZero();
   dragBase_ = displacements_;
-  posed_.reset();
-  view_->updateAvatarPositions(doc_->mesh());
+  view_->showRest();
   view_->moveFeatureMarkers();
 }
 

@@ -63,7 +63,6 @@ class RigWorkspace : public QObject {
   std::unique_ptr<RbfDeformer> deformer_;
   FeatureDisplacementsF displacements_;  // K×3, test pose
   FeatureDisplacementsF dragBase_;
-  std::unique_ptr<AvatarMesh> posed_;    // the deformed copy shown in test-pose mode
   PositionsF posedF_;
   double lastDeformMs_ = 0;
   bool eventFilterInstalled_ = false;

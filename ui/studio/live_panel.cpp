@@ -1,0 +1,224 @@
+#include "ui/studio/live_panel.h"
+
+#include "ui/studio/live_source_view.h"
+
+#include <QCheckBox>
+#include <QComboBox>
+#include <QDoubleSpinBox>
+#include <QEvent>
+#include <QFileDialog>
+#include <QFileInfo>
+#include <QFormLayout>
+#include <QGridLayout>
+#include <QHBoxLayout>
+#include <QLabel>
+#include <QPushButton>
+#include <QSettings>
+#include <QSignalBlocker>
+#include <QSlider>
+#include <QVBoxLayout>
+
+namespace fc::ui {
+namespace {
+// Item data of the source combo: kind, and the camera device for cameras.
+constexpr int kKindRole = Qt::UserRole;
+constexpr int kDeviceRole = Qt::UserRole + 1;
+}  // namespace
+
+LivePanel::LivePanel(QWidget* parent) : QWidget(parent) {
+  setObjectName("LivePanel");
+  auto* layout = new QVBoxLayout(this);
+  view_ = new LiveSourceView(this);
+  layout->addWidget(view_, 1);
+
+  auto* sourceRow = new QHBoxLayout;
+  sourceLabel_ = new QLabel(this);
+  source_ = new QComboBox(this);
+  source_->setObjectName("liveSourceCombo");
+  sourceRow->addWidget(sourceLabel_);
+  sourceRow->addWidget(source_, 1);
+  layout->addLayout(sourceRow);
+
+  auto* buttons = new QHBoxLayout;
+  start_ = new QPushButton(this);
+  start_->setObjectName("liveStartButton");
+  start_->setShortcut(QKeySequence(Qt::Key_F5));
+  calibrate_ = new QPushButton(this);
+  calibrate_->setShortcut(QKeySequence(Qt::Key_F6));
+  redetect_ = new QPushButton(this);
+  buttons->addWidget(start_);
+  buttons->addWidget(calibrate_);
+  buttons->addWidget(redetect_);
+  layout->addLayout(buttons);
+
+  auto* form = new QGridLayout;
+  smoothing_ = new QCheckBox(this);
+  smoothing_->setChecked(true);
+  cutoffLabel_ = new QLabel(this);
+  cutoff_ = new QDoubleSpinBox(this);
+  cutoff_->setRange(0.05, 30);
+  cutoff_->setSingleStep(0.1);
+  cutoff_->setValue(OneEuroSettings{}.minCutoffHz);
+  betaLabel_ = new QLabel(this);
+  beta_ = new QDoubleSpinBox(this);
+  beta_->setRange(0, 50);
+  beta_->setSingleStep(0.1);
+  beta_->setValue(OneEuroSettings{}.beta);
+  gainLabel_ = new QLabel(this);
+  gain_ = new QSlider(Qt::Horizontal, this);
+  gain_->setObjectName("liveGainSlider");
+  gain_->setRange(0, 300);
+  gain_->setValue(100);
+  mirror_ = new QCheckBox(this);
+  form->addWidget(smoothing_, 0, 0, 1, 2);
+  form->addWidget(cutoffLabel_, 1, 0);
+  form->addWidget(cutoff_, 1, 1);
+  form->addWidget(betaLabel_, 2, 0);
+  form->addWidget(beta_, 2, 1);
+  form->addWidget(gainLabel_, 3, 0);
+  form->addWidget(gain_, 3, 1);
+  form->addWidget(mirror_, 4, 0, 1, 2);
+  layout->addLayout(form);
+
+  auto* takes = new QHBoxLayout;
+  record_ = new QPushButton(this);
+  record_->setObjectName("liveRecordButton");
+  record_->setCheckable(true);
+  record_->setShortcut(QKeySequence(Qt::Key_F7));
+  play_ = new QPushButton(this);
+  play_->setObjectName("livePlayButton");
+  saveTake_ = new QPushButton(this);
+  loadTake_ = new QPushButton(this);
+  takes->addWidget(record_);
+  takes->addWidget(play_);
+  takes->addWidget(saveTake_);
+  takes->addWidget(loadTake_);
+  layout->addLayout(takes);
+
+  readout_ = new QLabel(this);
+  readout_->setObjectName("liveReadout");
+  readout_->setWordWrap(true);
+  layout->addWidget(readout_);
+
+  connect(start_, &QPushButton::clicked, this, [this] { running_ ? emit stopRequested() : emit startRequested(); });
+  connect(calibrate_, &QPushButton::clicked, this, &LivePanel::calibrateRequested);
+  connect(redetect_, &QPushButton::clicked, this, &LivePanel::redetectRequested);
+  for (QDoubleSpinBox* s : {cutoff_, beta_})
+    connect(s, qOverload<double>(&QDoubleSpinBox::valueChanged), this, &LivePanel::settingsChanged);
+  connect(smoothing_, &QCheckBox::toggled, this, &LivePanel::settingsChanged);
+  connect(gain_, &QSlider::valueChanged, this, &LivePanel::settingsChanged);
+  connect(mirror_, &QCheckBox::toggled, this, [this](bool on) {
+    view_->setMirrored(on);
+    emit settingsChanged();
+  });
+  connect(record_, &QPushButton::toggled, this, &LivePanel::recordToggled);
+  connect(play_, &QPushButton::clicked, this, &LivePanel::playTakeRequested);
+  connect(saveTake_, &QPushButton::clicked, this, &LivePanel::saveTakeRequested);
+  connect(loadTake_, &QPushButton::clicked, this, &LivePanel::loadTakeRequested);
+  connect(source_, qOverload<int>(&QComboBox::activated), this, [this](int i) {
+    const auto kind = LiveSourceKind(source_->itemData(i, kKindRole).toInt());
+    if (kind == LiveSourceKind::VideoFile) {
+      const QString f = QFileDialog::getOpenFileName(this, tr("Open Video"), QSettings().value("live/lastDir").toString(),
+                                                     tr("Videos (*.avi *.mp4 *.mkv *.mov *.webm);;All files (*)"));
+      if (!f.isEmpty()) filePath_ = f, QSettings().setValue("live/lastDir", QFileInfo(f).absolutePath());
+    } else if (kind == LiveSourceKind::ImageSequence) {
+      const QString d = QFileDialog::getExistingDirectory(this, tr("Image Folder"), QSettings().value("live/lastDir").toString());
+      if (!d.isEmpty()) filePath_ = d, QSettings().setValue("live/lastDir", d);
+    }
+  });
+  retranslateUi();
+  setRunning(false);
+}
+
+void LivePanel::rebuildSources() {
+  const int keep = source_->currentIndex();
+  const QSignalBlocker b(source_);
+  source_->clear();
+  source_->addItem(tr("Synthetic demo (built-in)"));
+  source_->setItemData(0, int(LiveSourceKind::Synthetic), kKindRole);
+  const QStringList cams = LiveSession::cameraNames();
+  for (const QString& c : cams) {
+    source_->addItem(tr("Camera %1").arg(c));
+    source_->setItemData(source_->count() - 1, int(LiveSourceKind::Camera), kKindRole);
+    source_->setItemData(source_->count() - 1, c.mid(QStringLiteral("/dev/video").size()).toInt(), kDeviceRole);
+  }
+  if (cams.isEmpty()) {
+    source_->addItem(tr("Camera (none found)"));
+    source_->setItemData(source_->count() - 1, int(LiveSourceKind::Camera), kKindRole);
+    source_->setItemData(source_->count() - 1, 0, kDeviceRole);
+  }
+  source_->addItem(tr("Video file…"));
+  source_->setItemData(source_->count() - 1, int(LiveSourceKind::VideoFile), kKindRole);
+  source_->addItem(tr("Image sequence (folder)…"));
+  source_->setItemData(source_->count() - 1, int(LiveSourceKind::ImageSequence), kKindRole);
+  source_->setCurrentIndex(keep >= 0 && keep < source_->count() ? keep : 0);
+}
+
+LiveSourceChoice LivePanel::sourceChoice() const {
+  LiveSourceChoice c;
+  c.kind = LiveSourceKind(source_->currentData(kKindRole).toInt());
+  c.cameraDevice = source_->currentData(kDeviceRole).toInt();
+  c.path = filePath_;
+  return c;
+}
+
+void LivePanel::setSourceChoice(const LiveSourceChoice& c) {
+  for (int i = 0; i < source_->count(); ++i)
+    if (LiveSourceKind(source_->itemData(i, kKindRole).toInt()) == c.kind) {
+      source_->setCurrentIndex(i);
+      break;
+    }
+  filePath_ = c.path;
+}
+
+CloneSettings LivePanel::settings() const {
+  CloneSettings s;
+  s.smoothing = smoothing_->isChecked();
+  s.filter.minCutoffHz = cutoff_->value();
+  s.filter.beta = beta_->value();
+  s.retarget.gain = gain_->value() / 100.0;
+  s.retarget.mirror = mirror_->isChecked();
+  return s;
+}
+
+void LivePanel::setRunning(bool running) {
+  running_ = running;
+  start_->setText(running ? tr("Stop (F5)") : tr("Start (F5)"));
+  calibrate_->setEnabled(running);
+  redetect_->setEnabled(running);
+  source_->setEnabled(!running);
+}
+
+void LivePanel::setRecording(bool on) {
+  const QSignalBlocker b(record_);
+  record_->setChecked(on);
+}
+
+void LivePanel::setReadout(const QString& text) { readout_->setText(text); }
+
+void LivePanel::retranslateUi() {
+  sourceLabel_->setText(tr("Source:"));
+  rebuildSources();
+  setRunning(running_);
+  calibrate_->setText(tr("Calibrate (F6)"));
+  calibrate_->setToolTip(tr("Hold still with a neutral face, then press: the next frames become the rest face"));
+  redetect_->setText(tr("Re-detect"));
+  smoothing_->setText(tr("Smoothing (One-Euro filter)"));
+  cutoffLabel_->setText(tr("Minimum cut-off (Hz):"));
+  cutoff_->setToolTip(tr("Lower: steadier when still, more lag"));
+  betaLabel_->setText(tr("Speed coefficient β:"));
+  beta_->setToolTip(tr("Higher: less lag on fast motion"));
+  gainLabel_->setText(tr("Expression gain:"));
+  mirror_->setText(tr("Mirror (avatar as in a mirror)"));
+  record_->setText(tr("Record (F7)"));
+  play_->setText(tr("Play Take"));
+  saveTake_->setText(tr("Save Take…"));
+  loadTake_->setText(tr("Load Take…"));
+}
+
+void LivePanel::changeEvent(QEvent* e) {
+  if (e->type() == QEvent::LanguageChange) retranslateUi();
+  QWidget::changeEvent(e);
+}
+
+}  // namespace fc::ui
