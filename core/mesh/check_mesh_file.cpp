@@ -193,10 +193,10 @@ std::string offProblem(std::istream& in, Bytes fileBytes) {
     if (!readInt(in, 4, false, true, nv) || !readInt(in, 4, false, true, nf) || !readInt(in, 4, false, true, ne))
       return "header is cut off";
   } else {
-    // The counts may follow on the keyword's line or on the next non-comment line.
+    // OpenMesh reads the counts from the line after the keyword and ignores the rest of the
+    // keyword's line; counts there would leave its counters unset (found by fuzz_mesh_off).
+    if (!binaryWord.empty() && binaryWord[0] != '#') return "text after the OFF keyword on its line";
     std::string rest;
-    std::getline(hs >> std::ws, rest);
-    if (!binaryWord.empty()) rest = binaryWord + " " + rest;
     while (trimmed(rest).empty() || rest[0] == '#') {
       if (!std::getline(in, rest)) return "no vertex and face counts";
     }
