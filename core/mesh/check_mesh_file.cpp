@@ -200,8 +200,12 @@ std::string offProblem(std::istream& in, Bytes fileBytes) {
     while (trimmed(rest).empty() || rest[0] == '#') {
       if (!std::getline(in, rest)) return "no vertex and face counts";
     }
+    // Exactly "nV nF nE": OpenMesh reads three numbers from the stream wherever they are, so
+    // a short count line makes it take a coordinate as a count (found by fuzz_mesh_off).
     std::istringstream cs(rest);
-    if (!(cs >> nv >> nf)) return "no vertex and face counts";
+    long long ne = 0;
+    std::string extra;
+    if (!(cs >> nv >> nf >> ne) || (cs >> extra && extra[0] != '#')) return "the count line is not 'vertices faces edges'";
   }
   if (nv < 0 || nf < 0 || Bytes(nv) > fileBytes || Bytes(nf) > fileBytes)
     return "declares " + std::to_string(nv) + " vertices and " + std::to_string(nf) + " faces in " +
