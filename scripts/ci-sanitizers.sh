@@ -61,16 +61,19 @@ echo "ci-sanitizers.sh: build took $(( built - start )) s"
 
 export ASAN_OPTIONS="detect_leaks=1:abort_on_error=1:strict_string_checks=1:detect_stack_use_after_return=1"
 export UBSAN_OPTIONS="halt_on_error=1:print_stacktrace=1"
-ctest --test-dir "$build_dir" --output-on-failure --timeout 600 -j "$jobs"
+# OpenCV's gphoto2 backend runs a USB camera autodetect on every VideoCapture open, and
+# libgphoto2/libusb leak in it (LeakSanitizer aborts the CLI tests): not our code, so off.
+export OPENCV_VIDEOIO_PRIORITY_GPHOTO2=0
+failed=0
+ctest --test-dir "$build_dir" --output-on-failure --timeout 600 -j "$jobs" || failed=1
 tested=$(date +%s)
-echo "ci-sanitizers.sh: sanitized ctest took $(( tested - built )) s"
+echo "ci-sanitizers.sh: sanitized ctest took $(( tested - built )) s$([ $failed -eq 0 ] || echo ', with FAILURES')"
 
 # Fuzzing: each target for fuzz_seconds on a scratch copy of its seed corpus.
 # -rss_limit_mb/-malloc_limit_mb make an input that makes the loader allocate without
 # bound a finding, not a machine that swaps; -timeout does the same for one that hangs.
 artifacts="$build_dir/fuzz-artifacts"
 mkdir -p "$artifacts"
-failed=0
 report=()
 for fuzzer in "$build_dir"/tests/fuzz/fuzz_*; do
   name=$(basename "$fuzzer")
