@@ -56,6 +56,18 @@ std::filesystem::path objDiffuseTexture(const std::filesystem::path& obj) {
 
 // OpenMesh's text readers stop at a "nan"/"inf" token and drop the vertex, so such a
 // file surfaces as "no faces" or a failed read. Look for the token to name the real cause.
+// OBJ is always text; OFF unless its keyword line says BINARY; PLY when its header says ascii.
+bool isTextMeshFile(const std::filesystem::path& p, const std::string& ext) {
+  if (ext == ".obj") return true;
+  if (ext != ".off" && ext != ".ply") return false;
+  std::ifstream in(p, std::ios::binary);
+  std::string head(512, '\0');
+  in.read(&head[0], std::streamsize(head.size()));
+  head.resize(size_t(in.gcount()));
+  if (ext == ".off") return head.substr(0, head.find('\n')).find("BINARY") == std::string::npos;
+  return head.find("format ascii") != std::string::npos;
+}
+
 bool textHasNonFiniteToken(const std::filesystem::path& p) {
   std::ifstream in(p);
   std::string tok;
@@ -103,6 +115,10 @@ AvatarMesh loadAvatarMesh(const std::filesystem::path& path) {
 
   if (const std::string why = meshFileProblem(path, ext); !why.empty())
     throw MeshError(MeshErrorCode::ReadFailed, path, why);
+  // Before OpenMesh: its ASCII PLY reader, on a "nan" token, goes on with an uninitialised
+  // face count and can allocate without bound (seen: a test hanging at 12 GB, one run in two).
+  if (isTextMeshFile(path, ext) && textHasNonFiniteToken(path))
+    throw MeshError(MeshErrorCode::NonFiniteCoordinates, path, "a coordinate is NaN or Inf");
 
   AvatarMesh out;
   out.sourcePath = std::filesystem::absolute(path);
