@@ -131,6 +131,200 @@
     </message>
 </context>
 <context>
+    <name>fc::ui::LivePanel</name>
+    <message>
+        <source>Open Video</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Videos (*.avi *.mp4 *.mkv *.mov *.webm);;All files (*)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Image Folder</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Synthetic demo (built-in)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Camera %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Camera (none found)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Video file…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Image sequence (folder)…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Stop (F5)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Start (F5)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Source:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Calibrate (F6)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Hold still with a neutral face, then press: the next frames become the rest face</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Re-detect</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Smoothing (One-Euro filter)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Minimum cut-off (Hz):</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Lower: steadier when still, more lag</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Speed coefficient β:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Higher: less lag on fast motion</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Expression gain:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Mirror (avatar as in a mirror)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Record (F7)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Play Take</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Save Take…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Load Take…</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>fc::ui::LiveSession</name>
+    <message>
+        <source>Live input stopped: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>This rig cannot drive the avatar: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The edited rig cannot drive the avatar: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The take was recorded with %1 feature points; this rig has %2.</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>fc::ui::LiveSourceView</name>
+    <message>
+        <source>No live input.
+Pick a source and press Start.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 · %2
+yaw %3°  pitch %4°  roll %5°</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>fc::ui::LiveWorkspace</name>
+    <message>
+        <source>Live</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Calibrating: hold still with a neutral face…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message numerus="yes">
+        <source>Recorded %n frames</source>
+        <translation><numerusform>Recorded %n frame</numerusform><numerusform>Recorded %n frames</numerusform></translation>
+    </message>
+    <message>
+        <source>Nothing recorded yet: press Record while live, or load a take.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The source ended.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 fps · %2 ms latency</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Live: looking for a face…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Frame %1 · %2 · yaw %3° pitch %4° roll %5° · t = (%6, %7, %8) mm</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Nothing recorded yet.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Save Take</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Takes (*.take.json *.json)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Saved take %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Load Take</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message numerus="yes">
+        <source>Loaded take %1 (%n frames)</source>
+        <translation><numerusform>Loaded take %1 (%n frame)</numerusform><numerusform>Loaded take %1 (%n frames)</numerusform></translation>
+    </message>
+</context>
+<context>
     <name>fc::ui::MainWindow</name>
     <message>
         <source>Could not open %1: %2.</source>
@@ -382,6 +576,10 @@
     </message>
     <message>
         <source>The open document is kept.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Live</source>
         <translation type="unfinished"></translation>
     </message>
 </context>

@@ -131,6 +131,202 @@
     </message>
 </context>
 <context>
+    <name>fc::ui::LivePanel</name>
+    <message>
+        <source>Open Video</source>
+        <translation>동영상 열기</translation>
+    </message>
+    <message>
+        <source>Videos (*.avi *.mp4 *.mkv *.mov *.webm);;All files (*)</source>
+        <translation>동영상 (*.avi *.mp4 *.mkv *.mov *.webm);;모든 파일 (*)</translation>
+    </message>
+    <message>
+        <source>Image Folder</source>
+        <translation>이미지 폴더</translation>
+    </message>
+    <message>
+        <source>Synthetic demo (built-in)</source>
+        <translation>합성 데모 (내장)</translation>
+    </message>
+    <message>
+        <source>Camera %1</source>
+        <translation>카메라 %1</translation>
+    </message>
+    <message>
+        <source>Camera (none found)</source>
+        <translation>카메라 (찾을 수 없음)</translation>
+    </message>
+    <message>
+        <source>Video file…</source>
+        <translation>동영상 파일…</translation>
+    </message>
+    <message>
+        <source>Image sequence (folder)…</source>
+        <translation>이미지 시퀀스 (폴더)…</translation>
+    </message>
+    <message>
+        <source>Stop (F5)</source>
+        <translation>중지 (F5)</translation>
+    </message>
+    <message>
+        <source>Start (F5)</source>
+        <translation>시작 (F5)</translation>
+    </message>
+    <message>
+        <source>Source:</source>
+        <translation>입력:</translation>
+    </message>
+    <message>
+        <source>Calibrate (F6)</source>
+        <translation>보정 (F6)</translation>
+    </message>
+    <message>
+        <source>Hold still with a neutral face, then press: the next frames become the rest face</source>
+        <translation>무표정으로 가만히 있은 뒤 누르세요: 이어지는 프레임이 기본 얼굴이 됩니다</translation>
+    </message>
+    <message>
+        <source>Re-detect</source>
+        <translation>다시 검출</translation>
+    </message>
+    <message>
+        <source>Smoothing (One-Euro filter)</source>
+        <translation>떨림 보정 (One-Euro 필터)</translation>
+    </message>
+    <message>
+        <source>Minimum cut-off (Hz):</source>
+        <translation>최소 차단 주파수 (Hz):</translation>
+    </message>
+    <message>
+        <source>Lower: steadier when still, more lag</source>
+        <translation>낮을수록: 정지 시 안정적, 지연 증가</translation>
+    </message>
+    <message>
+        <source>Speed coefficient β:</source>
+        <translation>속도 계수 β:</translation>
+    </message>
+    <message>
+        <source>Higher: less lag on fast motion</source>
+        <translation>높을수록: 빠른 움직임에서 지연 감소</translation>
+    </message>
+    <message>
+        <source>Expression gain:</source>
+        <translation>표정 증폭:</translation>
+    </message>
+    <message>
+        <source>Mirror (avatar as in a mirror)</source>
+        <translation>좌우 반전 (거울처럼)</translation>
+    </message>
+    <message>
+        <source>Record (F7)</source>
+        <translation>녹화 (F7)</translation>
+    </message>
+    <message>
+        <source>Play Take</source>
+        <translation>테이크 재생</translation>
+    </message>
+    <message>
+        <source>Save Take…</source>
+        <translation>테이크 저장…</translation>
+    </message>
+    <message>
+        <source>Load Take…</source>
+        <translation>테이크 불러오기…</translation>
+    </message>
+</context>
+<context>
+    <name>fc::ui::LiveSession</name>
+    <message>
+        <source>Live input stopped: %1</source>
+        <translation>실시간 입력이 멈췄습니다: %1</translation>
+    </message>
+    <message>
+        <source>This rig cannot drive the avatar: %1</source>
+        <translation>이 리그로는 아바타를 움직일 수 없습니다: %1</translation>
+    </message>
+    <message>
+        <source>The edited rig cannot drive the avatar: %1</source>
+        <translation>수정한 리그로는 아바타를 움직일 수 없습니다: %1</translation>
+    </message>
+    <message>
+        <source>The take was recorded with %1 feature points; this rig has %2.</source>
+        <translation>테이크는 특징점 %1개로 녹화되었지만 이 리그에는 %2개가 있습니다.</translation>
+    </message>
+</context>
+<context>
+    <name>fc::ui::LiveSourceView</name>
+    <message>
+        <source>No live input.
+Pick a source and press Start.</source>
+        <translation>실시간 입력이 없습니다.
+입력을 고르고 시작을 누르세요.</translation>
+    </message>
+    <message>
+        <source>%1 · %2
+yaw %3°  pitch %4°  roll %5°</source>
+        <translation>%1 · %2
+요 %3°  피치 %4°  롤 %5°</translation>
+    </message>
+</context>
+<context>
+    <name>fc::ui::LiveWorkspace</name>
+    <message>
+        <source>Live</source>
+        <translation>실시간</translation>
+    </message>
+    <message>
+        <source>Calibrating: hold still with a neutral face…</source>
+        <translation>보정 중: 무표정으로 가만히 있으세요…</translation>
+    </message>
+    <message numerus="yes">
+        <source>Recorded %n frames</source>
+        <translation><numerusform>프레임 %n개 녹화됨</numerusform></translation>
+    </message>
+    <message>
+        <source>Nothing recorded yet: press Record while live, or load a take.</source>
+        <translation>아직 녹화된 것이 없습니다: 실시간 중에 녹화를 누르거나 테이크를 불러오세요.</translation>
+    </message>
+    <message>
+        <source>The source ended.</source>
+        <translation>입력이 끝났습니다.</translation>
+    </message>
+    <message>
+        <source>%1 fps · %2 ms latency</source>
+        <translation>%1 fps · 지연 %2 ms</translation>
+    </message>
+    <message>
+        <source>Live: looking for a face…</source>
+        <translation>실시간: 얼굴을 찾는 중…</translation>
+    </message>
+    <message>
+        <source>Frame %1 · %2 · yaw %3° pitch %4° roll %5° · t = (%6, %7, %8) mm</source>
+        <translation>프레임 %1 · %2 · 요 %3° 피치 %4° 롤 %5° · t = (%6, %7, %8) mm</translation>
+    </message>
+    <message>
+        <source>Nothing recorded yet.</source>
+        <translation>아직 녹화된 것이 없습니다.</translation>
+    </message>
+    <message>
+        <source>Save Take</source>
+        <translation>테이크 저장</translation>
+    </message>
+    <message>
+        <source>Takes (*.take.json *.json)</source>
+        <translation>테이크 (*.take.json *.json)</translation>
+    </message>
+    <message>
+        <source>Saved take %1</source>
+        <translation>테이크 %1 저장됨</translation>
+    </message>
+    <message>
+        <source>Load Take</source>
+        <translation>테이크 불러오기</translation>
+    </message>
+    <message numerus="yes">
+        <source>Loaded take %1 (%n frames)</source>
+        <translation><numerusform>테이크 %1 불러옴 (프레임 %n개)</numerusform></translation>
+    </message>
+</context>
+<context>
     <name>fc::ui::MainWindow</name>
     <message>
         <source>Could not open %1: %2.</source>
@@ -383,6 +579,10 @@
     <message>
         <source>The open document is kept.</source>
         <translation>열린 문서는 그대로 유지됩니다.</translation>
+    </message>
+    <message>
+        <source>Live</source>
+        <translation>실시간</translation>
     </message>
 </context>
 <context>

@@ -18,6 +18,7 @@ set_tests_properties(deps.no_qt5_linked deps.core_is_gui_free PROPERTIES LABELS 
 if(TARGET Qt6::lupdate)
   add_test(NAME deps.korean_translation_complete
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_translations.sh $<TARGET_FILE:Qt6::lupdate>
-            ${PROJECT_SOURCE_DIR}/translations/facecloner_ko.ts ${PROJECT_BINARY_DIR}/ui/studio/.lupdate/fc_studio_project.json)
+            ${PROJECT_SOURCE_DIR}/translations/facecloner_ko.ts ${PROJECT_BINARY_DIR}/ui/studio/.lupdate/fc_studio_project.cmake
+            ${CMAKE_COMMAND} ${Qt6LinguistTools_DIR}/GenerateLUpdateProject.cmake)
   set_tests_properties(deps.korean_translation_complete PROPERTIES LABELS deps)
 endif()

@@ -1,12 +1,16 @@
 #!/usr/bin/env bash
 # The Korean translation is complete: lupdate over the studio's sources into a copy of the
-# .ts finds no string without a finished translation. Args: lupdate, ts file, lupdate project
-# (the JSON CMake's qt_add_translations writes: the same sources and include paths as the build).
+# .ts finds no string without a finished translation. Args: lupdate, ts file, the lupdate
+# project description qt_add_translations writes at configure time (.cmake: the same sources
+# and include paths as the build), cmake, and Qt's GenerateLUpdateProject.cmake (turns it into
+# the JSON lupdate reads; Qt does that only when the update_translations target runs).
 set -u
-lupdate=$1; ts=$2; project=$3
+lupdate=$1; ts=$2; project_cmake=$3; cmake=$4; generator=$5
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 cp "$ts" "$tmp/check.ts"
+project="$tmp/project.json"
+"$cmake" "-DIN_FILE=$project_cmake" "-DOUT_FILE=$project" -P "$generator" || { echo "could not generate the lupdate project"; exit 1; }
 "$lupdate" -silent -no-obsolete -locations none -project "$project" -ts "$tmp/check.ts" >/dev/null 2>&1 || { echo "lupdate failed"; exit 1; }
 missing=$(grep -c 'type="unfinished"' "$tmp/check.ts")
 total=$(grep -c '<source>' "$tmp/check.ts")
