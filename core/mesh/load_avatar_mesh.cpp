@@ -102,14 +102,18 @@ const std::vector<std::string>& supportedMeshExtensions() {
   return exts;
 }
 
+std::string supportedMeshExtension(const std::filesystem::path& path) {
+  const std::string ext = lowerExtension(path);
+  const auto& exts = supportedMeshExtensions();
+  return std::find(exts.begin(), exts.end(), ext) == exts.end() ? std::string() : ext;
+}
+
 AvatarMesh loadAvatarMesh(const std::filesystem::path& path) {
   std::error_code ec;
   if (!std::filesystem::is_regular_file(path, ec))
     throw MeshError(MeshErrorCode::FileNotFound, path, "");
-  const std::string ext = lowerExtension(path);
-  const auto& exts = supportedMeshExtensions();
-  if (std::find(exts.begin(), exts.end(), ext) == exts.end())
-    throw MeshError(MeshErrorCode::UnknownFormat, path, "supported: .obj .ply .off .stl .om");
+  const std::string ext = supportedMeshExtension(path);
+  if (ext.empty()) throw MeshError(MeshErrorCode::UnknownFormat, path, "supported: .obj .ply .off .stl .om");
   if (std::filesystem::file_size(path, ec) == 0)
     throw MeshError(MeshErrorCode::ReadFailed, path, "file is empty");
 

@@ -15,4 +15,8 @@ AvatarMesh loadAvatarMesh(const std::filesystem::path& path);
 // Extensions (lower case, with the dot) loadAvatarMesh accepts.
 const std::vector<std::string>& supportedMeshExtensions();
 
+// The path's extension in lower case ("face.OBJ" → ".obj") when it is one of them, else "".
+// The one check loading, saving and the studio's file handling share.
+std::string supportedMeshExtension(const std::filesystem::path& path);
+
 }  // namespace fc

@@ -8,10 +8,8 @@
 namespace fc {
 
 void saveAvatarMesh(const AvatarMesh& mesh, const std::filesystem::path& path) {
-  std::string ext = path.extension().string();
-  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return char(std::tolower(c)); });
-  const auto& exts = supportedMeshExtensions();
-  if (std::find(exts.begin(), exts.end(), ext) == exts.end())
+  const std::string ext = supportedMeshExtension(path);
+  if (ext.empty())
     throw MeshError(MeshErrorCode::UnknownFormat, path, "supported: .obj .ply .off .stl .om");
 
   // Temporary name keeps the extension: OpenMesh picks its writer from it.

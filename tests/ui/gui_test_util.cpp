@@ -1,5 +1,9 @@
 #include "gui_test_util.h"
 
+#include <QApplication>
+#include <QMouseEvent>
+#include <QWidget>
+
 #include <algorithm>
 #include <cstdlib>
 
@@ -43,6 +47,24 @@ double fractionSkinTone(const QImage& img) {
     }
   }
   return double(n) / (double(im.width()) * im.height());
+}
+
+namespace {
+void sendMouse(QWidget* target, QEvent::Type type, QPoint p, Qt::MouseButton button, Qt::MouseButtons held) {
+  QMouseEvent e(type, QPointF(p), target->mapToGlobal(QPointF(p)), button, held, Qt::NoModifier);
+  QApplication::sendEvent(target, &e);
+}
+}  // namespace
+
+void sendClick(QWidget* target, QPoint at) {
+  sendMouse(target, QEvent::MouseButtonPress, at, Qt::LeftButton, Qt::LeftButton);
+  sendMouse(target, QEvent::MouseButtonRelease, at, Qt::LeftButton, Qt::NoButton);
+}
+
+void sendDrag(QWidget* target, QPoint from, QPoint to, Qt::MouseButton button, int steps) {
+  sendMouse(target, QEvent::MouseButtonPress, from, button, button);
+  for (int i = 1; i <= steps; ++i) sendMouse(target, QEvent::MouseMove, from + (to - from) * i / steps, button, button);
+  sendMouse(target, QEvent::MouseButtonRelease, to, button, Qt::NoButton);
 }
 
 }  // namespace fc::test

@@ -45,15 +45,6 @@ class RigAuthoringTest : public QObject {
     return w_->rigView()->grabFramebuffer();
   }
 
-  void click(QWidget* target, QPoint p) {
-    QMouseEvent press(QEvent::MouseButtonPress, QPointF(p), target->mapToGlobal(QPointF(p)), Qt::LeftButton,
-                      Qt::LeftButton, Qt::NoModifier);
-    QApplication::sendEvent(target, &press);
-    QMouseEvent release(QEvent::MouseButtonRelease, QPointF(p), target->mapToGlobal(QPointF(p)), Qt::LeftButton,
-                        Qt::NoButton, Qt::NoModifier);
-    QApplication::sendEvent(target, &release);
-  }
-
   bool load(const QString& mesh) {
     QSignalSpy loaded(w_, &MainWindow::avatarLoaded);
     w_->openAvatar(mesh);
@@ -92,7 +83,7 @@ class RigAuthoringTest : public QObject {
     }
     QVERIFY(target >= 0);
     const QPointF at = w_->rigView()->vertexToWidget(target);
-    click(w_->rigView(), at.toPoint());
+    fc::test::sendClick(w_->rigView(), at.toPoint());
     QApplication::processEvents();
     const int k = doc()->correspondenceOf(feature);
     QVERIFY(k >= 0);
@@ -115,19 +106,13 @@ class RigAuthoringTest : public QObject {
     const int target = 11;
     const QPoint to = w_->rigView()->vertexToWidget(target).toPoint();
     RigView* v = w_->rigView();
-    auto send = [&](QEvent::Type t, QPoint p, Qt::MouseButtons held) {
-      QMouseEvent e(t, QPointF(p), v->mapToGlobal(QPointF(p)), Qt::LeftButton, held, Qt::NoModifier);
-      QApplication::sendEvent(v, &e);
-    };
-    send(QEvent::MouseButtonPress, from, Qt::LeftButton);
-    for (int i = 1; i <= 5; ++i) send(QEvent::MouseMove, from + (to - from) * i / 5, Qt::LeftButton);
-    send(QEvent::MouseButtonRelease, to, Qt::NoButton);
+    fc::test::sendDrag(v, from, to, Qt::LeftButton, 5);
     QCOMPARE(doc()->rig().correspondences[size_t(doc()->correspondenceOf(feature))].vertex, target);
     QCOMPARE(ws()->selectedFeature(), feature);
     doc()->undoStack()->undo();
     QCOMPARE(doc()->rig().correspondences[size_t(doc()->correspondenceOf(feature))].vertex, 0);
     // A plain click on a marker selects its feature and changes nothing.
-    click(v, w_->rigView()->vertexToWidget(33).toPoint());
+    fc::test::sendClick(v, w_->rigView()->vertexToWidget(33).toPoint());
     QCOMPARE(ws()->selectedFeature(), kRightEyeOuter);
     QVERIFY(!doc()->isModified());
   }

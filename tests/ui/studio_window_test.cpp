@@ -30,16 +30,6 @@ class StudioWindowTest : public QObject {
     return w_->avatarView()->grabFramebuffer();
   }
 
-  void drag(QWidget* target, QPoint from, QPoint to, Qt::MouseButton button) {
-    auto send = [&](QEvent::Type t, QPoint p, Qt::MouseButtons held) {
-      QMouseEvent e(t, QPointF(p), target->mapToGlobal(QPointF(p)), button, held, Qt::NoModifier);
-      QApplication::sendEvent(target, &e);
-    };
-    send(QEvent::MouseButtonPress, from, button);
-    for (int i = 1; i <= 10; ++i) send(QEvent::MouseMove, from + (to - from) * i / 10, button);
-    send(QEvent::MouseButtonRelease, to, Qt::NoButton);
-  }
-
  private slots:
   void initTestCase() {
     w_ = new MainWindow;
@@ -69,7 +59,7 @@ class StudioWindowTest : public QObject {
     const QImage before = grab();
     AvatarView* v = w_->avatarView();
     const QPoint c = v->rect().center();
-    drag(v, c, c + QPoint(220, 0), Qt::LeftButton);
+    fc::test::sendDrag(v, c, c + QPoint(220, 0));
     const QImage orbited = grab();
     const double changed = fc::test::fractionChanged(before, orbited);
     qInfo("orbit changed %.1f%% of the pixels", 100 * changed);

@@ -297,10 +297,7 @@ void MainWindow::rebuildLanguageMenu() {
 }
 
 bool MainWindow::isMeshFile(const QString& path) {
-  const std::string ext = "." + QFileInfo(path).suffix().toLower().toStdString();
-  for (const auto& e : supportedMeshExtensions())
-    if (e == ext) return true;
-  return false;
+  return !supportedMeshExtension(path.toStdString()).empty();
 }
 
 void MainWindow::openAvatarDialog() {
