@@ -28,6 +28,7 @@
 #include <chrono>
 #include <cstdio>
 #include <iostream>
+#include <ctime>
 #include <numeric>
 #include <unistd.h>
 
@@ -36,6 +37,14 @@ namespace {
 
 namespace fs = std::filesystem;
 using Clock = std::chrono::steady_clock;
+
+// CPU seconds used by every thread of this process. On a shared machine wall-clock fps
+// depends on the neighbours; frames per CPU-second is what one dedicated core would give.
+double processCpuSeconds() {
+  timespec t{};
+  ::clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+  return double(t.tv_sec) + 1e-9 * double(t.tv_nsec);
+}
 
 const char* kCloneUsage =
     "usage: facecloner clone <video|image-folder|camera[:N]> --out DIR [--rig rig.json]\n"
@@ -257,6 +266,7 @@ int runBench(const std::vector<std::string>& argv) {
     Figures fig;
     int n = 0, tracking = 0;
     const auto t0 = Clock::now();
+    const double cpu0 = processCpuSeconds();
     p.start();
     while (auto f = p.next(std::chrono::milliseconds(60000))) {
       fig.add(f->timing);
@@ -265,10 +275,14 @@ int runBench(const std::vector<std::string>& argv) {
     }
     p.stop();
     const double wall = std::chrono::duration<double>(Clock::now() - t0).count();
+    const double cpu = processCpuSeconds() - cpu0;
     nlohmann::json j = fig.json();
     j["frames"] = n;
     j["frames_tracking"] = tracking;
     j["fps"] = n / wall;
+    // All threads' CPU time (capture, analysis, deformation, queues): the one-core figure.
+    j["cpu_ms_per_frame"] = 1000.0 * cpu / std::max(1, n);
+    j["fps_per_cpu_core"] = cpu > 0 ? n / cpu : 0;
     j["vertices"] = r->vertexCount();
     return j;
   };

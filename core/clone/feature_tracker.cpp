@@ -1,5 +1,6 @@
 #include "core/clone/feature_tracker.h"
 
+#include <opencv2/imgproc.hpp>
 #include <opencv2/video/tracking.hpp>
 
 #include <cmath>
@@ -12,11 +13,23 @@ bool present(const cv::Point2f& p) { return std::isfinite(p.x) && std::isfinite(
 
 }  // namespace
 
+void FeatureTracker::buildPyramid(const cv::Mat& grey, std::vector<cv::Mat>& pyr) const {
+  const cv::Size win(opt_.window, opt_.window);
+  if (opt_.highPassSigma <= 0) {
+    cv::buildOpticalFlowPyramid(grey, pyr, win, opt_.pyramidLevels);
+    return;
+  }
+  cv::Mat blur, highPass;
+  cv::GaussianBlur(grey, blur, cv::Size(), opt_.highPassSigma);
+  // grey − blur, centred on mid-grey; 8-bit keeps LK on its fast integer path.
+  cv::addWeighted(grey, 1.0, blur, -1.0, 128.0, highPass);
+  cv::buildOpticalFlowPyramid(highPass, pyr, win, opt_.pyramidLevels);
+}
+
 void FeatureTracker::reset(const cv::Mat& neutral, const std::vector<cv::Point2f>& neutralPoints) {
   neutral_ = neutralPoints;
   neutralPyr_.clear();
-  const cv::Size win(opt_.window, opt_.window);
-  cv::buildOpticalFlowPyramid(neutral, neutralPyr_, win, opt_.pyramidLevels);
+  buildPyramid(neutral, neutralPyr_);
   prevPyr_ = neutralPyr_;
   points_.assign(neutral_.size(), TrackedPoint{});
   for (size_t i = 0; i < neutral_.size(); ++i) {
@@ -44,7 +57,7 @@ void FeatureTracker::trackFb(const std::vector<cv::Mat>& pyrA, const std::vector
 
 const std::vector<TrackedPoint>& FeatureTracker::track(const cv::Mat& stabilised) {
   std::vector<cv::Mat> pyr;
-  cv::buildOpticalFlowPyramid(stabilised, pyr, cv::Size(opt_.window, opt_.window), opt_.pyramidLevels);
+  buildPyramid(stabilised, pyr);
 
   std::vector<size_t> idx;
   std::vector<cv::Point2f> from, seed, prevPos;

@@ -15,6 +15,12 @@
 // Each anchored match is tried from two seeds, the last position and the neutral one.
 // Confidence per point, in [0, 1]: 1/(1 + (fb/threshold)²) for an anchored match (so ≥ 0.5),
 // half that for a frame-to-frame one, and the previous confidence × 0.5 for a held point.
+//
+// Shading. LK assumes brightness constancy, but when the head turns under a fixed light the
+// shading changes slowly across the face and drags the flow: at ±30° of yaw that was most of
+// the expression cross-talk (VTK-rendered ground truth, docs/cloning.md). So LK runs on a
+// high-pass image (minus a Gaussian blur), which keeps the texture and edges and drops the
+// slow shading.
 
 #include <opencv2/core.hpp>
 
@@ -28,6 +34,7 @@ struct FeatureTrackOptions {
   double fbThresholdPx = 1.0;  // forward–backward error above which a match is not trusted
   int maxIterations = 30;
   double epsilon = 0.01;
+  double highPassSigma = 3;  // stabilised pixels (≈ 1/30 IOD); 0 = LK on the raw image
 };
 
 struct TrackedPoint {
@@ -52,6 +59,9 @@ class FeatureTracker {
   // Tracks `from` (in pyrA) into pyrB and back; per point: found position, FB error (inf if lost).
   void trackFb(const std::vector<cv::Mat>& pyrA, const std::vector<cv::Mat>& pyrB, const std::vector<cv::Point2f>& from,
                std::vector<cv::Point2f>& seed, std::vector<float>& fb);
+
+  // LK's pyramid of `grey`, high-passed first (see "Shading" above).
+  void buildPyramid(const cv::Mat& grey, std::vector<cv::Mat>& pyr) const;
 
   FeatureTrackOptions opt_;
   std::vector<cv::Mat> neutralPyr_, prevPyr_;

@@ -1,7 +1,7 @@
 // Ground truth rendered by fc_render (VTK, under Xvfb): the default avatar with known
-// expressions made by its rig, with and without head motion. Bounds are the goals
-// where the pipeline meets them with the pose stage out of the way (true poses), and the
-// measured figures plus a margin elsewhere (docs/cloning.md has the full table).
+// expressions made by its rig, with and without head motion. Bounds are the measured figures
+// plus a margin, inside the goals where the pipeline meets them with the pose stage
+// out of the way (true poses); docs/cloning.md has the full table.
 #include "core/clone/clone_evaluation.h"
 #include "core/mesh/builtin_avatars.h"
 #include "core/mesh/load_avatar_mesh.h"
@@ -36,11 +36,32 @@ TEST(CloneAccuracy, KnownExpressionsOnAStillHeadWithinThreePercentOfIod) {
   EXPECT_LT(e.meanErrorMovingPct, 3.0);    // ... also on the points that move
 }
 
-TEST(CloneAccuracy, PureYawUpToThirtyDegreesKeepsMeanCrossTalkUnderTwoPercent) {
+TEST(CloneAccuracy, PureYawUpToThirtyDegreesKeepsCrossTalkUnderTwoPercent) {
   Rendered r;
   const EvaluationResult e = evaluateCloning(r.renderer, r.rig, caseNamed("rotation_yaw30"));
   EXPECT_NEAR(e.maxRotationDeg, 30, 0.5);
-  EXPECT_LT(e.meanCrossTalkPct, 2.0);      // the goal, on the mean; the p95 is not met (docs/cloning.md)
+  EXPECT_LT(e.meanCrossTalkPct, 1.0);      // the goal is 2; measured 0.53
+  EXPECT_LT(e.p95CrossTalkPct, 4.0);       // measured 2.4 (8.9 before LK ran on the high-pass image)
+}
+
+// The reason for the high-pass image (core/clone/feature_tracker.h, "Shading"): under a fixed
+// light the turning face's shading drags raw LK.
+TEST(CloneAccuracy, HighPassImageRemovesMostOfTheYawCrossTalk) {
+  Rendered r;
+  EvaluationOptions raw;
+  raw.analyser.lk.highPassSigma = 0;
+  const EvaluationResult withRaw = evaluateCloning(r.renderer, r.rig, caseNamed("rotation_yaw30"), raw);
+  const EvaluationResult withHighPass = evaluateCloning(r.renderer, r.rig, caseNamed("rotation_yaw30"));
+  EXPECT_GT(withRaw.meanCrossTalkPct, 2.0 * withHighPass.meanCrossTalkPct);  // measured 1.87 vs 0.53
+}
+
+TEST(CloneAccuracy, KnownExpressionsUnderHeadMotionWithinThreePercentOfIod) {
+  Rendered r;
+  const EvaluationResult e = evaluateCloning(r.renderer, r.rig, caseNamed("expressions_head_motion"));
+  EXPECT_GT(e.maxRotationDeg, 20);
+  EXPECT_EQ(e.lostFrames, 0);
+  EXPECT_LT(e.meanErrorPct, 1.5);          // the goal is 3; measured 0.79
+  EXPECT_LT(e.meanErrorMovingPct, 3.0);    // measured 1.76
 }
 
 TEST(CloneAccuracy, ChmTrackerOnAStillHeadWithExpressions) {

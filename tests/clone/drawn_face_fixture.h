@@ -11,6 +11,8 @@
 #include "core/rig/update_rig.h"
 #include "core/track/synthetic_face_sequence.h"
 
+#include <opencv2/imgproc.hpp>
+
 namespace fc::test {
 
 constexpr double kRotationCentreDepthMm = 60;
@@ -38,8 +40,20 @@ struct DrawnFace {
     for (int i = 0; i < p.rows(); ++i) f.vertices[size_t(i)] = {p(i, 0), -p(i, 1), -p(i, 2) + kRotationCentreDepthMm};
     return f;
   }
+  // The face mesh is a mask with a hole between the lips. A real open mouth shows a dark
+  // interior, not the background through the head, so the inner-lip loop (MediaPipe
+  // topology: landmarks.json groups lipsLowerInner, then lipsUpperInner reversed) is filled
+  // dark first; the face's triangles then cover it everywhere except in the hole.
   cv::Mat draw(const ProjectedFace& f, const HeadPose& pose) const {
+    static const int kInnerLips[] = {78, 95, 88, 178, 87, 14, 317, 402, 318, 324, 308,
+                                     415, 310, 311, 312, 13, 82, 81, 80, 191};
     cv::Mat frame = background.clone();
+    std::vector<cv::Point> mouth;
+    for (int v : kInnerLips) {
+      const Eigen::Vector2d u = cam.project(pose.apply(f.vertices[size_t(v)]));
+      mouth.emplace_back(cvRound(u.x()), cvRound(u.y()));
+    }
+    cv::fillPoly(frame, std::vector<std::vector<cv::Point>>{mouth}, cv::Scalar(35, 25, 45), cv::LINE_AA);
     drawProjectedFace(f, pose, cam, frame);
     return frame;
   }
