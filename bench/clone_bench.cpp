@@ -75,16 +75,22 @@ void BM_StabilisingWarp(benchmark::State& st) {
 }
 BENCHMARK(BM_StabilisingWarp)->Unit(benchmark::kMillisecond);
 
+// Arg: the high-pass sigma (FeatureTrackOptions::highPassSigma; 0 = LK on the raw image).
 void BM_FeatureTrackingLK(benchmark::State& st) {
   Scene& s = scene();
   cv::Mat n, cur;
   s.stab->warp(s.grey0, s.neutral, n);
   s.stab->warp(s.grey1, s.turned, cur);
-  FeatureTracker t;
+  FeatureTrackOptions o;
+  o.highPassSigma = double(st.range(0));
+  FeatureTracker t(o);
   t.reset(n, s.neutralStab);
   for (auto _ : st) benchmark::DoNotOptimize(t.track(cur).data());
+  int anchored = 0;
+  for (const auto& p : t.points()) anchored += p.source == TrackedPoint::Source::Anchored;
+  st.counters["anchored"] = anchored;
 }
-BENCHMARK(BM_FeatureTrackingLK)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_FeatureTrackingLK)->Arg(0)->Arg(3)->Unit(benchmark::kMillisecond);
 
 void BM_AnimationParameters(benchmark::State& st) {
   Scene& s = scene();

@@ -118,8 +118,16 @@ EvaluationResult evaluateCloning(SyntheticRenderer& renderer, const Rig& rig, co
   std::vector<double> err, errMoving, cross, poseErr;
   std::vector<std::vector<double>> perFeature(extendedFeaturePoints().size());
   OneEuroSettings filter;
+  cv::RNG noise(12345);
   while (auto f = source.next()) {
     ++r.frames;
+    if (opt.sensorNoiseGrey > 0) {
+      cv::Mat n(f->image.size(), CV_16SC3);
+      noise.fill(n, cv::RNG::NORMAL, 0, opt.sensorNoiseGrey);
+      cv::Mat noisy;
+      cv::add(f->image, n, noisy, cv::noArray(), f->image.type());
+      f->image = noisy;
+    }
     const auto def = deformedAt(f->index);
     const Positions h = def ? head.headVertices(&*def) : restHead;
     const Analysis a = analyser.analyse(*f, opt.smoothing, filter);

@@ -30,6 +30,7 @@ struct EvaluationOptions {
   bool poseFromTruth = true;        // false: the head tracker below estimates the pose
   std::string tracker = "chm";
   bool smoothing = false;           // measure the raw parameters unless asked
+  double sensorNoiseGrey = 0;       // Gaussian noise (σ, grey levels) added to every frame, as a camera would
   AnalyserOptions analyser;
 };
 

@@ -45,14 +45,17 @@ TEST(CloneAccuracy, PureYawUpToThirtyDegreesKeepsCrossTalkUnderTwoPercent) {
 }
 
 // The reason for the high-pass image (core/clone/feature_tracker.h, "Shading"): under a fixed
-// light the turning face's shading drags raw LK.
-TEST(CloneAccuracy, HighPassImageRemovesMostOfTheYawCrossTalk) {
+// light the turning face's shading drags raw LK. With camera noise (σ = 6 grey levels), which
+// a high-pass image keeps while it drops the shading, it still holds.
+TEST(CloneAccuracy, HighPassImageRemovesMostOfTheYawCrossTalkEvenWithCameraNoise) {
   Rendered r;
-  EvaluationOptions raw;
+  EvaluationOptions raw, highPass;
+  raw.sensorNoiseGrey = highPass.sensorNoiseGrey = 6;
   raw.analyser.lk.highPassSigma = 0;
   const EvaluationResult withRaw = evaluateCloning(r.renderer, r.rig, caseNamed("rotation_yaw30"), raw);
-  const EvaluationResult withHighPass = evaluateCloning(r.renderer, r.rig, caseNamed("rotation_yaw30"));
-  EXPECT_GT(withRaw.meanCrossTalkPct, 2.0 * withHighPass.meanCrossTalkPct);  // measured 1.87 vs 0.53
+  const EvaluationResult withHighPass = evaluateCloning(r.renderer, r.rig, caseNamed("rotation_yaw30"), highPass);
+  EXPECT_GT(withRaw.meanCrossTalkPct, 2.0 * withHighPass.meanCrossTalkPct);  // measured 1.89 vs 0.55
+  EXPECT_LT(withHighPass.p95CrossTalkPct, 4.0);                              // measured 2.6
 }
 
 TEST(CloneAccuracy, KnownExpressionsUnderHeadMotionWithinThreePercentOfIod) {

@@ -65,6 +65,8 @@ int main(int argc, char** argv) {
   for (const auto& c : standardEvaluationCases()) {
     EvaluationOptions o; o.poseFromTruth = truth;
     if (argc > 2) o.analyser.stabilised.useShapePrior = false;
+    if (const char* e = std::getenv("FC_NOISE")) o.sensorNoiseGrey = std::atof(e);
+    if (const char* e = std::getenv("FC_HP")) o.analyser.lk.highPassSigma = std::atof(e);
     if (const char* e = std::getenv("FC_WIN")) o.analyser.lk.window = std::atoi(e);
     auto r = evaluateCloning(renderer, rig, c, o);
     std::cout << r.caseName << " pose=" << r.poseSource << " frames=" << r.frames << " measured=" << r.measuredFrames
