@@ -36,12 +36,14 @@ const Scene& scene() {
 
 std::unique_ptr<fc::HeadTracker> makeTracker(const std::string& method) {
   if (method == "chm") {
-    fc::ChmOptions o;
-    o.faceWidthMm = kAstronautWidthMm;
+    fc::ChmOptions o;  // the box is the projected mesh's bounding box (faceBoxAt)
+    o.boxWidthShare = fc::kSilhouetteBoxCylinderShare;
+    o.faceWidthMm = fc::kSilhouetteBoxCylinderShare * kAstronautWidthMm;
     return std::make_unique<fc::CylinderHeadTracker>(scene().cam, o);
   }
   fc::FeatureOptions o;
-  o.faceWidthMm = kAstronautWidthMm;
+  o.boxWidthShare = fc::kSilhouetteBoxCylinderShare;
+  o.faceWidthMm = fc::kSilhouetteBoxCylinderShare * kAstronautWidthMm;
   return std::make_unique<fc::FeatureHeadTracker>(scene().cam, o);
 }
 

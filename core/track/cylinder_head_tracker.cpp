@@ -26,7 +26,7 @@ void CylinderHeadTracker::adoptTemplate(const TrackingPyramid& pyr, const HeadPo
 
 TrackResult CylinderHeadTracker::initialise(const cv::Mat& frame, const cv::Rect& faceBox) {
   if (frame.empty() || faceBox.area() <= 0) throw std::invalid_argument("CHM: empty frame or face box");
-  const CylinderFit fit = fitCylinderToFaceBox(faceBox, camera_, opt_.faceWidthMm, opt_.verticalCurvature);
+  const CylinderFit fit = fitCylinderToFaceBox(faceBox, camera_, opt_.faceWidthMm, opt_.verticalCurvature, opt_.boxWidthShare);
   cylinder_ = fit.cylinder;
   pose_ = fit.pose;
   const TrackingPyramid pyr =
@@ -117,7 +117,7 @@ TrackResult CylinderHeadTracker::tryRecover(const cv::Mat& frame) {
   cv::Rect searchBox = projectedFaceRect(cylinder_, pose_, camera_, 3 * opt_.searchMarginPx);
   if (redetect_) {
     if (const auto box = redetect_(frame)) {
-      const CylinderFit fit = fitCylinderToFaceBox(*box, camera_, opt_.faceWidthMm, opt_.verticalCurvature);
+      const CylinderFit fit = fitCylinderToFaceBox(*box, camera_, opt_.faceWidthMm, opt_.verticalCurvature, opt_.boxWidthShare);
       HeadPose a = fit.pose;
       HeadPose b = a;
       b.rotation = pose_.rotation;

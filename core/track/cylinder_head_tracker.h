@@ -25,6 +25,9 @@ struct ChmOptions {
   int pyramidLevels = 3;
   double faceWidthMm = 150;     // assumed metric face width (sets the scale, see cylinder_model.h)
   double verticalCurvature = 0; // 0: the paper's cylinder; > 0: ellipsoidal (cylinder_model.h)
+  // The share of the face box's width the cylinder spans (cylinder_model.h): the detector's
+  // box is wider than the part of the face a cylinder fits (docs/head-pose.md, "Why").
+  double boxWidthShare = kDetectorBoxCylinderShare;
   TemplateOptions templ;
   RegistrationOptions registration;
   double occludedBelow = 0.80;  // quality under which the frame is judged occluded (rollback)

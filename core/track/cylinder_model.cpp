@@ -1,5 +1,6 @@
 #include "core/track/cylinder_model.h"
 
+#include <algorithm>
 #include <cmath>
 
 namespace fc {
@@ -42,9 +43,15 @@ double CylinderModel::facing(const HeadPose& pose, const Eigen::Vector3d& p) con
   return normalAt(p).dot((cameraInHead - p).normalized());
 }
 
-CylinderFit fitCylinderToFaceBox(const cv::Rect2d& box, const PinholeCamera& cam, double faceWidthMm,
-                                 double verticalCurvature) {
+CylinderFit fitCylinderToFaceBox(const cv::Rect2d& detectedBox, const PinholeCamera& cam, double faceWidthMm,
+                                 double verticalCurvature, double boxWidthShare) {
   CylinderFit fit;
+  // The cylinder spans the central share of the detector's box (its margins are background
+  // or the face's receding sides); the height is the box's.
+  const double share = std::clamp(boxWidthShare, 0.1, 1.0);
+  cv::Rect2d box = detectedBox;
+  box.x += 0.5 * (1 - share) * box.width;
+  box.width *= share;
   const double r = faceWidthMm / 2;
   fit.cylinder.radius = r;
   // The silhouette of a cylinder of radius r whose axis is D away subtends 2·asin(r/D) in

@@ -46,7 +46,19 @@ struct CylinderFit {
 // The projected silhouette of the cylinder then spans the box width exactly.
 // verticalCurvature > 0 makes the surface an ellipsoid with vertical semi-axis
 // verticalCurvature × the fitted half height (0 = the paper's cylinder).
+// boxWidthShare: the cylinder spans only the central share of the box's width (and then
+// faceWidthMm is the width of that part). A face is flat in the middle and falls away
+// steeply at the sides; a cylinder as wide as the whole face is too curved for the middle,
+// which carries the texture, and that shape error turned into rotation error (the yaw case
+// leaked 3.5° into pitch). Measured in docs/head-pose.md.
 CylinderFit fitCylinderToFaceBox(const cv::Rect2d& faceBox, const PinholeCamera& cam,
-                                 double faceWidthMm = 150, double verticalCurvature = 0);
+                                 double faceWidthMm = 150, double verticalCurvature = 0,
+                                 double boxWidthShare = 1);
+
+// Shares measured on the VTK-rendered astronaut (docs/head-pose.md): of the face
+// detector's box (core/detect's default, about 1.17 × the face's silhouette width), and of
+// the face silhouette's own bounding box (the synthetic harnesses' box).
+inline constexpr double kDetectorBoxCylinderShare = 0.75;
+inline constexpr double kSilhouetteBoxCylinderShare = 0.88;
 
 }  // namespace fc

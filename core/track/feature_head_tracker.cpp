@@ -57,7 +57,7 @@ void FeatureHeadTracker::seed(const cv::Mat& gray, int wanted) {
 
 TrackResult FeatureHeadTracker::initialise(const cv::Mat& frame, const cv::Rect& faceBox) {
   if (frame.empty() || faceBox.area() <= 0) throw std::invalid_argument("features: empty frame or face box");
-  const CylinderFit fit = fitCylinderToFaceBox(faceBox, camera_, opt_.faceWidthMm);
+  const CylinderFit fit = fitCylinderToFaceBox(faceBox, camera_, opt_.faceWidthMm, 0, opt_.boxWidthShare);
   cylinder_ = fit.cylinder;
   pose_ = fit.pose;
   prevGray_ = toGray8(frame).clone();
@@ -87,7 +87,7 @@ TrackResult FeatureHeadTracker::track(const cv::Mat& frame) {
       out.status = TrackStatus::Lost;
       return out;
     }
-    const CylinderFit fit = fitCylinderToFaceBox(*box, camera_, opt_.faceWidthMm);
+    const CylinderFit fit = fitCylinderToFaceBox(*box, camera_, opt_.faceWidthMm, 0, opt_.boxWidthShare);
     pose_.translation = fit.pose.translation;
     points_.clear();
     model_.clear();

@@ -14,6 +14,7 @@ namespace fc {
 
 struct FeatureOptions {
   double faceWidthMm = 150;
+  double boxWidthShare = kDetectorBoxCylinderShare;  // the same generic model as the CHM tracker
   int maxCorners = 150;
   double minDistancePx = 5;
   double fbMaxErrorPx = 1.0;     // forward–backward LK disagreement that drops a point

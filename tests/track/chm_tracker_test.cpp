@@ -26,13 +26,17 @@ const Fixture& fixture() {
   return f;
 }
 
+// The box here is the projected mesh's bounding box (faceBoxAt), not a detector's: the
+// cylinder spans the silhouette share of it, whose width is that share of the mesh's.
 std::unique_ptr<HeadTracker> chm(ChmOptions o = {}) {
-  o.faceWidthMm = kAstronautWidthMm;
+  o.boxWidthShare = kSilhouetteBoxCylinderShare;
+  o.faceWidthMm = kSilhouetteBoxCylinderShare * kAstronautWidthMm;
   return std::make_unique<CylinderHeadTracker>(fixture().cam, o);
 }
 std::unique_ptr<HeadTracker> features() {
   FeatureOptions o;
-  o.faceWidthMm = kAstronautWidthMm;
+  o.boxWidthShare = kSilhouetteBoxCylinderShare;
+  o.faceWidthMm = kSilhouetteBoxCylinderShare * kAstronautWidthMm;
   return std::make_unique<FeatureHeadTracker>(fixture().cam, o);
 }
 
@@ -83,6 +87,7 @@ TEST(ChmTracker, ExactModelIsTrackedClosely) {
   const SyntheticCase c = makeSyntheticCase("yaw", cyl, f.cam, 40);
   ChmOptions o;
   o.faceWidthMm = 135;
+  o.boxWidthShare = 1;  // the box is exactly the cylinder's silhouette
   CylinderHeadTracker t(f.cam, o);
   const CaseRun r = runSyntheticCase(t, c, cyl, f.cam, f.background);
   EXPECT_EQ(r.stats.lostFrames, 0);
@@ -103,7 +108,10 @@ TEST(ChmTracker, SuddenOccluderRollsBackTheTemplateAndIsRecoveredFrom) {
   EXPECT_EQ(r.stats.lostFrames, 0);
   EXPECT_GE(r.occludedFrames, 4);
   EXPECT_GE(tracker->rollbacks(), 4);
-  for (int k = 14; k < 22; ++k) EXPECT_LT(r.rotationError[k], 5.0) << "frame " << k;
+  // The box covers half the face box's width, which is more than half of the template
+  // since the cylinder spans only the silhouette share of the box: measured ≤ 7.0° during
+  // the occlusion (was ≤ 5° with the cylinder as wide as the box), 1.5–2° before it.
+  for (int k = 14; k < 22; ++k) EXPECT_LT(r.rotationError[k], 8.5) << "frame " << k;
   ASSERT_GE(r.framesToRecover, 0);
   EXPECT_LE(r.framesToRecover, 5);
 }

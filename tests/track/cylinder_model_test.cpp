@@ -76,6 +76,23 @@ TEST(CylinderModel, FitMakesTheSilhouetteSpanTheBox) {
   }
 }
 
+TEST(CylinderModel, FitWithAShareSpansTheBoxCentre) {
+  // boxWidthShare < 1: the silhouette spans that share of the box, centred, and the
+  // cylinder's diameter is the given face width (so the distance grows as the share falls).
+  const PinholeCamera cam = PinholeCamera::forImage(640, 480);
+  const cv::Rect2d box(250, 160, 140, 160);
+  const CylinderFit whole = fitCylinderToFaceBox(box, cam, 120);
+  const CylinderFit part = fitCylinderToFaceBox(box, cam, 120, 0, 0.75);
+  EXPECT_DOUBLE_EQ(part.cylinder.radius, 60);
+  EXPECT_GT(part.pose.translation.z(), 1.2 * whole.pose.translation.z());
+  const double v = box.y + box.height / 2;
+  double first = 1e9, last = -1e9;
+  for (double u = 0; u < 640; u += 0.25)
+    if (part.cylinder.rayHit(part.pose, cam, u, v)) first = std::min(first, u), last = std::max(last, u);
+  EXPECT_NEAR(last - first, 0.75 * box.width, 0.05 * box.width);
+  EXPECT_NEAR(0.5 * (first + last), box.x + box.width / 2, 2);
+}
+
 TEST(FrontalFaceWarp, UndoesTheHeadMotionOnTheExactModel) {
   // A textured cylinder (the tracker's own model) turned by 20°: warped with its true pose,
   // it must look like the frontal view again, far closer than the unwarped frame does.

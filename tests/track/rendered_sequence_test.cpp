@@ -38,12 +38,14 @@ class RenderedSequence : public ::testing::Test {
     const double widthMm = renderer->head().extentMm().x();
     std::unique_ptr<HeadTracker> t;
     if (method == "chm") {
-      ChmOptions o;
-      o.faceWidthMm = widthMm;
+      ChmOptions o;  // the box is the silhouette's (below), not a detector's
+      o.boxWidthShare = kSilhouetteBoxCylinderShare;
+      o.faceWidthMm = kSilhouetteBoxCylinderShare * widthMm;
       t = std::make_unique<CylinderHeadTracker>(base.camera, o);
     } else {
       FeatureOptions o;
-      o.faceWidthMm = widthMm;
+      o.boxWidthShare = kSilhouetteBoxCylinderShare;
+      o.faceWidthMm = kSilhouetteBoxCylinderShare * widthMm;
       t = std::make_unique<FeatureHeadTracker>(base.camera, o);
     }
     PoseErrorAccumulator acc;
