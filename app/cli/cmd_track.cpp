@@ -10,8 +10,10 @@
 
 #include <opencv2/videoio.hpp>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <fstream>
 #include <iostream>
 
 namespace fc::cli {
@@ -19,7 +21,8 @@ namespace {
 
 const char* kUsage =
     "usage: facecloner track <video|image-pattern> --out poses.csv [--method chm|features]\n"
-    "                        [--focal PX] [--box x,y,w,h] [--face-width MM] [--truth poses.csv]\n\n"
+    "                        [--focal PX] [--box x,y,w,h] [--face-width MM] [--truth poses.csv]\n"
+    "                        [--scene scene.csv]\n\n"
     "Track the head through a video file or an image sequence (a printf pattern such as\n"
     "frames/frame_%05d.png) and write one row per frame:\n"
     "  frame,qw,qx,qy,qz,tx,ty,tz,yaw_deg,pitch_deg,roll_deg,status\n"
@@ -33,7 +36,9 @@ const char* kUsage =
     "  --box         face box in the first frame; default: the face detector's best face\n"
     "                (it also re-detects after a loss), else a centred box\n"
     "  --face-width  the face's width in mm, which sets the metric scale (default 150)\n"
-    "  --truth       ground-truth poses.csv (e.g. from `facecloner synth`): print the errors\n";
+    "  --truth       ground-truth poses.csv (e.g. from `facecloner synth`): print the errors\n"
+    "  --scene       with --truth: the sequence's scene.csv (`facecloner synth`); also print the\n"
+    "                frames needed to recover after the occluder has left\n";
 
 cv::Rect parseBox(const std::string& s) {
   int x, y, w, h;
@@ -43,8 +48,26 @@ cv::Rect parseBox(const std::string& s) {
   return {x, y, w, h};
 }
 
+// Per frame of scene.csv (`frame,light,light_azimuth_deg,occluder_target,occluded_fraction`):
+// whether the occluder hides any of the face.
+std::vector<bool> readOccludedFrames(const std::string& file, size_t frames) {
+  std::ifstream in(file);
+  if (!in) throw std::runtime_error("cannot read '" + file + "'");
+  std::string line;
+  std::getline(in, line);  // header
+  std::vector<bool> occluded(frames, false);
+  while (std::getline(in, line)) {
+    int frame = -1;
+    double light, azimuth, target, fraction;
+    if (std::sscanf(line.c_str(), "%d,%lf,%lf,%lf,%lf", &frame, &light, &azimuth, &target, &fraction) != 5)
+      throw std::runtime_error("bad row in '" + file + "': " + line);
+    if (frame >= 0 && size_t(frame) < frames) occluded[frame] = fraction > 0;
+  }
+  return occluded;
+}
+
 int runTrack(const std::vector<std::string>& argv) {
-  Args args(argv, {"--out", "-o", "--method", "--focal", "--box", "--face-width", "--truth"});
+  Args args(argv, {"--out", "-o", "--method", "--focal", "--box", "--face-width", "--truth", "--scene"});
   if (args.positional().size() != 1) throw UsageError("expected one video file or image pattern");
   const auto out = args.value("--out") ? args.value("--out") : args.value("-o");
   if (!out) throw UsageError("--out is required");
@@ -133,10 +156,30 @@ int runTrack(const std::vector<std::string>& argv) {
       acc.add(truth[k].pose, r);
     }
     const PoseErrorStats s = acc.stats();
+    std::vector<double> rotationError;
+    std::vector<bool> lostFrames;
+    {
+      PoseErrorAccumulator perFrame;
+      for (size_t k = 0; k < records.size(); ++k) {
+        TrackResult r;
+        r.pose = poses[k];
+        r.status = status[k] == "lost" ? TrackStatus::Lost : TrackStatus::Tracked;
+        perFrame.add(truth[k].pose, r);
+        rotationError.push_back(perFrame.lastRotationError());
+        lostFrames.push_back(r.status == TrackStatus::Lost);
+      }
+    }
     std::printf("error (mean/max): yaw %.2f/%.2f  pitch %.2f/%.2f  roll %.2f/%.2f deg  rotation %.2f/%.2f deg  "
                 "translation %.1f/%.1f mm  lost %d  final rotation %.2f deg\n",
                 s.meanYaw, s.maxYaw, s.meanPitch, s.maxPitch, s.meanRoll, s.maxRoll, s.meanRotation, s.maxRotation,
                 s.meanTranslation, s.maxTranslation, s.lostFrames, s.finalRotation);
+    if (const auto sceneFile = args.value("--scene")) {
+      const std::vector<bool> occluded = readOccludedFrames(*sceneFile, records.size());
+      const int recover = framesToRecover(rotationError, lostFrames, occluded);
+      if (std::find(occluded.begin(), occluded.end(), true) == occluded.end()) std::printf("no occluder in the scene\n");
+      else if (recover < 0) std::printf("frames to recover after the occluder: never\n");
+      else std::printf("frames to recover after the occluder: %d\n", recover);
+    }
   }
   return kExitOk;
 }

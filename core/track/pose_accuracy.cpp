@@ -47,4 +47,21 @@ PoseErrorStats PoseErrorAccumulator::stats() const {
   return s;
 }
 
+int framesToRecover(const std::vector<double>& err, const std::vector<bool>& lost,
+                    const std::vector<bool>& occluded) {
+  const int n = int(std::min({err.size(), lost.size(), occluded.size()}));
+  int lastOccluded = -1;
+  double preSum = 0;
+  int preCount = 0;
+  for (int k = 0; k < n; ++k) {
+    if (occluded[k]) lastOccluded = k;
+    else if (lastOccluded < 0 && !lost[k]) preSum += err[k], ++preCount;
+  }
+  if (lastOccluded < 0 || lastOccluded + 1 >= n) return -1;
+  const double bound = std::max(1.0, 1.5 * preSum / std::max(1, preCount));
+  for (int k = lastOccluded + 1; k < n; ++k)
+    if (!lost[k] && err[k] <= bound) return k - (lastOccluded + 1);
+  return -1;
+}
+
 }  // namespace fc

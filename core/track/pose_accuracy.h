@@ -41,4 +41,11 @@ class PoseErrorAccumulator {
   double lastRot_ = 0, lastTrans_ = 0;
 };
 
+// Frames after the occluder has left (the first frame after the last occluded one) until
+// the tracker is tracking again with the rotation error back within 1.5× its mean before
+// the occluder came (at least 1°, so a perfect run is not held to zero). -1: never, or no
+// occluder with frames after it. The three vectors are per frame, the same length.
+int framesToRecover(const std::vector<double>& rotationErrorDeg, const std::vector<bool>& lost,
+                    const std::vector<bool>& occluded);
+
 }  // namespace fc

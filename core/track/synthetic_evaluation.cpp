@@ -9,8 +9,7 @@ CaseRun runSyntheticCase(HeadTracker& tracker, const SyntheticCase& c, const Pro
   CaseRun run;
   PoseErrorAccumulator acc;
   const int n = int(c.truth.size());
-  double preOcclusionSum = 0;
-  int preOcclusionCount = 0, lastOccluded = -1;
+  int lastOccluded = -1;
   for (int k = 0; k < n; ++k) {
     const cv::Mat frame = renderSyntheticFrame(c, k, face, cam, background);
     const TrackResult r = k == 0 ? tracker.initialise(frame, faceBoxAt(face, c.truth[0], cam)) : tracker.track(frame);
@@ -24,20 +23,15 @@ CaseRun runSyntheticCase(HeadTracker& tracker, const SyntheticCase& c, const Pro
     run.truth.push_back(t.euler());
     run.estimated.push_back(e.euler());
     if (c.occluder[k].area() > 0) lastOccluded = k;
-    else if (lastOccluded < 0) preOcclusionSum += acc.lastRotationError(), ++preOcclusionCount;
   }
   run.stats = acc.stats();
-  if (lastOccluded >= 0 && lastOccluded + 1 < n) {
-    // Recovered = tracked again with the rotation error back within 1.5× the mean error
-    // before the occluder came (at least 1°, so a perfect run is not held to zero).
-    run.occluderLeavesAt = lastOccluded + 1;
-    const double bound = std::max(1.0, 1.5 * preOcclusionSum / std::max(1, preOcclusionCount));
-    for (int k = run.occluderLeavesAt; k < n; ++k)
-      if (run.results[k].status != TrackStatus::Lost && run.rotationError[k] <= bound) {
-        run.framesToRecover = k - run.occluderLeavesAt;
-        break;
-      }
+  std::vector<bool> lost, occluded;
+  for (int k = 0; k < n; ++k) {
+    lost.push_back(run.results[k].status == TrackStatus::Lost);
+    occluded.push_back(c.occluder[k].area() > 0);
   }
+  if (lastOccluded >= 0 && lastOccluded + 1 < n) run.occluderLeavesAt = lastOccluded + 1;
+  run.framesToRecover = framesToRecover(run.rotationError, lost, occluded);
   return run;
 }
 
