@@ -14,5 +14,5 @@ target_compile_definitions(fc_track_cli_tests PRIVATE FC_FACECLONER_EXE="$<TARGE
 # On frames from the VTK ground-truth renderer: only when it is built (FC_BUILD_STUDIO=ON),
 # and under an X display (`xvfb-run -a ctest`).
 if(TARGET fc_render)
-  fc_add_gtest(fc_track_render_tests SOURCES rendered_sequence_test.cpp LIBS fc_track fc_render fc_synth)
+  fc_add_gtest(fc_track_render_tests SOURCES rendered_sequence_test.cpp LIBS fc_track fc_detect fc_render fc_synth)
 endif()
