@@ -5,6 +5,7 @@
 //   fc_track_bench --benchmark_filter=Accuracy     the accuracy table (slow: ~2×2300 frames)
 // With FC_TRACK_REPORT_DIR=<dir>, the accuracy runs also write <dir>/head-pose-accuracy.md
 // (the table of docs/head-pose.md) and <dir>/head-pose-combined.png (estimated vs true angles).
+#include "core/detect/face_detector.h"
 #include "core/mesh/builtin_avatars.h"
 #include "core/mesh/load_avatar_mesh.h"
 #include "core/track/cylinder_head_tracker.h"
@@ -36,13 +37,13 @@ const Scene& scene() {
 
 std::unique_ptr<fc::HeadTracker> makeTracker(const std::string& method) {
   if (method == "chm") {
-    fc::ChmOptions o;  // the box is the projected mesh's bounding box (faceBoxAt)
-    o.boxWidthShare = fc::kSilhouetteBoxCylinderShare;
+    // The accuracy runs start from the face detector's box, as `facecloner track` does; the
+    // cylinder spans the default share of it, about 0.88 of the mesh's 135 mm width.
+    fc::ChmOptions o;
     o.faceWidthMm = fc::kSilhouetteBoxCylinderShare * kAstronautWidthMm;
     return std::make_unique<fc::CylinderHeadTracker>(scene().cam, o);
   }
   fc::FeatureOptions o;
-  o.boxWidthShare = fc::kSilhouetteBoxCylinderShare;
   o.faceWidthMm = fc::kSilhouetteBoxCylinderShare * kAstronautWidthMm;
   return std::make_unique<fc::FeatureHeadTracker>(scene().cam, o);
 }
@@ -54,7 +55,8 @@ void trackFps(benchmark::State& state, const std::string& method) {
   std::vector<cv::Mat> frames;
   for (int k = 0; k < 60; ++k) frames.push_back(fc::renderSyntheticFrame(c, k, s.face, s.cam, s.background));
   auto tracker = makeTracker(method);
-  tracker->initialise(frames[0], fc::faceBoxAt(s.face, c.truth[0], s.cam));
+  const auto faces = fc::makeFaceDetector()->detect(frames[0]);  // as `facecloner track` starts
+  tracker->initialise(frames[0], faces.empty() ? fc::faceBoxAt(s.face, c.truth[0], s.cam) : cv::Rect(faces[0].box));
   int k = 1, lost = 0;
   for (auto _ : state) {
     const fc::TrackResult r = tracker->track(frames[k]);
@@ -138,10 +140,15 @@ void writeReport() {
 void accuracy(benchmark::State& state, const std::string& name, const std::string& method) {
   const Scene& s = scene();
   const fc::SyntheticCase c = fc::makeSyntheticCase(name, s.face, s.cam);
+  const auto faces = fc::makeFaceDetector()->detect(fc::renderSyntheticFrame(c, 0, s.face, s.cam, s.background));
+  if (faces.empty()) {
+    state.SkipWithError("the face detector finds no face in frame 0");
+    return;
+  }
   fc::CaseRun run;
   for (auto _ : state) {
     auto tracker = makeTracker(method);
-    run = fc::runSyntheticCase(*tracker, c, s.face, s.cam, s.background);
+    run = fc::runSyntheticCase(*tracker, c, s.face, s.cam, s.background, cv::Rect(faces[0].box));
   }
   const auto& st = run.stats;
   state.counters["yaw_mean"] = st.meanYaw;

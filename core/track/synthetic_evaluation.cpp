@@ -5,14 +5,15 @@
 namespace fc {
 
 CaseRun runSyntheticCase(HeadTracker& tracker, const SyntheticCase& c, const ProjectedFace& face,
-                         const PinholeCamera& cam, const cv::Mat& background) {
+                         const PinholeCamera& cam, const cv::Mat& background,
+                         const std::optional<cv::Rect>& firstBox) {
   CaseRun run;
   PoseErrorAccumulator acc;
   const int n = int(c.truth.size());
   int lastOccluded = -1;
   for (int k = 0; k < n; ++k) {
     const cv::Mat frame = renderSyntheticFrame(c, k, face, cam, background);
-    const TrackResult r = k == 0 ? tracker.initialise(frame, faceBoxAt(face, c.truth[0], cam)) : tracker.track(frame);
+    const TrackResult r = k == 0 ? tracker.initialise(frame, firstBox ? *firstBox : faceBoxAt(face, c.truth[0], cam)) : tracker.track(frame);
     acc.add(c.truth[k], r);
     run.results.push_back(r);
     run.rotationError.push_back(acc.lastRotationError());

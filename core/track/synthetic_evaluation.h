@@ -7,6 +7,7 @@
 #include "core/track/pose_accuracy.h"
 #include "core/track/synthetic_face_sequence.h"
 
+#include <optional>
 #include <vector>
 
 namespace fc {
@@ -21,7 +22,10 @@ struct CaseRun {
   int framesToRecover = -1;             // frames after that until the error is back (see .cpp)
 };
 
+// firstBox: the face box the tracker starts from (e.g. a face detector's on frame 0);
+// default: the projected mesh's bounding box (faceBoxAt).
 CaseRun runSyntheticCase(HeadTracker& tracker, const SyntheticCase& c, const ProjectedFace& face,
-                         const PinholeCamera& cam, const cv::Mat& background);
+                         const PinholeCamera& cam, const cv::Mat& background,
+                         const std::optional<cv::Rect>& firstBox = std::nullopt);
 
 }  // namespace fc
