@@ -50,12 +50,18 @@ TEST(TrackCli, WritesOnePoseRowPerFrameAndReportsAccuracy) {
           << e.pitch << "," << e.roll << ",tracked\n";
   }
   truth.close();
+  // A scene.csv (as `facecloner synth` writes it) whose occluder covers frames 3–5: there is no
+  // hand in these frames, so the pose is never off and it "recovers" at once.
+  std::ofstream scene(dir / "scene.csv");
+  scene << "frame,light,light_azimuth_deg,occluder_target,occluded_fraction\n";
+  for (int k = 0; k < 12; ++k) scene << k << ",1,-25," << (k >= 3 && k <= 5 ? "0.3,0.3" : "0,0") << "\n";
+  scene.close();
   const cv::Rect box = faceBoxAt(face, c.truth[0], cam);
   const std::string boxArg = std::to_string(box.x) + "," + std::to_string(box.y) + "," + std::to_string(box.width) +
                              "," + std::to_string(box.height);
   std::string out;
   ASSERT_EQ(run("track " + (dir / "f_%03d.png").string() + " --out " + (dir / "poses.csv").string() + " --box " + boxArg +
-                    " --face-width 135 --truth " + (dir / "truth.csv").string(),
+                    " --face-width 135 --truth " + (dir / "truth.csv").string() + " --scene " + (dir / "scene.csv").string(),
                 &out),
             0)
       << out;
@@ -68,6 +74,7 @@ TEST(TrackCli, WritesOnePoseRowPerFrameAndReportsAccuracy) {
     if (!line.empty()) ++rows;
   EXPECT_EQ(rows, 12);
   EXPECT_NE(out.find("error (mean/max)"), std::string::npos) << out;
+  EXPECT_NE(out.find("frames to recover after the occluder: 0"), std::string::npos) << out;
   fs::remove_all(dir);
 }
 
