@@ -2,6 +2,7 @@
 
 #include "core/clone/synthetic_frame_source.h"
 #include "core/features/feature_points.h"
+#include "core/track/cylinder_head_tracker.h"
 
 #include <algorithm>
 #include <cmath>
@@ -100,7 +101,19 @@ EvaluationResult evaluateCloning(SyntheticRenderer& renderer, const Rig& rig, co
   AnalyserOptions ao = opt.analyser;
   ao.poseFromTruth = opt.poseFromTruth;
   ao.truthCylinder = truthCylinder(head);
-  FaceAnalyser analyser(namedTracker(opt.tracker), truthInitialiser(head, rig, pose0, scene.camera), ao,
+  // The truth initialiser's box is the face's silhouette, not a detector's: the CHM spans the
+  // silhouette share of it (core/track/cylinder_model.h), at the head's true width.
+  TrackerFactory trackers = namedTracker(opt.tracker);
+  if (opt.tracker == "chm") {
+    const double widthMm = head.extentMm().x();
+    trackers = [widthMm](const PinholeCamera& cam) -> std::unique_ptr<HeadTracker> {
+      ChmOptions o;
+      o.boxWidthShare = kSilhouetteBoxCylinderShare;
+      o.faceWidthMm = kSilhouetteBoxCylinderShare * widthMm;
+      return std::make_unique<CylinderHeadTracker>(cam, o);
+    };
+  }
+  FaceAnalyser analyser(trackers, truthInitialiser(head, rig, pose0, scene.camera), ao,
                         std::make_shared<FaceShapePrior>(defaultFaceShapePrior()));
 
   // Truth in head-frame IODs: the rig's feature vertices, rest vs deformed.
