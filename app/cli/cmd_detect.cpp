@@ -2,6 +2,7 @@
 // detector's resource files, and measure it on annotated faces.
 #include "app/cli/args.h"
 #include "app/cli/command.h"
+#include "core/detect/blazeface_detector.h"
 #include "core/detect/cascade_face_detector.h"
 #include "core/detect/face_detector.h"
 #include "core/detect/face_model_training.h"
@@ -26,7 +27,7 @@ namespace {
 
 const char* kUsage =
     "usage: facecloner detect <image|video> [--json out.json] [--draw out.png]\n"
-    "                         [--detector cascade|skin-pca] [--max-frames N]\n"
+    "                         [--detector cascade|blazeface|skin-pca] [--max-frames N]\n"
     "                         [--no-eyes] [--no-eye-match] [--no-mouth] [--brows]\n"
     "                         [--cascade haarcascades/<file>.xml [--min-face F] [--scale-step S]]\n"
     "       facecloner detect eval <annotations.xml> [--detector …] [--no-…] (as above)\n"
@@ -49,9 +50,11 @@ std::unique_ptr<FaceDetector> makeDetector(const Args& a);
 
 DetectorKind parseKind(const Args& a) {
   const std::string k = a.valueOr("--detector", toString(defaultDetectorKind()));
-  if (k == "cascade") return DetectorKind::Cascade;
-  if (k == "skin-pca") return DetectorKind::SkinPca;
-  throw UsageError("--detector must be cascade or skin-pca");
+  try {
+    return detectorKindFromString(k);
+  } catch (const std::invalid_argument& e) {
+    throw UsageError(e.what());
+  }
 }
 
 // --cascade picks another OpenCV cascade file (relative to opencvDataDir()) for comparisons.
@@ -62,7 +65,13 @@ std::unique_ptr<FaceDetector> makeDetector(const Args& a) {
     d->scaleStep = a.number("--scale-step", d->scaleStep);
     return d;
   }
-  return makeFaceDetector(parseKind(a));
+  const DetectorKind kind = parseKind(a);
+  if (kind == DetectorKind::BlazeFace) {
+    auto d = std::make_unique<BlazeFaceDetector>();
+    d->minFaceFraction = a.number("--min-face", d->minFaceFraction);
+    return d;
+  }
+  return makeFaceDetector(kind);
 }
 
 nlohmann::json faceJson(int frame, const FaceCandidate& c, const FeaturePoints2D& fp) {
@@ -88,6 +97,7 @@ int runDetectFile(const Args& args) {
   const int maxFrames = int(args.number("--max-frames", 1e9));
   FeatureInitOptions opts;
   opts.useEyeAlignment = !args.has("--no-eyes");
+  opts.useKeypoints = !args.has("--no-keypoints");
   opts.refineEyes = !args.has("--no-eye-match");
   opts.refineMouth = !args.has("--no-mouth");
   opts.refineBrows = args.has("--brows");
@@ -110,7 +120,7 @@ int runDetectFile(const Args& args) {
     const auto t0 = std::chrono::steady_clock::now();
     const auto cands = detector->detect(frame);
     std::vector<FeaturePoints2D> fps;
-    for (const auto& c : cands) fps.push_back(initFeaturePoints(frame, c.box, opts));
+    for (const auto& c : cands) fps.push_back(initFeaturePoints(frame, c, opts));
     ms += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
     if (!cands.empty()) ++framesWithFace;
     if (frames == 0) drawn = frame.clone();
@@ -118,7 +128,7 @@ int runDetectFile(const Args& args) {
       const auto& c = cands[i];
       std::cout << "frame " << frames << " face " << i << " box " << int(c.box.x) << " " << int(c.box.y) << " "
                 << int(c.box.width) << " " << int(c.box.height) << " score " << std::setprecision(3) << c.score
-                << (fps[i].eyesFound ? " eyes" : " no-eyes") << "\n";
+                << (fps[i].keypointsAligned ? " keypoints" : fps[i].eyesFound ? " eyes" : " no-eyes") << "\n";
       for (size_t k = 0; k < size_t(kMajorFeatureCount); ++k)
         std::cout << "  " << std::left << std::setw(24) << extendedFeaturePoints()[k].name << std::right << std::fixed
                   << std::setprecision(1) << std::setw(7) << fps[i].points[k].x << std::setw(7) << fps[i].points[k].y
@@ -152,6 +162,7 @@ int runEval(const Args& args) {
   auto detector = makeDetector(args);
   FeatureInitOptions opts;
   opts.useEyeAlignment = !args.has("--no-eyes");
+  opts.useKeypoints = !args.has("--no-keypoints");
   opts.refineEyes = !args.has("--no-eye-match");
   opts.refineMouth = !args.has("--no-mouth");
   opts.refineBrows = args.has("--brows");
@@ -200,12 +211,17 @@ int runTrain(const Args& args) {
     const MeanShape m = calibrateMeanShape(readDlibLandmarksXml(*xml), detector);
     m.save(out / "mean_shape.yml");
     std::cout << "wrote " << (out / "mean_shape.yml").string() << " (" << m.faces << " faces)\n";
+    BlazeFaceDetector blaze;
+    blaze.minFaceFraction = 0.06;
+    const KeypointShape k = calibrateKeypointShape(readDlibLandmarksXml(*xml), blaze);
+    k.save(out / "keypoint_shape.yml");
+    std::cout << "wrote " << (out / "keypoint_shape.yml").string() << " (" << k.faces << " faces)\n";
   }
   return kExitOk;
 }
 
 int runDetect(const std::vector<std::string>& argv) {
-  Args args(argv, {"--json", "--draw", "--detector", "--max-frames", "--out", "--dlib-training", "--cascade", "--min-face", "--scale-step"}, {"--no-eyes", "--no-eye-match", "--no-mouth", "--brows"});
+  Args args(argv, {"--json", "--draw", "--detector", "--max-frames", "--out", "--dlib-training", "--cascade", "--min-face", "--scale-step"}, {"--no-eyes", "--no-keypoints", "--no-eye-match", "--no-mouth", "--brows"});
   if (args.positional().empty()) throw UsageError("expected an image or video, 'eval' or 'train'");
   const std::string& first = args.positional()[0];
   if (first == "train") return runTrain(args);

@@ -28,7 +28,7 @@ FaceInitialiser detectorInitialiser() {
     const cv::Rect2f box = faces.front().box;
     FaceInit init;
     init.box = cv::Rect(box) & cv::Rect(0, 0, bgr.cols, bgr.rows);
-    init.points = initFeaturePoints(bgr, box).points;
+    init.points = initFeaturePoints(bgr, faces.front()).points;  // keypoints, when the detector has them
     return init;
   };
 }

@@ -46,7 +46,7 @@ std::vector<FaceCandidate> CascadeFaceDetector::detect(const cv::Mat& image) {
     // squash it to [0, 1] so 3 neighbours (the acceptance minimum) scores ~0.45.
     const float score = 1.f - std::exp(-float(neighbours[i]) / 5.f);
     const cv::Rect& r = rects[i];
-    out.push_back({cv::Rect2f(float(r.x / scale), float(r.y / scale), float(r.width / scale), float(r.height / scale)), score});
+    out.push_back({cv::Rect2f(float(r.x / scale), float(r.y / scale), float(r.width / scale), float(r.height / scale)), score, {}});
   }
   std::sort(out.begin(), out.end(), [](const FaceCandidate& a, const FaceCandidate& b) {
     return a.score != b.score ? a.score > b.score : a.box.area() > b.box.area();

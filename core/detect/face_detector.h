@@ -4,6 +4,8 @@
 // Two detectors behind one interface, so the tracker (core/track) can initialise and
 // re-detect without caring which one runs:
 //   - DetectorKind::Cascade  OpenCV's LBP/Haar frontal-face cascades (package opencv-data).
+//   - DetectorKind::BlazeFace MediaPipe's BlazeFace network through OpenCV DNN; also gives
+//                            eye, nose and mouth keypoints (blazeface_detector.h).
 //   - DetectorKind::SkinPca  the paper's own: skin-colour histogram back-projection gives
 //                            candidate regions, a PCA "average face" verifies them and
 //                            rejects non-faces by reconstruction error.
@@ -32,11 +34,16 @@ struct FaceCandidate {
   cv::Rect2f box;
   // Higher is more face-like, in [0, 1]; comparable within one detector only.
   float score = 0;
+  // Face keypoints the detector itself regressed, image pixels; BlazeFace gives 6 in
+  // fc::BlazeFaceKeypoint order (eyes, nose tip, mouth centre, ears), the others none.
+  std::vector<cv::Point2f> keypoints;
 };
 
-enum class DetectorKind { Cascade, SkinPca };
+enum class DetectorKind { Cascade, SkinPca, BlazeFace };
 DetectorKind defaultDetectorKind();
-const char* toString(DetectorKind kind);  // "cascade", "skin-pca"
+const char* toString(DetectorKind kind);  // "cascade", "skin-pca", "blazeface"
+// The inverse of toString; throws std::invalid_argument for an unknown name.
+DetectorKind detectorKindFromString(const std::string& name);
 
 // Missing or unreadable model files (cascade XML, skin histogram, PCA face).
 class DetectError : public std::runtime_error {

@@ -9,6 +9,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "core/detect/cascade_face_detector.h"
+#include "core/detect/face_frame.h"
 #include "core/detect/feature_point_init.h"
 #include "core/detect/image_utils.h"
 #include "core/detect/landmark_evaluation.h"
@@ -189,6 +190,49 @@ MeanShape calibrateMeanShape(const std::vector<AnnotatedImage>& images, FaceDete
     m.eyeLeft = (m.points[6] + m.points[7] + m.points[13] + m.points[15]) / 4.f;
   }
   return m;
+}
+
+KeypointShape calibrateKeypointShape(const std::vector<AnnotatedImage>& images, FaceDetector& detector) {
+  KeypointShape k;
+  k.points.assign(extendedFeaturePoints().size(), cv::Point2f(0, 0));
+  for (const auto& img : images) {
+    const cv::Mat bgr = cv::imread(img.file.string(), cv::IMREAD_COLOR);
+    if (bgr.empty()) throw DetectError("cannot read image: " + img.file.string());
+    const auto dets = detector.detect(bgr);
+    for (const auto& f : img.faces) {
+      if (f.ignore || f.ibug.size() != 68) continue;
+      for (const auto& d : dets) {
+        if (d.keypoints.size() < k.keypoints.size() || !matchesTruth(d.box, f.box)) continue;
+        // The frame of this detection's eye keypoints (FaceFrame's convention).
+        const std::complex<double> r(d.keypoints[0].x, d.keypoints[0].y), l(d.keypoints[1].x, d.keypoints[1].y);
+        const FaceFrame frame{l - r, (l + r) / 2.0};
+        const auto truth = featurePointsFromIbug68(f.ibug);
+        for (size_t i = 0; i < truth.size(); ++i) k.points[i] += cv::Point2f(frame.toUnits(truth[i]));
+        for (size_t i = 0; i < k.keypoints.size(); ++i) k.keypoints[i] += cv::Point2f(frame.toUnits(d.keypoints[i]));
+        ++k.faces;
+        break;
+      }
+    }
+  }
+  if (k.faces == 0) throw DetectError("calibration: the detector found none of the annotated faces with keypoints");
+  for (auto& p : k.points) p /= float(k.faces);
+  for (auto& p : k.keypoints) p /= float(k.faces);
+  // Symmetrise as calibrateMeanShape does; in keypoint units the mirror is x → −x.
+  const auto& defs = extendedFeaturePoints();
+  std::vector<cv::Point2f> sym(k.points.size());
+  for (size_t i = 0; i < defs.size(); ++i) {
+    const cv::Point2f& q = k.points[defs[i].mirror];
+    sym[i] = (k.points[i] + cv::Point2f(-q.x, q.y)) * 0.5f;
+  }
+  k.points = sym;
+  const std::array<int, 4> mirror{1, 0, 2, 3};  // eyes swap; nose and mouth are their own mirrors
+  std::array<cv::Point2f, 4> symK{};
+  for (int i = 0; i < 4; ++i) {
+    const cv::Point2f& q = k.keypoints[mirror[i]];
+    symK[i] = (k.keypoints[i] + cv::Point2f(-q.x, q.y)) * 0.5f;
+  }
+  k.keypoints = symK;
+  return k;
 }
 
 }  // namespace fc

@@ -4,6 +4,7 @@
 //                     the default avatar's fitted mesh (its vt are photo positions)
 //   average_face.yml  AverageFace from augmented crops of the same photo's face
 //   mean_shape.yml    MeanShape averaged over dlib's *training* annotations (not the test set)
+//   keypoint_shape.yml KeypointShape: the same annotations relative to BlazeFace's keypoints
 // Run by `facecloner detect train` (docs/detection.md).
 
 #include <filesystem>
@@ -14,6 +15,7 @@
 #include "core/detect/average_face.h"
 #include "core/detect/dlib_landmarks_xml.h"
 #include "core/detect/face_detector.h"
+#include "core/detect/keypoint_shape.h"
 #include "core/detect/mean_shape.h"
 #include "core/detect/skin_model.h"
 
@@ -41,5 +43,10 @@ AverageFace trainAverageFace(const LabelledFacePhoto& photo, int components = 12
 // Mean of the 16 points and the eye-cascade centres in the box units of `detector`'s boxes,
 // over the annotated faces it detects. Throws DetectError if it detects none.
 MeanShape calibrateMeanShape(const std::vector<AnnotatedImage>& images, FaceDetector& detector);
+
+// Mean of the 16 points and of the detector's first 4 keypoints in keypoint units
+// (keypoint_shape.h), over the annotated faces `detector` finds with keypoints, left-right
+// symmetrised. Throws DetectError if there are none.
+KeypointShape calibrateKeypointShape(const std::vector<AnnotatedImage>& images, FaceDetector& detector);
 
 }  // namespace fc

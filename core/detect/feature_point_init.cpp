@@ -9,6 +9,7 @@
 
 #include "core/detect/cascade_face_detector.h"
 #include "core/detect/image_utils.h"
+#include "core/detect/keypoint_shape.h"
 #include "core/detect/local_refinement.h"
 #include "core/detect/mean_shape.h"
 
@@ -67,6 +68,11 @@ std::optional<std::pair<cv::Point2f, cv::Point2f>> findEyeCentres(const cv::Mat&
 }
 
 FeaturePoints2D initFeaturePoints(const cv::Mat& image, const cv::Rect2f& box, const FeatureInitOptions& options) {
+  return initFeaturePoints(image, FaceCandidate{box, 0.f, {}}, options);
+}
+
+FeaturePoints2D initFeaturePoints(const cv::Mat& image, const FaceCandidate& face, const FeatureInitOptions& options) {
+  const cv::Rect2f& box = face.box;
   const MeanShape& shape = MeanShape::current();
   auto toImage = [&](const cv::Point2f& u) { return cv::Point2f(box.x + u.x * box.width, box.y + u.y * box.height); };
   FeaturePoints2D fp;
@@ -74,7 +80,12 @@ FeaturePoints2D initFeaturePoints(const cv::Mat& image, const cv::Rect2f& box, c
   fp.confidence.assign(fp.points.size(), 0.3f);
   const cv::Mat grey = detail::toGrey(image);
 
-  if (options.useEyeAlignment) {
+  const KeypointShape* kshape = KeypointShape::current();
+  if (options.useKeypoints && kshape && face.keypoints.size() >= kshape->keypoints.size()) {
+    fp.points = placeKeypointShape(*kshape, face.keypoints);
+    for (auto& c : fp.confidence) c += 0.3f;
+    fp.keypointsAligned = true;
+  } else if (options.useEyeAlignment) {
     if (const auto eyes = findEyeCentres(grey, box)) {
       // The similarity transform taking the mean shape's eye centres onto the found ones.
       // Two correspondences fix a similarity exactly; in complex numbers z' = a·z + b, so

@@ -14,6 +14,7 @@
 
 #include <opencv2/core.hpp>
 
+#include "core/detect/face_detector.h"
 #include "core/features/feature_points.h"
 
 namespace fc {
@@ -23,13 +24,17 @@ struct FeaturePoints2D {
   // (indices 0..11) then the eyelid points 3.2, 3.1, 3.4, 3.3 (12..15).
   std::vector<cv::Point2f> points;
   // Per point, in [0, 1]: 0.3 from face proportions alone, +0.3 when the eye cascade
-  // aligned the shape, +0.2 when the point's own part matched its template (eyes, mouth,
+  // or the detector's keypoints aligned the shape, +0.2 when the point's own part matched its template (eyes, mouth,
   // brows); mouth points carry 0.1 less (they are furthest from the eyes).
   std::vector<float> confidence;
   bool eyesFound = false;  // the eye cascade found both eyes and they fixed the shape
+  bool keypointsAligned = false;  // the detector's own keypoints fixed the shape (BlazeFace)
 };
 
 struct FeatureInitOptions {
+  // Stage 2 with a detector that regresses keypoints (BlazeFace): the keypoint mean shape
+  // (keypoint_shape.h) is fitted to them, and the eye cascade is not run.
+  bool useKeypoints = true;
   bool useEyeAlignment = true;  // stage 2: eye cascade → similarity alignment of the shape
   // Stage 3, per part: template search (local_refinement.h). Brows are off by default: on
   // the dlib faces their search made the brow points worse (docs/detection.md).
@@ -41,6 +46,9 @@ struct FeatureInitOptions {
 // `box` as returned by FaceDetector::detect. Throws fc::DetectError if the eye cascade
 // cannot be read (only when useEyeAlignment is on).
 FeaturePoints2D initFeaturePoints(const cv::Mat& bgr, const cv::Rect2f& box,
+                                  const FeatureInitOptions& options = {});
+// The same from a detection: its keypoints, when it has them, align the shape (stage 2).
+FeaturePoints2D initFeaturePoints(const cv::Mat& bgr, const FaceCandidate& face,
                                   const FeatureInitOptions& options = {});
 
 // Stage 2's eye evidence: centres of the subject's right eye (image left) and left eye found

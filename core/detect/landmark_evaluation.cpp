@@ -35,8 +35,8 @@ LandmarkEvaluation evaluateLandmarks(const std::vector<AnnotatedImage>& images, 
         if (used[i] || !matchesTruth(dets[i].box, f.box)) continue;
         used[i] = true;
         fe.detected = true;
-        const FeaturePoints2D fp = initFeaturePoints(bgr, dets[i].box, options);
-        fe.eyesFound = fp.eyesFound;
+        const FeaturePoints2D fp = initFeaturePoints(bgr, dets[i], options);
+        fe.eyesFound = fp.eyesFound || fp.keypointsAligned;
         for (size_t k = 0; k < truth.size(); ++k) fe.pointError.push_back(cv::norm(fp.points[k] - truth[k]) / iod);
         break;
       }

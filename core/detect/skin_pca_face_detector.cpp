@@ -76,7 +76,7 @@ std::vector<FaceCandidate> SkinPcaFaceDetector::detect(const cv::Mat& image) {
     if (suppressed) continue;
     kept.push_back(b);
     const cv::Rect2f fullBox(b.x / scale, b.y / scale, b.width / scale, b.height / scale);
-    out.push_back({fullBox, float(std::clamp(1.0 - h.error / (2 * face_.rejectThreshold), 0.0, 1.0))});
+    out.push_back({fullBox, float(std::clamp(1.0 - h.error / (2 * face_.rejectThreshold), 0.0, 1.0)), {}});
   }
   return out;
 }

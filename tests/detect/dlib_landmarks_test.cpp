@@ -1,6 +1,7 @@
 // Real-data accuracy (issue 4): dlib's annotated test faces, never used for training.
 #include <gtest/gtest.h>
 
+#include "core/detect/blazeface_detector.h"
 #include "core/detect/cascade_face_detector.h"
 #include "core/detect/dlib_landmarks_xml.h"
 #include "core/detect/landmark_evaluation.h"
@@ -12,6 +13,14 @@ namespace {
 
 std::vector<AnnotatedImage> testingSet() {
   return readDlibLandmarksXml(test::dlibDir() / "testing_with_face_landmarks.xml");
+}
+
+// Options with every image-evidence stage off except (optionally) the detector's keypoints.
+FeatureInitOptions proportionsOnly(bool keypoints) {
+  FeatureInitOptions o;
+  o.useKeypoints = keypoints;
+  o.useEyeAlignment = o.refineEyes = o.refineMouth = o.refineBrows = false;
+  return o;
 }
 
 // The photos' faces are 9–13% of the image side: search down to 6%.
@@ -53,7 +62,7 @@ TEST(DlibFaces, CascadeDetectsNearlyAllAndPlacesThePoints) {
   FC_REQUIRE_FILE(test::dlibDir() / "testing_with_face_landmarks.xml");
   auto det = smallFaceCascade();
   const auto ev = evaluateLandmarks(testingSet(), det);
-  const auto boxOnly = evaluateLandmarks(testingSet(), det, {false, false, false, false});
+  const auto boxOnly = evaluateLandmarks(testingSet(), det, proportionsOnly(false));
   std::cout << "cascade: detection " << ev.detectionRate() << ", false positives " << ev.falsePositives
             << ", 12-point error/IOD mean " << ev.meanError() << " (frontal " << ev.meanError(true) << ", worst "
             << ev.worstError(true) << "), proportions only " << boxOnly.meanError() << "\n";
@@ -68,10 +77,33 @@ TEST(DlibFaces, CascadeDetectsNearlyAllAndPlacesThePoints) {
   EXPECT_LT(ev.meanError(), boxOnly.meanError());
 }
 
+TEST(DlibFaces, BlazeFaceDetectsAllAndItsKeypointsAlignThePoints) {
+  FC_REQUIRE_FILE(test::dlibDir() / "testing_with_face_landmarks.xml");
+  BlazeFaceDetector det;
+  det.minFaceFraction = 0.06;  // as for the cascade: these faces are small
+  const auto ev = evaluateLandmarks(testingSet(), det);
+  const auto boxOnly = evaluateLandmarks(testingSet(), det, proportionsOnly(false));
+  const auto keypointsOnly = evaluateLandmarks(testingSet(), det, proportionsOnly(true));
+  std::cout << "blazeface: detection " << ev.detectionRate() << ", false positives " << ev.falsePositives
+            << ", 12-point error/IOD mean " << ev.meanError() << " (frontal " << ev.meanError(true) << ", worst "
+            << ev.worstError(true) << "), box proportions only " << boxOnly.meanError() << ", keypoints only "
+            << keypointsOnly.meanError() << "\n";
+  // Measured 25/25 with 4 false positives (docs/detection.md); bounds with a margin.
+  EXPECT_GE(ev.detectionRate(), 0.96);
+  EXPECT_LE(ev.falsePositives, 6);
+  for (const auto& f : ev.faces)
+    if (f.detected) EXPECT_TRUE(f.eyesFound) << "keypoints missing";
+  EXPECT_LT(ev.meanError(), 0.10);
+  EXPECT_LT(ev.meanError(true), 0.10);
+  // The keypoints must beat the box, and local evidence must add to the keypoints.
+  EXPECT_LT(keypointsOnly.meanError(), boxOnly.meanError());
+  EXPECT_LT(ev.meanError(), keypointsOnly.meanError());
+}
+
 TEST(DlibFaces, SkinPcaDetectorIsMeasuredToo) {
   FC_REQUIRE_FILE(test::dlibDir() / "testing_with_face_landmarks.xml");
   auto det = SkinPcaFaceDetector::fromResources();
-  const auto ev = evaluateLandmarks(testingSet(), det, {false, false, false, false});
+  const auto ev = evaluateLandmarks(testingSet(), det, proportionsOnly(false));
   std::cout << "skin-pca: detection " << ev.detectionRate() << ", false positives " << ev.falsePositives << "\n";
   // One person's skin and face, 30-px faces: it finds few (measured 4/25, against the
   // cascade's 24/25 above), which is why the cascade is the default.

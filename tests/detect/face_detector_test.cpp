@@ -2,6 +2,7 @@
 // inputs that are not images.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdlib>
 
 #include <opencv2/imgcodecs.hpp>
@@ -28,9 +29,9 @@ cv::Mat astronaut() {
 
 const char* kSceneryWithoutPeople[] = {"grand_canyon_3.jpg", "sunset.jpg", "snow.jpg", "skagen.jpg", "skagen_2.jpg"};
 
-class BothDetectors : public ::testing::TestWithParam<DetectorKind> {};
+class EveryDetector : public ::testing::TestWithParam<DetectorKind> {};
 
-TEST_P(BothDetectors, FindTheAstronautFace) {
+TEST_P(EveryDetector, FindTheAstronautFace) {
   auto det = makeFaceDetector(GetParam());
   const auto faces = det->detect(astronaut());
   ASSERT_FALSE(faces.empty());
@@ -43,11 +44,11 @@ TEST_P(BothDetectors, FindTheAstronautFace) {
   EXPECT_EQ(det->kind(), GetParam());
 }
 
-TEST_P(BothDetectors, FindTheAstronautInAGreyAndAShrunkCopy) {
+TEST_P(EveryDetector, FindTheAstronautInAGreyAndAShrunkCopy) {
   auto det = makeFaceDetector(GetParam());
   cv::Mat grey, small;
   cv::cvtColor(astronaut(), grey, cv::COLOR_BGR2GRAY);
-  if (GetParam() == DetectorKind::Cascade) {  // the skin detector needs colour, by design
+  if (GetParam() != DetectorKind::SkinPca) {  // the skin detector needs colour, by design
     const auto faces = det->detect(grey);
     ASSERT_FALSE(faces.empty());
     EXPECT_TRUE(faces.front().box.contains(kAstronautNose));
@@ -58,7 +59,7 @@ TEST_P(BothDetectors, FindTheAstronautInAGreyAndAShrunkCopy) {
   EXPECT_TRUE(faces.front().box.contains(kAstronautNose * 0.5f)) << faces.front().box;
 }
 
-TEST_P(BothDetectors, FindNoFaceInAUniformOrNoiseImage) {
+TEST_P(EveryDetector, FindNoFaceInAUniformOrNoiseImage) {
   auto det = makeFaceDetector(GetParam());
   EXPECT_TRUE(det->detect(cv::Mat(480, 640, CV_8UC3, cv::Scalar(90, 120, 170))).empty());
   cv::Mat noise(480, 640, CV_8UC3);
@@ -66,14 +67,18 @@ TEST_P(BothDetectors, FindNoFaceInAUniformOrNoiseImage) {
   EXPECT_TRUE(det->detect(noise).empty());
 }
 
-TEST_P(BothDetectors, RejectInputsThatAreNotImages) {
+TEST_P(EveryDetector, RejectInputsThatAreNotImages) {
   auto det = makeFaceDetector(GetParam());
   EXPECT_THROW(det->detect(cv::Mat()), std::invalid_argument);
   EXPECT_THROW(det->detect(cv::Mat(40, 40, CV_32FC3, cv::Scalar(0.5))), std::invalid_argument);
 }
 
-INSTANTIATE_TEST_SUITE_P(Detect, BothDetectors, ::testing::Values(DetectorKind::Cascade, DetectorKind::SkinPca),
-                         [](const auto& info) { return std::string(info.param == DetectorKind::Cascade ? "Cascade" : "SkinPca"); });
+INSTANTIATE_TEST_SUITE_P(Detect, EveryDetector, ::testing::Values(DetectorKind::Cascade, DetectorKind::SkinPca, DetectorKind::BlazeFace),
+                         [](const auto& info) {
+                           std::string n = toString(info.param);
+                           n.erase(std::remove(n.begin(), n.end(), '-'), n.end());
+                           return n;
+                         });
 
 TEST(CascadeFaceDetector, FindsNoFaceInPhotosWithoutPeople) {
   FC_REQUIRE_FILE(test::kphotoalbumDir() / "sunset.jpg");
@@ -101,10 +106,13 @@ TEST(FaceDetector, MissingCascadeIsATypedError) {
   EXPECT_THROW(CascadeFaceDetector("haarcascades/no_such_cascade.xml"), DetectError);
 }
 
-TEST(FaceDetector, DefaultKindIsTheCascade) {
-  // The cascade measured better on the dlib faces (docs/detection.md): it is the default.
-  EXPECT_EQ(defaultDetectorKind(), DetectorKind::Cascade);
+TEST(FaceDetector, DefaultKindIsBlazeFace) {
+  // BlazeFace measured better on the dlib faces and faster (docs/detection.md): the default.
+  EXPECT_EQ(defaultDetectorKind(), DetectorKind::BlazeFace);
   EXPECT_STREQ(toString(DetectorKind::SkinPca), "skin-pca");
+  for (DetectorKind k : {DetectorKind::Cascade, DetectorKind::SkinPca, DetectorKind::BlazeFace})
+    EXPECT_EQ(detectorKindFromString(toString(k)), k);
+  EXPECT_THROW(detectorKindFromString("haar"), std::invalid_argument);
 }
 
 TEST(ImageUtils, IntersectionOverUnion) {

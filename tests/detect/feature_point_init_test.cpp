@@ -4,6 +4,7 @@
 
 #include <opencv2/imgproc.hpp>
 
+#include "core/detect/blazeface_detector.h"
 #include "core/detect/face_detector.h"
 #include "core/detect/face_frame.h"
 #include "core/detect/face_model_training.h"
@@ -19,10 +20,38 @@ const LabelledFacePhoto& astronaut() {
   return a;
 }
 
+FeatureInitOptions noEvidence() {
+  FeatureInitOptions o;
+  o.useKeypoints = o.useEyeAlignment = o.refineEyes = o.refineMouth = o.refineBrows = false;
+  return o;
+}
+
 double meanMajorError(const FeaturePoints2D& fp, const std::vector<cv::Point2f>& truth) {
   double s = 0;
   for (int k = 0; k < kMajorFeatureCount; ++k) s += cv::norm(fp.points[k] - truth[k]);
   return s / kMajorFeatureCount / interOcularDistance(truth);
+}
+
+TEST(FeaturePointInit, BlazeFaceKeypointsPlaceTheAstronautPoints) {
+  const auto& a = astronaut();
+  BlazeFaceDetector det;
+  const auto faces = det.detect(a.bgr);
+  ASSERT_FALSE(faces.empty());
+  const auto withKeypoints = initFeaturePoints(a.bgr, faces.front());
+  FeatureInitOptions noKeypoints;
+  noKeypoints.useKeypoints = false;
+  const auto fromBox = initFeaturePoints(a.bgr, faces.front(), noKeypoints);
+  const double eK = meanMajorError(withKeypoints, a.feature), eB = meanMajorError(fromBox, a.feature);
+  std::cout << "astronaut 12-point error / IOD from BlazeFace: keypoints " << eK << ", box + eye cascade " << eB << "\n";
+  EXPECT_TRUE(withKeypoints.keypointsAligned);
+  EXPECT_FALSE(fromBox.keypointsAligned);
+  // Measured 8.1 %. The astronaut's points follow the avatar mesh's landmark convention, not
+  // the iBUG annotations the keypoint shape was averaged from, so this is a loose bound.
+  EXPECT_LT(eK, 0.11);
+  // A candidate without keypoints falls back to the box (and the eye cascade).
+  FaceCandidate bare = faces.front();
+  bare.keypoints.clear();
+  EXPECT_FALSE(initFeaturePoints(a.bgr, bare).keypointsAligned);
 }
 
 TEST(FeaturePointInit, ReturnsSixteenPointsWithConfidencesInRange) {
@@ -37,7 +66,7 @@ TEST(FeaturePointInit, ReturnsSixteenPointsWithConfidencesInRange) {
 
 TEST(FeaturePointInit, PlacesTheAstronautPointsCloseToTheTruth) {
   const auto& a = astronaut();
-  const auto boxOnly = initFeaturePoints(a.bgr, a.faceBox, {false, false, false, false});
+  const auto boxOnly = initFeaturePoints(a.bgr, a.faceBox, noEvidence());
   const auto full = initFeaturePoints(a.bgr, a.faceBox);
   const double eBox = meanMajorError(boxOnly, a.feature), eFull = meanMajorError(full, a.feature);
   std::cout << "astronaut 12-point error / IOD: proportions only " << eBox << ", all stages " << eFull << "\n";

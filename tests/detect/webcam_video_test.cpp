@@ -23,7 +23,7 @@ TEST(WebcamVideo, FaceFoundInEveryFrameWithSteadyPoints) {
     const auto faces = det->detect(frame);
     if (faces.empty()) continue;
     ++found;
-    const auto fp = initFeaturePoints(frame, faces.front().box);
+    const auto fp = initFeaturePoints(frame, faces.front());
     for (const auto& p : fp.points) EXPECT_TRUE(cv::Rect2f(0, 0, frame.cols, frame.rows).contains(p));
     if (!previous.empty()) {
       double s = 0;

@@ -1,0 +1,171 @@
+#include "core/detect/blazeface_detector.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include <opencv2/imgproc.hpp>
+
+#include "core/detect/image_utils.h"
+
+namespace fc {
+
+namespace {
+
+constexpr int kInput = 128;
+// The smallest face (cascade-box width) the model finds reliably, as a fraction of its
+// window: measured on the astronaut scaled down, the best score is 0.93 at 0.16, 0.73 at
+// 0.13 and 0.48 at 0.115 (below minScore), and nothing at 0.08.
+constexpr double kSmallestFaceInWindow = 0.13;
+
+// The 128×128 RGB input in [-1, 1] for one window: the part inside the image resized into
+// place, the rest left at 0 (mid-grey), as MediaPipe letterboxes.
+void fillInput(const cv::Mat& bgr, const cv::Rect& window, cv::Mat& rgb32) {
+  rgb32.create(kInput, kInput, CV_32FC3);
+  rgb32.setTo(cv::Scalar::all(0));
+  const cv::Rect inside = window & cv::Rect(0, 0, bgr.cols, bgr.rows);
+  if (inside.empty()) return;
+  const double k = double(kInput) / window.width;
+  const cv::Rect dst(int(std::lround((inside.x - window.x) * k)), int(std::lround((inside.y - window.y) * k)),
+                     std::max(1, int(std::lround(inside.width * k))), std::max(1, int(std::lround(inside.height * k))));
+  const cv::Rect dstClamped = dst & cv::Rect(0, 0, kInput, kInput);
+  cv::Mat part;
+  cv::resize(bgr(inside), part, dstClamped.size(), 0, 0, k < 1 ? cv::INTER_AREA : cv::INTER_LINEAR);
+  if (part.channels() == 1) cv::cvtColor(part, part, cv::COLOR_GRAY2RGB);
+  else cv::cvtColor(part, part, cv::COLOR_BGR2RGB);
+  part.convertTo(rgb32(dstClamped), CV_32F, 1 / 127.5, -1);
+}
+
+}  // namespace
+
+BlazeFaceDetector::BlazeFaceDetector(const std::filesystem::path& onnxFile) {
+  const auto path = onnxFile.empty() ? detectResourceDir() / "blazeface_front_128.onnx" : onnxFile;
+  if (!std::filesystem::is_regular_file(path)) throw DetectError("BlazeFace model not found: " + path.string());
+  try {
+    net_ = cv::dnn::readNetFromONNX(path.string());
+  } catch (const cv::Exception& e) {
+    throw DetectError("BlazeFace model does not load: " + path.string() + ": " + e.what());
+  }
+  if (net_.empty()) throw DetectError("BlazeFace model does not load: " + path.string());
+  net_.setPreferableBackend(cv::dnn::DNN_BACKEND_OPENCV);
+  net_.setPreferableTarget(cv::dnn::DNN_TARGET_CPU);
+  outNames_ = net_.getUnconnectedOutLayersNames();
+  if (outNames_.size() != 4) throw DetectError("BlazeFace model has unexpected outputs: " + path.string());
+}
+
+std::vector<cv::Rect> BlazeFaceDetector::windows(cv::Size image) const {
+  // Level 0: windows as large as the image's shorter side, overlapping by half along the
+  // longer one (a 4:3 frame takes two). The model finds faces from kSmallestFaceInWindow up
+  // to ~90 % of its window, so no whole-image letterbox is needed on top. Each further level
+  // halves the window until a face of minFaceFraction fills kSmallestFaceInWindow of it,
+  // again with half-window overlaps so every face of a level's size lies wholly in a window.
+  std::vector<cv::Rect> out;
+  const int shortSide = std::min(image.width, image.height);
+  const double minFace = minFaceFraction * shortSide;
+  const int smallest = std::max(kInput / 2, int(std::ceil(minFace / kSmallestFaceInWindow)));
+  auto starts = [](int length, int side) {
+    std::vector<int> s;
+    for (int x = 0; x + side < length; x += side / 2) s.push_back(x);
+    s.push_back(length - side);
+    return s;
+  };
+  for (int side = shortSide;; side /= 2) {
+    side = std::max(side, std::min(smallest, shortSide));
+    for (int y : starts(image.height, side))
+      for (int x : starts(image.width, side)) out.emplace_back(x, y, side, side);
+    if (side <= smallest) break;
+  }
+  return out;
+}
+
+std::vector<std::vector<BlazeFaceRaw>> BlazeFaceDetector::run(const cv::Mat& bgr, const std::vector<cv::Rect>& wins) {
+  // One window per forward pass: this conversion pads channels by concatenating a constant
+  // of batch size 1, so OpenCV DNN cannot run a batch of windows at once.
+  const int dims[] = {1, kInput, kInput, 3};
+  std::vector<std::vector<BlazeFaceRaw>> per(wins.size());
+  cv::Mat rgb;
+  std::vector<cv::Mat> outs;
+  for (size_t i = 0; i < wins.size(); ++i) {
+    fillInput(bgr, wins[i], rgb);
+    // Channels-last [1, 128, 128, 3] is exactly the continuous 128×128 CV_32FC3 image.
+    net_.setInput(cv::Mat(4, dims, CV_32F, rgb.ptr<float>()));
+    net_.forward(outs, outNames_);
+    // The four outputs are the scores and regressors of the stride-8 (16×16×2 = 512 anchors)
+    // and stride-16 (8×8×6 = 384) layers; told apart by size, since OpenCV renames them.
+    const float* part[4] = {nullptr, nullptr, nullptr, nullptr};
+    for (const auto& o : outs) {
+      const size_t n = o.total();
+      const int slot = n == 512 ? 0 : n == 384 ? 1 : n == 512 * 16 ? 2 : n == 384 * 16 ? 3 : -1;
+      if (slot >= 0) part[slot] = o.ptr<float>();
+    }
+    if (!part[0] || !part[1] || !part[2] || !part[3]) throw DetectError("BlazeFace model has unexpected outputs");
+    decodeBlazeFaceLayer(part[0], part[2], 16, 2, kInput, minScore, per[i]);
+    decodeBlazeFaceLayer(part[1], part[3], 8, 6, kInput, minScore, per[i]);
+  }
+  return per;
+}
+
+std::vector<BlazeFaceRaw> BlazeFaceDetector::runWindow(const cv::Mat& bgr, const cv::Rect& window) {
+  return run(bgr, {window}).front();
+}
+
+std::vector<FaceCandidate> BlazeFaceDetector::detect(const cv::Mat& image) {
+  if (image.empty() || image.depth() != CV_8U) throw std::invalid_argument("BlazeFace needs an 8-bit image");
+  const auto wins = windows(image.size());
+  const auto per = run(image, wins);
+  std::vector<FaceCandidate> all;
+  std::vector<cv::Rect> boxes;
+  std::vector<float> scores;
+  for (size_t w = 0; w < wins.size(); ++w) {
+    const float k = float(wins[w].width) / kInput;
+    const cv::Point2f origin(float(wins[w].x), float(wins[w].y));
+    for (const auto& d : per[w]) {
+      FaceCandidate c;
+      const cv::Point2f centre = origin + d.centre * k;
+      const cv::Size2f size = d.size * k;
+      c.box = blazeBoxToCascadeBox(cv::Rect2f(centre.x - size.width / 2, centre.y - size.height / 2, size.width, size.height));
+      c.score = d.score;
+      for (const auto& p : d.keypoints) c.keypoints.push_back(origin + p * k);
+      all.push_back(c);
+      boxes.emplace_back(c.box);
+      scores.push_back(c.score);
+    }
+  }
+  std::vector<int> keep;
+  cv::dnn::NMSBoxes(boxes, scores, minScore, nmsOverlap, keep);
+  // MediaPipe's "weighted" suppression: each kept face becomes the score-weighted mean of all
+  // detections overlapping it (other anchors, other windows and scales). One anchor's
+  // keypoints are noisy on small faces; the mean of a dozen is steadier. NMSBoxes picks the
+  // faces, the blending is these few lines.
+  std::vector<FaceCandidate> out;
+  for (int i : keep) {
+    FaceCandidate blended = all[i];
+    cv::Rect2f box(0, 0, 0, 0);
+    std::vector<cv::Point2f> kp(all[i].keypoints.size(), cv::Point2f(0, 0));
+    float wsum = 0;
+    for (size_t j = 0; j < all.size(); ++j) {
+      if (detail::intersectionOverUnion(all[i].box, all[j].box) <= nmsOverlap) continue;
+      const float w = all[j].score;
+      box.x += w * all[j].box.x, box.y += w * all[j].box.y;
+      box.width += w * all[j].box.width, box.height += w * all[j].box.height;
+      for (size_t k = 0; k < kp.size(); ++k) kp[k] += w * all[j].keypoints[k];
+      wsum += w;
+    }
+    blended.box = cv::Rect2f(box.x / wsum, box.y / wsum, box.width / wsum, box.height / wsum);
+    for (size_t k = 0; k < kp.size(); ++k) blended.keypoints[k] = kp[k] / wsum;
+    out.push_back(blended);
+  }
+  std::sort(out.begin(), out.end(), [](const FaceCandidate& a, const FaceCandidate& b) { return a.score > b.score; });
+  return out;
+}
+
+cv::Rect2f blazeBoxToCascadeBox(const cv::Rect2f& b) {
+  // Measured on the 11 faces of dlib's *training* photos both detectors find: the cascade's
+  // box is 1.14× as wide (0.99–1.29) with its centre 0.11 widths higher (0.05–0.19); the
+  // horizontal offset follows the head's turn and averages ~0, so it is left alone.
+  constexpr float kWidth = 1.14f, kUp = 0.11f;
+  const cv::Point2f c(b.x + b.width / 2, b.y + b.height / 2 - kUp * b.width);
+  const float side = kWidth * b.width;
+  return {c.x - side / 2, c.y - side / 2, side, side};
+}
+
+}  // namespace fc

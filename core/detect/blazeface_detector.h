@@ -1,0 +1,52 @@
+#pragma once
+// BlazeFace (MediaPipe's short-range face detector, the "front" 128×128 model) run through
+// OpenCV DNN, behind the FaceDetector interface. Besides the box it gives 6 keypoints
+// (eyes, nose tip, mouth centre, ear tragions) that initFeaturePoints uses to align the
+// mean shape (feature_point_init.h).
+//
+// The model sees faces that fill a good part of its 128-px input, so small faces are found
+// by running it on overlapping square windows of a few sizes (a coarse pyramid) down to `minFaceFraction` of the image.
+// Model file: resources/detect/blazeface_front_128.onnx (Apache-2.0, see SOURCE.md there).
+
+#include <filesystem>
+#include <vector>
+
+#include <opencv2/dnn.hpp>
+
+#include "core/detect/blazeface_decoding.h"
+#include "core/detect/face_detector.h"
+
+namespace fc {
+
+class BlazeFaceDetector : public FaceDetector {
+ public:
+  // Defaults to detectResourceDir() / "blazeface_front_128.onnx"; throws DetectError if the
+  // file is missing or OpenCV cannot read it.
+  explicit BlazeFaceDetector(const std::filesystem::path& onnxFile = {});
+  std::vector<FaceCandidate> detect(const cv::Mat& bgr) override;
+  DetectorKind kind() const override { return DetectorKind::BlazeFace; }
+
+  // Smallest face searched for, as a fraction of the image's shorter side (as for the
+  // cascade). 0.13 is what windows as large as the shorter side find: two windows for a
+  // 4:3 frame; smaller values add levels of smaller windows (0.06: 24 windows on 500×375).
+  double minFaceFraction = 0.13;
+  float minScore = 0.6f;   // sigmoid score an anchor needs
+  float nmsOverlap = 0.3f; // IoU above which the weaker of two boxes is dropped
+
+  // The square windows (image pixels, may reach past the border) the model runs on.
+  std::vector<cv::Rect> windows(cv::Size image) const;
+  // One 128×128 window through the model, raw decoded anchors in window-input pixels
+  // (for tests of the decoding).
+  std::vector<BlazeFaceRaw> runWindow(const cv::Mat& bgr, const cv::Rect& window);
+
+ private:
+  std::vector<std::vector<BlazeFaceRaw>> run(const cv::Mat& bgr, const std::vector<cv::Rect>& windows);
+  cv::dnn::Net net_;
+  std::vector<cv::String> outNames_;
+};
+
+// BlazeFace's box is tighter than the Haar cascade's (FaceCandidate::box's convention, which
+// the mean shape and the average face were calibrated in): widened and shifted to match.
+cv::Rect2f blazeBoxToCascadeBox(const cv::Rect2f& blazeBox);
+
+}  // namespace fc

@@ -1,0 +1,82 @@
+#include "core/detect/keypoint_shape.h"
+
+#include "core/detect/face_detector.h"
+#include "core/features/feature_points.h"
+
+#include <optional>
+
+namespace fc {
+
+namespace {
+using C = std::complex<double>;
+C z(const cv::Point2f& p) { return {p.x, p.y}; }
+}  // namespace
+
+Similarity Similarity::fit(const std::vector<cv::Point2f>& from, const std::vector<cv::Point2f>& to) {
+  CV_Assert(from.size() == to.size() && from.size() >= 2);
+  C zm(0, 0), wm(0, 0);
+  for (size_t i = 0; i < from.size(); ++i) zm += z(from[i]), wm += z(to[i]);
+  zm /= double(from.size()), wm /= double(from.size());
+  C num(0, 0);
+  double den = 0;
+  for (size_t i = 0; i < from.size(); ++i) {
+    const C dz = z(from[i]) - zm, dw = z(to[i]) - wm;
+    num += dw * std::conj(dz);
+    den += std::norm(dz);
+  }
+  Similarity s;
+  if (den > 0) s.a = num / den;
+  s.b = wm - s.a * zm;
+  return s;
+}
+
+cv::Point2f Similarity::operator()(const cv::Point2f& p) const {
+  const C w = a * z(p) + b;
+  return {float(w.real()), float(w.imag())};
+}
+
+std::vector<cv::Point2f> placeKeypointShape(const KeypointShape& shape, const std::vector<cv::Point2f>& detected) {
+  CV_Assert(detected.size() >= shape.keypoints.size());
+  const std::vector<cv::Point2f> from(shape.keypoints.begin(), shape.keypoints.end());
+  const std::vector<cv::Point2f> to(detected.begin(), detected.begin() + long(from.size()));
+  const Similarity s = Similarity::fit(from, to);
+  std::vector<cv::Point2f> out;
+  for (const auto& p : shape.points) out.push_back(s(p));
+  return out;
+}
+
+const KeypointShape* KeypointShape::current() {
+  static const std::optional<KeypointShape> shape = []() -> std::optional<KeypointShape> {
+    const auto file = detectResourceDir() / "keypoint_shape.yml";
+    if (!std::filesystem::is_regular_file(file)) return std::nullopt;
+    return load(file);
+  }();
+  return shape ? &*shape : nullptr;
+}
+
+void KeypointShape::save(const std::filesystem::path& file) const {
+  cv::FileStorage fs(file.string(), cv::FileStorage::WRITE);
+  if (!fs.isOpened()) throw DetectError("cannot write keypoint shape: " + file.string());
+  fs << "units" << "keypoint units: detector's right eye at (-0.5,0), left eye at (0.5,0), y down; "
+                   "order = fc::extendedFeaturePoints()";
+  fs << "faces" << faces;
+  fs << "points" << points;
+  fs << "keypoints" << std::vector<cv::Point2f>(keypoints.begin(), keypoints.end());
+}
+
+KeypointShape KeypointShape::load(const std::filesystem::path& file) {
+  cv::FileStorage fs;
+  if (!std::filesystem::is_regular_file(file) || !fs.open(file.string(), cv::FileStorage::READ))
+    throw DetectError("keypoint shape not found: " + file.string());
+  KeypointShape s;
+  fs["faces"] >> s.faces;
+  fs["points"] >> s.points;
+  std::vector<cv::Point2f> k;
+  fs["keypoints"] >> k;
+  if (s.points.size() != extendedFeaturePoints().size() || k.size() != s.keypoints.size())
+    throw DetectError("keypoint shape has the wrong number of points: " + file.string());
+  std::copy(k.begin(), k.end(), s.keypoints.begin());
+  return s;
+}
+
+}  // namespace fc
