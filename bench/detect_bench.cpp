@@ -7,6 +7,7 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include "core/detect/blazeface_detector.h"
 #include "core/detect/cascade_face_detector.h"
 #include "core/detect/face_detector.h"
 #include "core/detect/feature_point_init.h"
@@ -51,6 +52,29 @@ void BM_SkinPcaDetect(benchmark::State& state) {
 }
 BENCHMARK(BM_SkinPcaDetect)->Unit(benchmark::kMillisecond);
 
+// Argument: smallest face (% of the image height). 13 = the default (two windows on 640×480).
+void BM_BlazeFaceDetect(benchmark::State& state) {
+  fc::BlazeFaceDetector det;
+  det.minFaceFraction = state.range(0) / 100.0;
+  size_t faces = 0;
+  for (auto _ : state) faces = det.detect(frame640x480()).size();
+  state.counters["faces"] = double(faces);
+  state.counters["windows"] = double(det.windows(frame640x480().size()).size());
+}
+BENCHMARK(BM_BlazeFaceDetect)->Arg(13)->Arg(10)->Arg(6)->Unit(benchmark::kMillisecond);
+
+// Feature points from a BlazeFace detection (keypoint alignment + part templates).
+void BM_InitFeaturePointsFromKeypoints(benchmark::State& state) {
+  fc::BlazeFaceDetector det;
+  const auto faces = det.detect(frame640x480());
+  if (faces.empty()) {
+    state.SkipWithError("no face");
+    return;
+  }
+  for (auto _ : state) benchmark::DoNotOptimize(fc::initFeaturePoints(frame640x480(), faces.front()));
+}
+BENCHMARK(BM_InitFeaturePointsFromKeypoints)->Unit(benchmark::kMillisecond);
+
 // Feature points in a known box: 0 = proportions only, 1 = + eye cascade, 2 = + part templates.
 void BM_InitFeaturePoints(benchmark::State& state) {
   fc::CascadeFaceDetector det;
@@ -66,15 +90,20 @@ void BM_InitFeaturePoints(benchmark::State& state) {
 }
 BENCHMARK(BM_InitFeaturePoints)->Arg(0)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond);
 
-// The headline figure: what the tracker pays to (re)start: default detector + all stages.
+// The headline figure: what the tracker pays to (re)start: a detector with its default
+// settings + all default feature-point stages. Argument: 0 = the default kind (BlazeFace),
+// 1 = the Haar cascade, for comparison.
 void BM_DetectAndInitFeaturePoints(benchmark::State& state) {
-  auto det = fc::makeFaceDetector();
+  auto det = fc::makeFaceDetector(state.range(0) ? fc::DetectorKind::Cascade : fc::defaultDetectorKind());
+  size_t faces = 0;
   for (auto _ : state) {
-    const auto faces = det->detect(frame640x480());
-    if (!faces.empty()) benchmark::DoNotOptimize(fc::initFeaturePoints(frame640x480(), faces.front().box));
+    const auto found = det->detect(frame640x480());
+    faces = found.size();
+    if (!found.empty()) benchmark::DoNotOptimize(fc::initFeaturePoints(frame640x480(), found.front()));
   }
+  state.counters["faces"] = double(faces);
 }
-BENCHMARK(BM_DetectAndInitFeaturePoints)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_DetectAndInitFeaturePoints)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 

@@ -101,6 +101,7 @@ int runDetectFile(const Args& args) {
   opts.refineEyes = !args.has("--no-eye-match");
   opts.refineMouth = !args.has("--no-mouth");
   opts.refineBrows = args.has("--brows");
+  opts.lipColour = !args.has("--no-lips");
   auto detector = makeDetector(args);
 
   // Checked first: OpenCV would otherwise try every video backend and log each failure.
@@ -166,6 +167,7 @@ int runEval(const Args& args) {
   opts.refineEyes = !args.has("--no-eye-match");
   opts.refineMouth = !args.has("--no-mouth");
   opts.refineBrows = args.has("--brows");
+  opts.lipColour = !args.has("--no-lips");
   const auto images = readDlibLandmarksXml(args.positional()[1]);
   const auto t0 = std::chrono::steady_clock::now();
   const auto ev = evaluateLandmarks(images, *detector, opts);
@@ -221,7 +223,7 @@ int runTrain(const Args& args) {
 }
 
 int runDetect(const std::vector<std::string>& argv) {
-  Args args(argv, {"--json", "--draw", "--detector", "--max-frames", "--out", "--dlib-training", "--cascade", "--min-face", "--scale-step"}, {"--no-eyes", "--no-keypoints", "--no-eye-match", "--no-mouth", "--brows"});
+  Args args(argv, {"--json", "--draw", "--detector", "--max-frames", "--out", "--dlib-training", "--cascade", "--min-face", "--scale-step"}, {"--no-eyes", "--no-keypoints", "--no-lips", "--no-eye-match", "--no-mouth", "--brows"});
   if (args.positional().empty()) throw UsageError("expected an image or video, 'eval' or 'train'");
   const std::string& first = args.positional()[0];
   if (first == "train") return runTrain(args);

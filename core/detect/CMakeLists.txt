@@ -12,6 +12,7 @@ fc_core_module(detect
   mean_shape.cpp
   feature_point_init.cpp
   local_refinement.cpp
+  lip_colour.cpp
   face_frame.cpp
   part_templates.cpp
   dlib_landmarks_xml.cpp

@@ -10,6 +10,7 @@
 #include "core/detect/cascade_face_detector.h"
 #include "core/detect/image_utils.h"
 #include "core/detect/keypoint_shape.h"
+#include "core/detect/lip_colour.h"
 #include "core/detect/local_refinement.h"
 #include "core/detect/mean_shape.h"
 
@@ -119,6 +120,8 @@ FeaturePoints2D initFeaturePoints(const cv::Mat& image, const FaceCandidate& fac
           if (part.name == m.name)
             for (int i : part.points) fp.confidence[i] += 0.2f;
   }
+  if (options.lipColour && refineMouthByLipColour(image, fp.points).found)
+    for (int i : {8, 9, 10, 11}) fp.confidence[i] += 0.1f;
   for (int i : {8, 9, 10, 11}) fp.confidence[i] -= 0.1f;
   for (auto& c : fp.confidence) c = std::clamp(c, 0.f, 1.f);
   return fp;

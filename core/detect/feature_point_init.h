@@ -41,6 +41,8 @@ struct FeatureInitOptions {
   bool refineEyes = true;
   bool refineMouth = true;
   bool refineBrows = false;
+  // Stage 4: the mouth points from lip colour (lip_colour.h), colour images only.
+  bool lipColour = true;
 };
 
 // `box` as returned by FaceDetector::detect. Throws fc::DetectError if the eye cascade
