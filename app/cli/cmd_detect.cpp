@@ -28,8 +28,8 @@ namespace {
 const char* kUsage =
     "usage: facecloner detect <image|video> [--json out.json] [--draw out.png]\n"
     "                         [--detector cascade|blazeface|skin-pca] [--max-frames N]\n"
-    "                         [--no-eyes] [--no-eye-match] [--no-mouth] [--brows]\n"
-    "                         [--cascade haarcascades/<file>.xml [--min-face F] [--scale-step S]]\n"
+    "                         [--no-keypoints] [--no-eyes] [--no-eye-match] [--no-mouth] [--no-lips] [--brows]\n"
+    "                         [--min-face F] [--cascade haarcascades/<file>.xml [--scale-step S]]\n"
     "       facecloner detect eval <annotations.xml> [--detector …] [--no-…] (as above)\n"
     "       facecloner detect train [--out DIR] [--dlib-training training_with_face_landmarks.xml]\n\n"
     "Find faces and place the 12 MPEG-4 feature points (+4 eyelid points) in each. Prints one\n"
@@ -37,9 +37,12 @@ const char* kUsage =
     "first frame with boxes and points drawn; --json writes everything. For a video, every frame\n"
     "is processed (up to --max-frames) and the number of frames with a face is reported.\n"
     "Exit status 1 when no frame had a face.\n\n"
-    "Stages of the feature points can be switched for comparison: --no-eyes (eye cascade\n"
-    "alignment), --no-eye-match and --no-mouth (part templates), --brows (brow templates, off\n"
-    "by default). --cascade picks another OpenCV cascade (path relative to /usr/share/opencv4).\n\n"
+    "Stages of the feature points can be switched for comparison: --no-keypoints (BlazeFace\n"
+    "keypoint alignment), --no-eyes (eye cascade alignment, used without keypoints),\n"
+    "--no-eye-match and --no-mouth (part templates), --no-lips (lip colour), --brows (brow\n"
+    "templates, off by default). --min-face is the smallest face searched for (fraction of\n"
+    "the shorter image side; BlazeFace and --cascade). --cascade picks another OpenCV cascade\n"
+    "(path relative to /usr/share/opencv4).\n\n"
     "eval measures on dlib-style annotations (68 iBUG points per face): detection rate and\n"
     "point errors normalised by the inter-ocular distance.\n"
     "train rebuilds resources/detect (skin model, average face and part templates from the\n"
@@ -190,6 +193,13 @@ int runEval(const Args& args) {
       std::cout << "  " << std::left << std::setw(24) << extendedFeaturePoints()[k].name << std::right << std::setw(6)
                 << 100 * per[k] << "%\n";
   }
+  // The worst points (over 20 % of the eye distance): where the remaining error is.
+  for (const auto& f : ev.faces)
+    if (f.detected)
+      for (int k = 0; k < kMajorFeatureCount; ++k)
+        if (f.pointError[k] > 0.2)
+          std::cout << "worst: " << extendedFeaturePoints()[k].name << " " << 100 * f.pointError[k] << "% in face at "
+                    << f.truthBox.x << " " << f.truthBox.y << (f.frontal ? " (frontal)" : " (turned)") << "\n";
   std::cout << "time " << ms / std::max(1, ev.images) << " ms/image (incl. decoding)\n";
   return kExitOk;
 }

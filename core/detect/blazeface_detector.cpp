@@ -154,8 +154,47 @@ std::vector<FaceCandidate> BlazeFaceDetector::detect(const cv::Mat& image) {
     for (size_t k = 0; k < kp.size(); ++k) blended.keypoints[k] = kp[k] / wsum;
     out.push_back(blended);
   }
+  if (refineKeypoints)
+    for (auto& face : out) reFrame(image, face);
   std::sort(out.begin(), out.end(), [](const FaceCandidate& a, const FaceCandidate& b) { return a.score > b.score; });
   return out;
+}
+
+void BlazeFaceDetector::reFrame(const cv::Mat& image, FaceCandidate& face) {
+  // One more pass on a window centred on the face and sized so the face fills kReFrame of
+  // it: the keypoints of a face found small in a large window are a few input pixels off,
+  // which is a tenth of its eye distance.
+  // 0.4: on dlib's training faces 0.25 / 0.35 / 0.4 / 0.45 / 0.5 gave 13.6 / 11.1 / 10.0 /
+  // 10.7 / 10.7 % mean error (12.5 % without re-framing).
+  constexpr double kReFrame = 0.4;
+  const cv::Point2f c(face.box.x + face.box.width / 2, face.box.y + face.box.height / 2);
+  const int side = int(std::lround(face.box.width / kReFrame));
+  const cv::Rect win(int(std::lround(c.x - side / 2.0)), int(std::lround(c.y - side / 2.0)), side, side);
+  const auto raw = run(image, {win}).front();
+  const float k = float(side) / kInput;
+  const BlazeFaceRaw* best = nullptr;
+  for (const auto& d : raw) {
+    const cv::Point2f centre = cv::Point2f(float(win.x), float(win.y)) + d.centre * k;
+    if (!face.box.contains(centre)) continue;
+    // The same face at the same size, not a neighbour or a part of it.
+    const float ratio = blazeBoxToCascadeBox({0, 0, d.size.width * k, d.size.height * k}).width / face.box.width;
+    if (ratio < 0.7f || ratio > 1.4f) continue;
+    if (!best || d.score > best->score) best = &d;
+  }
+  if (!best) return;
+  // Blend the re-framed anchors the same way as in detect(): score-weighted mean of those
+  // overlapping the best one.
+  std::vector<cv::Point2f> kp(kBfKeypointCount, cv::Point2f(0, 0));
+  float wsum = 0;
+  const cv::Rect2f bestBox(best->centre.x - best->size.width / 2, best->centre.y - best->size.height / 2,
+                           best->size.width, best->size.height);
+  for (const auto& d : raw) {
+    const cv::Rect2f b(d.centre.x - d.size.width / 2, d.centre.y - d.size.height / 2, d.size.width, d.size.height);
+    if (detail::intersectionOverUnion(b, bestBox) <= nmsOverlap) continue;
+    for (int i = 0; i < kBfKeypointCount; ++i) kp[i] += d.score * d.keypoints[i];
+    wsum += d.score;
+  }
+  for (int i = 0; i < kBfKeypointCount; ++i) face.keypoints[i] = cv::Point2f(float(win.x), float(win.y)) + kp[i] / wsum * k;
 }
 
 cv::Rect2f blazeBoxToCascadeBox(const cv::Rect2f& b) {

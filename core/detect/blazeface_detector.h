@@ -32,6 +32,9 @@ class BlazeFaceDetector : public FaceDetector {
   double minFaceFraction = 0.13;
   float minScore = 0.6f;   // sigmoid score an anchor needs
   float nmsOverlap = 0.3f; // IoU above which the weaker of two boxes is dropped
+  // Re-run the model once per face found, on a window framing that face at the model's best
+  // scale, for its keypoints (one more forward pass per face).
+  bool refineKeypoints = true;
 
   // The square windows (image pixels, may reach past the border) the model runs on.
   std::vector<cv::Rect> windows(cv::Size image) const;
@@ -40,6 +43,7 @@ class BlazeFaceDetector : public FaceDetector {
   std::vector<BlazeFaceRaw> runWindow(const cv::Mat& bgr, const cv::Rect& window);
 
  private:
+  void reFrame(const cv::Mat& bgr, FaceCandidate& face);
   std::vector<std::vector<BlazeFaceRaw>> run(const cv::Mat& bgr, const std::vector<cv::Rect>& windows);
   cv::dnn::Net net_;
   std::vector<cv::String> outNames_;

@@ -88,16 +88,16 @@ TEST(DlibFaces, BlazeFaceDetectsAllAndItsKeypointsAlignThePoints) {
             << ", 12-point error/IOD mean " << ev.meanError() << " (frontal " << ev.meanError(true) << ", worst "
             << ev.worstError(true) << "), box proportions only " << boxOnly.meanError() << ", keypoints only "
             << keypointsOnly.meanError() << "\n";
-  // Measured 25/25 with 4 false positives, mean 8.0 % (frontal 7.9 %, worst 33 %)
+  // Measured 25/25 with 4 false positives, mean 7.3 % (frontal 6.6 %, worst 23.6 %)
   // (docs/detection.md); bounds with a margin. The goal (≤ 5 %, worst ≤ 10 %) is
   // NOT reached; these pin what is measured so a regression fails.
   EXPECT_GE(ev.detectionRate(), 0.96);
   EXPECT_LE(ev.falsePositives, 6);
   for (const auto& f : ev.faces)
     if (f.detected) EXPECT_TRUE(f.eyesFound) << "keypoints missing";
-  EXPECT_LT(ev.meanError(), 0.09);
-  EXPECT_LT(ev.meanError(true), 0.09);
-  EXPECT_LT(ev.worstError(true), 0.40);
+  EXPECT_LT(ev.meanError(), 0.085);
+  EXPECT_LT(ev.meanError(true), 0.08);
+  EXPECT_LT(ev.worstError(true), 0.30);
   // The keypoints must beat the box, and local evidence must add to the keypoints.
   EXPECT_LT(keypointsOnly.meanError(), boxOnly.meanError());
   EXPECT_LT(ev.meanError(), keypointsOnly.meanError());
