@@ -52,16 +52,23 @@ void BM_SkinPcaDetect(benchmark::State& state) {
 }
 BENCHMARK(BM_SkinPcaDetect)->Unit(benchmark::kMillisecond);
 
-// Argument: smallest face (% of the image height). 13 = the default (two windows on 640×480).
+// Arguments: smallest face (% of the image height; 13 = the default, two windows on
+// 640×480), 1 = re-frame each face for its keypoints (the default).
 void BM_BlazeFaceDetect(benchmark::State& state) {
   fc::BlazeFaceDetector det;
   det.minFaceFraction = state.range(0) / 100.0;
+  det.refineKeypoints = state.range(1) != 0;
   size_t faces = 0;
   for (auto _ : state) faces = det.detect(frame640x480()).size();
   state.counters["faces"] = double(faces);
   state.counters["windows"] = double(det.windows(frame640x480().size()).size());
 }
-BENCHMARK(BM_BlazeFaceDetect)->Arg(13)->Arg(10)->Arg(6)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_BlazeFaceDetect)
+    ->Args({13, 1})
+    ->Args({13, 0})
+    ->Args({10, 1})
+    ->Args({6, 1})
+    ->Unit(benchmark::kMillisecond);
 
 // Feature points from a BlazeFace detection (keypoint alignment + part templates).
 void BM_InitFeaturePointsFromKeypoints(benchmark::State& state) {
@@ -92,9 +99,10 @@ BENCHMARK(BM_InitFeaturePoints)->Arg(0)->Arg(1)->Arg(2)->Unit(benchmark::kMillis
 
 // The headline figure: what the tracker pays to (re)start: a detector with its default
 // settings + all default feature-point stages. Argument: 0 = the default kind (BlazeFace),
-// 1 = the Haar cascade, for comparison.
+// 1 = the Haar cascade, for comparison; 2 = BlazeFace without re-framing (the fast setting).
 void BM_DetectAndInitFeaturePoints(benchmark::State& state) {
-  auto det = fc::makeFaceDetector(state.range(0) ? fc::DetectorKind::Cascade : fc::defaultDetectorKind());
+  auto det = fc::makeFaceDetector(state.range(0) == 1 ? fc::DetectorKind::Cascade : fc::defaultDetectorKind());
+  if (state.range(0) == 2) dynamic_cast<fc::BlazeFaceDetector&>(*det).refineKeypoints = false;
   size_t faces = 0;
   for (auto _ : state) {
     const auto found = det->detect(frame640x480());
@@ -103,7 +111,7 @@ void BM_DetectAndInitFeaturePoints(benchmark::State& state) {
   }
   state.counters["faces"] = double(faces);
 }
-BENCHMARK(BM_DetectAndInitFeaturePoints)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_DetectAndInitFeaturePoints)->Arg(0)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 

@@ -29,7 +29,7 @@ const char* kUsage =
     "usage: facecloner detect <image|video> [--json out.json] [--draw out.png]\n"
     "                         [--detector cascade|blazeface|skin-pca] [--max-frames N]\n"
     "                         [--no-keypoints] [--no-eyes] [--no-eye-match] [--no-mouth] [--no-lips] [--brows]\n"
-    "                         [--min-face F] [--cascade haarcascades/<file>.xml [--scale-step S]]\n"
+    "                         [--min-face F] [--no-reframe] [--cascade haarcascades/<file>.xml [--scale-step S]]\n"
     "       facecloner detect eval <annotations.xml> [--detector …] [--no-…] (as above)\n"
     "       facecloner detect train [--out DIR] [--dlib-training training_with_face_landmarks.xml]\n\n"
     "Find faces and place the 12 MPEG-4 feature points (+4 eyelid points) in each. Prints one\n"
@@ -41,7 +41,8 @@ const char* kUsage =
     "keypoint alignment), --no-eyes (eye cascade alignment, used without keypoints),\n"
     "--no-eye-match and --no-mouth (part templates), --no-lips (lip colour), --brows (brow\n"
     "templates, off by default). --min-face is the smallest face searched for (fraction of\n"
-    "the shorter image side; BlazeFace and --cascade). --cascade picks another OpenCV cascade\n"
+    "the shorter image side; BlazeFace and --cascade); --no-reframe skips BlazeFace's second pass\n"
+    "per face (faster, less precise keypoints). --cascade picks another OpenCV cascade\n"
     "(path relative to /usr/share/opencv4).\n\n"
     "eval measures on dlib-style annotations (68 iBUG points per face): detection rate and\n"
     "point errors normalised by the inter-ocular distance.\n"
@@ -72,6 +73,7 @@ std::unique_ptr<FaceDetector> makeDetector(const Args& a) {
   if (kind == DetectorKind::BlazeFace) {
     auto d = std::make_unique<BlazeFaceDetector>();
     d->minFaceFraction = a.number("--min-face", d->minFaceFraction);
+    d->refineKeypoints = !a.has("--no-reframe");
     return d;
   }
   return makeFaceDetector(kind);
@@ -233,7 +235,7 @@ int runTrain(const Args& args) {
 }
 
 int runDetect(const std::vector<std::string>& argv) {
-  Args args(argv, {"--json", "--draw", "--detector", "--max-frames", "--out", "--dlib-training", "--cascade", "--min-face", "--scale-step"}, {"--no-eyes", "--no-keypoints", "--no-lips", "--no-eye-match", "--no-mouth", "--brows"});
+  Args args(argv, {"--json", "--draw", "--detector", "--max-frames", "--out", "--dlib-training", "--cascade", "--min-face", "--scale-step"}, {"--no-eyes", "--no-keypoints", "--no-lips", "--no-reframe", "--no-eye-match", "--no-mouth", "--brows"});
   if (args.positional().empty()) throw UsageError("expected an image or video, 'eval' or 'train'");
   const std::string& first = args.positional()[0];
   if (first == "train") return runTrain(args);

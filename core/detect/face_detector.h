@@ -30,7 +30,8 @@ struct FaceCandidate {
   // Face box in image pixels, square, roughly brows to chin and cheek to cheek: the Haar
   // cascade's convention, which the feature-point mean shape was calibrated on. The skin +
   // PCA detector's average face was cut with the cascade's box, so it aims at the same
-  // framing, less precisely (docs/detection.md).
+  // framing, less precisely; BlazeFace's tighter box is mapped onto it
+  // (blazeBoxToCascadeBox) (docs/detection.md).
   cv::Rect2f box;
   // Higher is more face-like, in [0, 1]; comparable within one detector only.
   float score = 0;

@@ -101,6 +101,10 @@ TEST(DlibFaces, BlazeFaceDetectsAllAndItsKeypointsAlignThePoints) {
   // The keypoints must beat the box, and local evidence must add to the keypoints.
   EXPECT_LT(keypointsOnly.meanError(), boxOnly.meanError());
   EXPECT_LT(ev.meanError(), keypointsOnly.meanError());
+  // Re-framing each face for its keypoints must pay for its extra pass (measured 8.0 → 7.3 %).
+  det.refineKeypoints = false;
+  const auto noReframe = evaluateLandmarks(testingSet(), det);
+  EXPECT_LT(ev.meanError(), noReframe.meanError());
 }
 
 TEST(DlibFaces, SkinPcaDetectorIsMeasuredToo) {
