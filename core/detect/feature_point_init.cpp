@@ -122,7 +122,9 @@ FeaturePoints2D initFeaturePoints(const cv::Mat& image, const FaceCandidate& fac
   }
   if (options.lipColour && refineMouthByLipColour(image, fp.points).found)
     for (int i : {8, 9, 10, 11}) fp.confidence[i] += 0.1f;
-  for (int i : {8, 9, 10, 11}) fp.confidence[i] -= 0.1f;
+  // The mouth moves most between people and expressions: on dlib's training faces its points
+  // err 6.5–13 % against the eye corners' 5–8 % under the same evidence (docs/detection.md).
+  for (int i : {8, 9, 10, 11}) fp.confidence[i] -= 0.2f;
   for (auto& c : fp.confidence) c = std::clamp(c, 0.f, 1.f);
   return fp;
 }

@@ -25,7 +25,8 @@ struct FeaturePoints2D {
   std::vector<cv::Point2f> points;
   // Per point, in [0, 1]: 0.3 from face proportions alone, +0.3 when the eye cascade
   // or the detector's keypoints aligned the shape, +0.2 when the point's own part matched its template (eyes, mouth,
-  // brows); mouth points carry 0.1 less (they are furthest from the eyes).
+  // brows), +0.1 for the mouth points when the lip colour found the lips; mouth points carry
+  // 0.2 less (they vary most).
   std::vector<float> confidence;
   bool eyesFound = false;  // the eye cascade found both eyes and they fixed the shape
   bool keypointsAligned = false;  // the detector's own keypoints fixed the shape (BlazeFace)

@@ -37,6 +37,7 @@ LandmarkEvaluation evaluateLandmarks(const std::vector<AnnotatedImage>& images, 
         fe.detected = true;
         const FeaturePoints2D fp = initFeaturePoints(bgr, dets[i], options);
         fe.eyesFound = fp.eyesFound || fp.keypointsAligned;
+        fe.confidence = fp.confidence;
         for (size_t k = 0; k < truth.size(); ++k) fe.pointError.push_back(cv::norm(fp.points[k] - truth[k]) / iod);
         break;
       }

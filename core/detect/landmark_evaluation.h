@@ -18,6 +18,7 @@ struct FaceEvaluation {
   bool frontal = false;            // nose tip within 10% of the IOD of the eyes' midpoint (x)
   bool eyesFound = false;
   std::vector<double> pointError;  // 16, normalised by IOD (only if detected)
+  std::vector<float> confidence;   // 16, initFeaturePoints' confidence (only if detected)
 };
 
 struct LandmarkEvaluation {

@@ -101,6 +101,19 @@ TEST(DlibFaces, BlazeFaceDetectsAllAndItsKeypointsAlignThePoints) {
   // The keypoints must beat the box, and local evidence must add to the keypoints.
   EXPECT_LT(keypointsOnly.meanError(), boxOnly.meanError());
   EXPECT_LT(ev.meanError(), keypointsOnly.meanError());
+  // Confidence must mean something: the 12 points given high confidence err less than those
+  // given low confidence.
+  double hi = 0, lo = 0;
+  int nHi = 0, nLo = 0;
+  for (const auto& f : ev.faces)
+    if (f.detected)
+      for (int k = 0; k < kMajorFeatureCount; ++k)
+        (f.confidence[k] >= 0.75f ? (hi += f.pointError[k], ++nHi) : (lo += f.pointError[k], ++nLo));
+  ASSERT_GT(nHi, 0);
+  ASSERT_GT(nLo, 0);
+  std::cout << "error of high-confidence points " << hi / nHi << " (" << nHi << "), low " << lo / nLo << " (" << nLo
+            << ")\n";
+  EXPECT_LT(hi / nHi, lo / nLo);
   // Re-framing each face for its keypoints must pay for its extra pass (measured 8.0 → 7.3 %).
   det.refineKeypoints = false;
   const auto noReframe = evaluateLandmarks(testingSet(), det);
