@@ -85,8 +85,11 @@ nlohmann::json faceJson(int frame, const FaceCandidate& c, const FeaturePoints2D
   for (size_t i = 0; i < fp.points.size(); ++i)
     pts.push_back({{"name", defs[i].name}, {"mpeg4", defs[i].mpeg4Id}, {"x", fp.points[i].x},
                    {"y", fp.points[i].y}, {"confidence", fp.confidence[i]}});
+  nlohmann::json keypoints = nlohmann::json::array();  // the detector's own (BlazeFace: 6)
+  for (const auto& k : c.keypoints) keypoints.push_back({k.x, k.y});
   return {{"frame", frame}, {"box", {c.box.x, c.box.y, c.box.width, c.box.height}}, {"score", c.score},
-          {"eyes_found", fp.eyesFound}, {"points", pts}};
+          {"eyes_found", fp.eyesFound}, {"keypoints_aligned", fp.keypointsAligned}, {"detector_keypoints", keypoints},
+          {"points", pts}};
 }
 
 void draw(cv::Mat& img, const FaceCandidate& c, const FeaturePoints2D& fp) {

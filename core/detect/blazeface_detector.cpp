@@ -30,8 +30,8 @@ void fillInput(const cv::Mat& bgr, const cv::Rect& window, cv::Mat& rgb32) {
   const cv::Rect dstClamped = dst & cv::Rect(0, 0, kInput, kInput);
   cv::Mat part;
   cv::resize(bgr(inside), part, dstClamped.size(), 0, 0, k < 1 ? cv::INTER_AREA : cv::INTER_LINEAR);
-  if (part.channels() == 1) cv::cvtColor(part, part, cv::COLOR_GRAY2RGB);
-  else cv::cvtColor(part, part, cv::COLOR_BGR2RGB);
+  const int code = part.channels() == 1 ? cv::COLOR_GRAY2RGB : part.channels() == 4 ? cv::COLOR_BGRA2RGB : cv::COLOR_BGR2RGB;
+  cv::cvtColor(part, part, code);
   part.convertTo(rgb32(dstClamped), CV_32F, 1 / 127.5, -1);
 }
 

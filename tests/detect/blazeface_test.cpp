@@ -137,6 +137,19 @@ TEST(BlazeFace, MissingOrBrokenModelIsATypedError) {
   std::filesystem::remove(junk);
 }
 
+TEST(BlazeFace, FindsTheAstronautInGreyAndBgraCopies) {
+  BlazeFaceDetector det;
+  cv::Mat grey, bgra;
+  cv::cvtColor(astronaut(), grey, cv::COLOR_BGR2GRAY);
+  cv::cvtColor(astronaut(), bgra, cv::COLOR_BGR2BGRA);
+  const auto t = astronautTruth();
+  for (const cv::Mat& img : {grey, bgra}) {
+    const auto faces = det.detect(img);
+    ASSERT_FALSE(faces.empty()) << img.channels() << " channels";
+    EXPECT_LT(cv::norm(faces[0].keypoints[kBfLeftEye] - t.eyeLeft), 0.25 * t.iod) << img.channels() << " channels";
+  }
+}
+
 TEST(BlazeFace, RejectsInputsThatAreNotImages) {
   BlazeFaceDetector det;
   EXPECT_THROW(det.detect(cv::Mat()), std::invalid_argument);
