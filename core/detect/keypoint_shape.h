@@ -29,8 +29,9 @@ struct KeypointShape {
 };
 
 // The 16 points placed by the similarity that best maps shape.keypoints onto `detected`
-// (at least the first 4 BlazeFace keypoints, image pixels), in image pixels; the 4 mouth
-// points keep their mean offset from the mouth keypoint (rotated and scaled by the fit).
+// (at least the first 4 BlazeFace keypoints, image pixels), averaged with the least-squares
+// affine fit, in image pixels; the 4 mouth points keep their mean offset from the mouth
+// keypoint (rotated and scaled by the similarity).
 std::vector<cv::Point2f> placeKeypointShape(const KeypointShape& shape, const std::vector<cv::Point2f>& detected);
 
 // The least-squares similarity (rotation, uniform scale, shift) w ≈ a·z + b between two

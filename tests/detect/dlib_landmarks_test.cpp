@@ -88,15 +88,15 @@ TEST(DlibFaces, BlazeFaceDetectsAllAndItsKeypointsAlignThePoints) {
             << ", 12-point error/IOD mean " << ev.meanError() << " (frontal " << ev.meanError(true) << ", worst "
             << ev.worstError(true) << "), box proportions only " << boxOnly.meanError() << ", keypoints only "
             << keypointsOnly.meanError() << "\n";
-  // Measured 25/25 with 4 false positives, mean 7.3 % (frontal 6.6 %, worst 23.6 %)
+  // Measured 25/25 with 4 false positives, mean 6.6 % (frontal 6.0 %, worst 23.8 %)
   // (docs/detection.md); bounds with a margin. The goal (≤ 5 %, worst ≤ 10 %) is
   // NOT reached; these pin what is measured so a regression fails.
   EXPECT_GE(ev.detectionRate(), 0.96);
   EXPECT_LE(ev.falsePositives, 6);
   for (const auto& f : ev.faces)
     if (f.detected) EXPECT_TRUE(f.eyesFound) << "keypoints missing";
-  EXPECT_LT(ev.meanError(), 0.085);
-  EXPECT_LT(ev.meanError(true), 0.08);
+  EXPECT_LT(ev.meanError(), 0.075);
+  EXPECT_LT(ev.meanError(true), 0.07);
   EXPECT_LT(ev.worstError(true), 0.30);
   // The keypoints must beat the box, and local evidence must add to the keypoints.
   EXPECT_LT(keypointsOnly.meanError(), boxOnly.meanError());
@@ -114,7 +114,7 @@ TEST(DlibFaces, BlazeFaceDetectsAllAndItsKeypointsAlignThePoints) {
   std::cout << "error of high-confidence points " << hi / nHi << " (" << nHi << "), low " << lo / nLo << " (" << nLo
             << ")\n";
   EXPECT_LT(hi / nHi, lo / nLo);
-  // Re-framing each face for its keypoints must pay for its extra pass (measured 8.0 → 7.3 %).
+  // Re-framing each face for its keypoints must pay for its extra pass (measured 7.7 → 6.6 %).
   det.refineKeypoints = false;
   const auto noReframe = evaluateLandmarks(testingSet(), det);
   EXPECT_LT(ev.meanError(), noReframe.meanError());

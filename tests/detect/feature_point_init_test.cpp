@@ -45,7 +45,7 @@ TEST(FeaturePointInit, BlazeFaceKeypointsPlaceTheAstronautPoints) {
   std::cout << "astronaut 12-point error / IOD from BlazeFace: keypoints " << eK << ", box + eye cascade " << eB << "\n";
   EXPECT_TRUE(withKeypoints.keypointsAligned);
   EXPECT_FALSE(fromBox.keypointsAligned);
-  // Measured 6.0 %. The astronaut's points follow the avatar mesh's landmark convention, not
+  // Measured 4.4 %. The astronaut's points follow the avatar mesh's landmark convention, not
   // the iBUG annotations the keypoint shape was averaged from, so this is a loose bound.
   EXPECT_LT(eK, 0.11);
   // A candidate without keypoints falls back to the box (and the eye cascade).
