@@ -2,6 +2,7 @@
 // detector's resource files, and measure it on annotated faces.
 #include "app/cli/args.h"
 #include "app/cli/command.h"
+#include "core/detect/blazeface_detector.h"
 #include "core/detect/cascade_face_detector.h"
 #include "core/detect/face_detector.h"
 #include "core/detect/face_model_training.h"
@@ -26,9 +27,9 @@ namespace {
 
 const char* kUsage =
     "usage: facecloner detect <image|video> [--json out.json] [--draw out.png]\n"
-    "                         [--detector cascade|skin-pca] [--max-frames N]\n"
-    "                         [--no-eyes] [--no-eye-match] [--no-mouth] [--brows]\n"
-    "                         [--cascade haarcascades/<file>.xml [--min-face F] [--scale-step S]]\n"
+    "                         [--detector cascade|blazeface|skin-pca] [--max-frames N]\n"
+    "                         [--no-keypoints] [--no-eyes] [--no-eye-match] [--no-mouth] [--no-lips] [--brows]\n"
+    "                         [--min-face F] [--no-reframe] [--cascade haarcascades/<file>.xml [--scale-step S]]\n"
     "       facecloner detect eval <annotations.xml> [--detector …] [--no-…] (as above)\n"
     "       facecloner detect train [--out DIR] [--dlib-training training_with_face_landmarks.xml]\n\n"
     "Find faces and place the 12 MPEG-4 feature points (+4 eyelid points) in each. Prints one\n"
@@ -36,9 +37,13 @@ const char* kUsage =
     "first frame with boxes and points drawn; --json writes everything. For a video, every frame\n"
     "is processed (up to --max-frames) and the number of frames with a face is reported.\n"
     "Exit status 1 when no frame had a face.\n\n"
-    "Stages of the feature points can be switched for comparison: --no-eyes (eye cascade\n"
-    "alignment), --no-eye-match and --no-mouth (part templates), --brows (brow templates, off\n"
-    "by default). --cascade picks another OpenCV cascade (path relative to /usr/share/opencv4).\n\n"
+    "Stages of the feature points can be switched for comparison: --no-keypoints (BlazeFace\n"
+    "keypoint alignment), --no-eyes (eye cascade alignment, used without keypoints),\n"
+    "--no-eye-match and --no-mouth (part templates), --no-lips (lip colour), --brows (brow\n"
+    "templates, off by default). --min-face is the smallest face searched for (fraction of\n"
+    "the shorter image side; BlazeFace and --cascade); --no-reframe skips BlazeFace's second pass\n"
+    "per face (faster, less precise keypoints). --cascade picks another OpenCV cascade\n"
+    "(path relative to /usr/share/opencv4).\n\n"
     "eval measures on dlib-style annotations (68 iBUG points per face): detection rate and\n"
     "point errors normalised by the inter-ocular distance.\n"
     "train rebuilds resources/detect (skin model, average face and part templates from the\n"
@@ -49,9 +54,11 @@ std::unique_ptr<FaceDetector> makeDetector(const Args& a);
 
 DetectorKind parseKind(const Args& a) {
   const std::string k = a.valueOr("--detector", toString(defaultDetectorKind()));
-  if (k == "cascade") return DetectorKind::Cascade;
-  if (k == "skin-pca") return DetectorKind::SkinPca;
-  throw UsageError("--detector must be cascade or skin-pca");
+  try {
+    return detectorKindFromString(k);
+  } catch (const std::invalid_argument& e) {
+    throw UsageError(e.what());
+  }
 }
 
 // --cascade picks another OpenCV cascade file (relative to opencvDataDir()) for comparisons.
@@ -62,7 +69,14 @@ std::unique_ptr<FaceDetector> makeDetector(const Args& a) {
     d->scaleStep = a.number("--scale-step", d->scaleStep);
     return d;
   }
-  return makeFaceDetector(parseKind(a));
+  const DetectorKind kind = parseKind(a);
+  if (kind == DetectorKind::BlazeFace) {
+    auto d = std::make_unique<BlazeFaceDetector>();
+    d->minFaceFraction = a.number("--min-face", d->minFaceFraction);
+    d->refineKeypoints = !a.has("--no-reframe");
+    return d;
+  }
+  return makeFaceDetector(kind);
 }
 
 nlohmann::json faceJson(int frame, const FaceCandidate& c, const FeaturePoints2D& fp) {
@@ -71,8 +85,11 @@ nlohmann::json faceJson(int frame, const FaceCandidate& c, const FeaturePoints2D
   for (size_t i = 0; i < fp.points.size(); ++i)
     pts.push_back({{"name", defs[i].name}, {"mpeg4", defs[i].mpeg4Id}, {"x", fp.points[i].x},
                    {"y", fp.points[i].y}, {"confidence", fp.confidence[i]}});
+  nlohmann::json keypoints = nlohmann::json::array();  // the detector's own (BlazeFace: 6)
+  for (const auto& k : c.keypoints) keypoints.push_back({k.x, k.y});
   return {{"frame", frame}, {"box", {c.box.x, c.box.y, c.box.width, c.box.height}}, {"score", c.score},
-          {"eyes_found", fp.eyesFound}, {"points", pts}};
+          {"eyes_found", fp.eyesFound}, {"keypoints_aligned", fp.keypointsAligned}, {"detector_keypoints", keypoints},
+          {"points", pts}};
 }
 
 void draw(cv::Mat& img, const FaceCandidate& c, const FeaturePoints2D& fp) {
@@ -88,9 +105,11 @@ int runDetectFile(const Args& args) {
   const int maxFrames = int(args.number("--max-frames", 1e9));
   FeatureInitOptions opts;
   opts.useEyeAlignment = !args.has("--no-eyes");
+  opts.useKeypoints = !args.has("--no-keypoints");
   opts.refineEyes = !args.has("--no-eye-match");
   opts.refineMouth = !args.has("--no-mouth");
   opts.refineBrows = args.has("--brows");
+  opts.lipColour = !args.has("--no-lips");
   auto detector = makeDetector(args);
 
   // Checked first: OpenCV would otherwise try every video backend and log each failure.
@@ -110,7 +129,7 @@ int runDetectFile(const Args& args) {
     const auto t0 = std::chrono::steady_clock::now();
     const auto cands = detector->detect(frame);
     std::vector<FeaturePoints2D> fps;
-    for (const auto& c : cands) fps.push_back(initFeaturePoints(frame, c.box, opts));
+    for (const auto& c : cands) fps.push_back(initFeaturePoints(frame, c, opts));
     ms += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
     if (!cands.empty()) ++framesWithFace;
     if (frames == 0) drawn = frame.clone();
@@ -118,7 +137,7 @@ int runDetectFile(const Args& args) {
       const auto& c = cands[i];
       std::cout << "frame " << frames << " face " << i << " box " << int(c.box.x) << " " << int(c.box.y) << " "
                 << int(c.box.width) << " " << int(c.box.height) << " score " << std::setprecision(3) << c.score
-                << (fps[i].eyesFound ? " eyes" : " no-eyes") << "\n";
+                << (fps[i].keypointsAligned ? " keypoints" : fps[i].eyesFound ? " eyes" : " no-eyes") << "\n";
       for (size_t k = 0; k < size_t(kMajorFeatureCount); ++k)
         std::cout << "  " << std::left << std::setw(24) << extendedFeaturePoints()[k].name << std::right << std::fixed
                   << std::setprecision(1) << std::setw(7) << fps[i].points[k].x << std::setw(7) << fps[i].points[k].y
@@ -152,9 +171,11 @@ int runEval(const Args& args) {
   auto detector = makeDetector(args);
   FeatureInitOptions opts;
   opts.useEyeAlignment = !args.has("--no-eyes");
+  opts.useKeypoints = !args.has("--no-keypoints");
   opts.refineEyes = !args.has("--no-eye-match");
   opts.refineMouth = !args.has("--no-mouth");
   opts.refineBrows = args.has("--brows");
+  opts.lipColour = !args.has("--no-lips");
   const auto images = readDlibLandmarksXml(args.positional()[1]);
   const auto t0 = std::chrono::steady_clock::now();
   const auto ev = evaluateLandmarks(images, *detector, opts);
@@ -177,6 +198,13 @@ int runEval(const Args& args) {
       std::cout << "  " << std::left << std::setw(24) << extendedFeaturePoints()[k].name << std::right << std::setw(6)
                 << 100 * per[k] << "%\n";
   }
+  // The worst points (over 20 % of the eye distance): where the remaining error is.
+  for (const auto& f : ev.faces)
+    if (f.detected)
+      for (int k = 0; k < kMajorFeatureCount; ++k)
+        if (f.pointError[k] > 0.2)
+          std::cout << "worst: " << extendedFeaturePoints()[k].name << " " << 100 * f.pointError[k] << "% in face at "
+                    << f.truthBox.x << " " << f.truthBox.y << (f.frontal ? " (frontal)" : " (turned)") << "\n";
   std::cout << "time " << ms / std::max(1, ev.images) << " ms/image (incl. decoding)\n";
   return kExitOk;
 }
@@ -200,12 +228,17 @@ int runTrain(const Args& args) {
     const MeanShape m = calibrateMeanShape(readDlibLandmarksXml(*xml), detector);
     m.save(out / "mean_shape.yml");
     std::cout << "wrote " << (out / "mean_shape.yml").string() << " (" << m.faces << " faces)\n";
+    BlazeFaceDetector blaze;
+    blaze.minFaceFraction = 0.06;
+    const KeypointShape k = calibrateKeypointShape(readDlibLandmarksXml(*xml), blaze);
+    k.save(out / "keypoint_shape.yml");
+    std::cout << "wrote " << (out / "keypoint_shape.yml").string() << " (" << k.faces << " faces)\n";
   }
   return kExitOk;
 }
 
 int runDetect(const std::vector<std::string>& argv) {
-  Args args(argv, {"--json", "--draw", "--detector", "--max-frames", "--out", "--dlib-training", "--cascade", "--min-face", "--scale-step"}, {"--no-eyes", "--no-eye-match", "--no-mouth", "--brows"});
+  Args args(argv, {"--json", "--draw", "--detector", "--max-frames", "--out", "--dlib-training", "--cascade", "--min-face", "--scale-step"}, {"--no-eyes", "--no-keypoints", "--no-lips", "--no-reframe", "--no-eye-match", "--no-mouth", "--brows"});
   if (args.positional().empty()) throw UsageError("expected an image or video, 'eval' or 'train'");
   const std::string& first = args.positional()[0];
   if (first == "train") return runTrain(args);

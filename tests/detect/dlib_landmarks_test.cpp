@@ -1,6 +1,7 @@
 // Real-data accuracy (issue 4): dlib's annotated test faces, never used for training.
 #include <gtest/gtest.h>
 
+#include "core/detect/blazeface_detector.h"
 #include "core/detect/cascade_face_detector.h"
 #include "core/detect/dlib_landmarks_xml.h"
 #include "core/detect/landmark_evaluation.h"
@@ -12,6 +13,14 @@ namespace {
 
 std::vector<AnnotatedImage> testingSet() {
   return readDlibLandmarksXml(test::dlibDir() / "testing_with_face_landmarks.xml");
+}
+
+// Options with every image-evidence stage off except (optionally) the detector's keypoints.
+FeatureInitOptions proportionsOnly(bool keypoints) {
+  FeatureInitOptions o;
+  o.useKeypoints = keypoints;
+  o.useEyeAlignment = o.refineEyes = o.refineMouth = o.refineBrows = false;
+  return o;
 }
 
 // The photos' faces are 9–13% of the image side: search down to 6%.
@@ -53,7 +62,7 @@ TEST(DlibFaces, CascadeDetectsNearlyAllAndPlacesThePoints) {
   FC_REQUIRE_FILE(test::dlibDir() / "testing_with_face_landmarks.xml");
   auto det = smallFaceCascade();
   const auto ev = evaluateLandmarks(testingSet(), det);
-  const auto boxOnly = evaluateLandmarks(testingSet(), det, {false, false, false, false});
+  const auto boxOnly = evaluateLandmarks(testingSet(), det, proportionsOnly(false));
   std::cout << "cascade: detection " << ev.detectionRate() << ", false positives " << ev.falsePositives
             << ", 12-point error/IOD mean " << ev.meanError() << " (frontal " << ev.meanError(true) << ", worst "
             << ev.worstError(true) << "), proportions only " << boxOnly.meanError() << "\n";
@@ -68,10 +77,53 @@ TEST(DlibFaces, CascadeDetectsNearlyAllAndPlacesThePoints) {
   EXPECT_LT(ev.meanError(), boxOnly.meanError());
 }
 
+TEST(DlibFaces, BlazeFaceDetectsAllAndItsKeypointsAlignThePoints) {
+  FC_REQUIRE_FILE(test::dlibDir() / "testing_with_face_landmarks.xml");
+  BlazeFaceDetector det;
+  det.minFaceFraction = 0.06;  // as for the cascade: these faces are small
+  const auto ev = evaluateLandmarks(testingSet(), det);
+  const auto boxOnly = evaluateLandmarks(testingSet(), det, proportionsOnly(false));
+  const auto keypointsOnly = evaluateLandmarks(testingSet(), det, proportionsOnly(true));
+  std::cout << "blazeface: detection " << ev.detectionRate() << ", false positives " << ev.falsePositives
+            << ", 12-point error/IOD mean " << ev.meanError() << " (frontal " << ev.meanError(true) << ", worst "
+            << ev.worstError(true) << "), box proportions only " << boxOnly.meanError() << ", keypoints only "
+            << keypointsOnly.meanError() << "\n";
+  // Measured 25/25 with 4 false positives, mean 6.6 % (frontal 6.0 %, worst 23.8 %)
+  // (docs/detection.md); bounds with a margin. The issue's goal (≤ 5 %, worst ≤ 10 %) is
+  // NOT reached; these pin what is measured so a regression fails.
+  EXPECT_GE(ev.detectionRate(), 0.96);
+  EXPECT_LE(ev.falsePositives, 6);
+  for (const auto& f : ev.faces)
+    if (f.detected) EXPECT_TRUE(f.eyesFound) << "keypoints missing";
+  EXPECT_LT(ev.meanError(), 0.075);
+  EXPECT_LT(ev.meanError(true), 0.07);
+  EXPECT_LT(ev.worstError(true), 0.30);
+  // The keypoints must beat the box, and local evidence must add to the keypoints.
+  EXPECT_LT(keypointsOnly.meanError(), boxOnly.meanError());
+  EXPECT_LT(ev.meanError(), keypointsOnly.meanError());
+  // Confidence must mean something: the 12 points given high confidence err less than those
+  // given low confidence.
+  double hi = 0, lo = 0;
+  int nHi = 0, nLo = 0;
+  for (const auto& f : ev.faces)
+    if (f.detected)
+      for (int k = 0; k < kMajorFeatureCount; ++k)
+        (f.confidence[k] >= 0.75f ? (hi += f.pointError[k], ++nHi) : (lo += f.pointError[k], ++nLo));
+  ASSERT_GT(nHi, 0);
+  ASSERT_GT(nLo, 0);
+  std::cout << "error of high-confidence points " << hi / nHi << " (" << nHi << "), low " << lo / nLo << " (" << nLo
+            << ")\n";
+  EXPECT_LT(hi / nHi, lo / nLo);
+  // Re-framing each face for its keypoints must pay for its extra pass (measured 7.7 → 6.6 %).
+  det.refineKeypoints = false;
+  const auto noReframe = evaluateLandmarks(testingSet(), det);
+  EXPECT_LT(ev.meanError(), noReframe.meanError());
+}
+
 TEST(DlibFaces, SkinPcaDetectorIsMeasuredToo) {
   FC_REQUIRE_FILE(test::dlibDir() / "testing_with_face_landmarks.xml");
   auto det = SkinPcaFaceDetector::fromResources();
-  const auto ev = evaluateLandmarks(testingSet(), det, {false, false, false, false});
+  const auto ev = evaluateLandmarks(testingSet(), det, proportionsOnly(false));
   std::cout << "skin-pca: detection " << ev.detectionRate() << ", false positives " << ev.falsePositives << "\n";
   // One person's skin and face, 30-px faces: it finds few (measured 4/25, against the
   // cascade's 24/25 above), which is why the cascade is the default.
