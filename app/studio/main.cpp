@@ -34,12 +34,16 @@ int main(int argc, char** argv) {
   const QStringList args = parser.positionalArguments();
   // With no file, the studio demonstrates itself: default avatar driven by the synthetic source.
   const bool startDemo = parser.isSet(demo) || (args.isEmpty() && !parser.isSet(noDemo));
-  if (startDemo)
-    QObject::connect(&window, &fc::ui::MainWindow::avatarLoaded, &window, [&window] { window.liveWorkspace()->start(); },
-                     Qt::SingleShotConnection);
-  if (!args.isEmpty() && args.first().endsWith(".json", Qt::CaseInsensitive))
-    window.openRig(args.first());
-  else
-    window.openAvatar(args.isEmpty() ? QString::fromStdString(fc::builtinAvatarPath().string()) : args.first());
+  // After a crash the autosaved rig is offered first; the usual start follows if declined.
+  const bool fileGiven = !args.isEmpty();
+  window.offerRecovery([&window, startDemo, fileGiven, args] {
+    if (startDemo)
+      QObject::connect(&window, &fc::ui::MainWindow::avatarLoaded, &window, [&window] { window.liveWorkspace()->start(); },
+                       Qt::SingleShotConnection);
+    if (fileGiven && args.first().endsWith(".json", Qt::CaseInsensitive))
+      window.openRig(args.first());
+    else
+      window.openAvatar(fileGiven ? args.first() : QString::fromStdString(fc::builtinAvatarPath().string()));
+  });
   return app.exec();
 }

@@ -9,11 +9,14 @@ function(fc_add_gui_test name)
   vtk_module_autoinit(TARGETS ${name} MODULES ${VTK_LIBRARIES})
   add_test(NAME ${name} COMMAND ${name})
   set_tests_properties(${name} PROPERTIES LABELS gui TIMEOUT 120
-    ENVIRONMENT "QT_QPA_PLATFORM=xcb;QT_XCB_GL_INTEGRATION=xcb_glx;XDG_CONFIG_HOME=${CMAKE_CURRENT_BINARY_DIR}/config-${name}")
+    ENVIRONMENT "QT_QPA_PLATFORM=xcb;QT_XCB_GL_INTEGRATION=xcb_glx;XDG_CONFIG_HOME=${CMAKE_CURRENT_BINARY_DIR}/config-${name};XDG_DATA_HOME=${CMAKE_CURRENT_BINARY_DIR}/data-${name}")
 endfunction()
 
 fc_add_gui_test(fc_studio_window_test studio_window_test.cpp gui_test_util.cpp)
 fc_add_gui_test(fc_rig_authoring_test rig_authoring_test.cpp gui_test_util.cpp)
+# Backups, autosave, recovery after a killed studio, big-mesh loading (docs/reliability.md).
+fc_add_gui_test(fc_studio_reliability_test reliability_test.cpp gui_test_util.cpp)
+set_tests_properties(fc_studio_reliability_test PROPERTIES TIMEOUT 300)
 
 # Not a test: writes the screenshots in docs/images (see the file's header).
 add_executable(fc_docs_screenshots docs_screenshots.cpp)

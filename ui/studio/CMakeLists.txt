@@ -16,7 +16,12 @@ add_library(fc_studio STATIC
   live_session.cpp
   live_source_view.cpp
   live_panel.cpp
-  live_workspace.cpp)
+  live_workspace.cpp
+  file_backup.cpp
+  autosave_store.cpp
+  rig_autosave.cpp
+  recovery_dialog.cpp
+  avatar_loader.cpp)
 set_target_properties(fc_studio PROPERTIES AUTOMOC ON)
 target_include_directories(fc_studio PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_definitions(fc_studio PRIVATE FC_VERSION="${PROJECT_VERSION}")

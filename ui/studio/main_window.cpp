@@ -5,7 +5,11 @@
 #include "core/rig/check_rig.h"
 #include "core/rig/rig_error.h"
 #include "core/rig/rig_io.h"
+#include "ui/studio/autosave_store.h"
 #include "ui/studio/avatar_view.h"
+#include "ui/studio/file_backup.h"
+#include "ui/studio/recovery_dialog.h"
+#include "ui/studio/rig_autosave.h"
 #include "ui/studio/rig_document.h"
 #include "ui/studio/rig_view.h"
 #include "ui/studio/rig_workspace.h"
@@ -18,9 +22,12 @@
 #include <QApplication>
 #include <QCloseEvent>
 #include <filesystem>
+#include <QDir>
 #include <QDockWidget>
 #include <QDragEnterEvent>
 #include <QDropEvent>
+#include <QElapsedTimer>
+#include <QLocale>
 #include <QFileDialog>
 #include <QFileInfo>
 #include <QLabel>
@@ -36,27 +43,53 @@
 namespace fc::ui {
 namespace {
 
-AvatarLoadResult loadInBackground(const QString& path) {
+double msSince(const QElapsedTimer& t) { return t.nsecsElapsed() / 1e6; }
+
+// Read the mesh, then make its fresh rig (hash, landmarks, K-means) on the same worker: for a
+// multi-million-vertex mesh the K-means alone takes seconds and must not run on the GUI thread.
+AvatarLoadResult loadInBackground(const QString& path, const LoadControl& control) {
   AvatarLoadResult r;
   r.path = path;
+  QElapsedTimer t;
+  t.start();
   try {
     r.mesh = std::make_shared<AvatarMesh>(loadAvatarMesh(path.toStdString()));
   } catch (const MeshError& e) {
     r.error = QCoreApplication::translate("fc::ui::MainWindow", "Could not open %1: %2.")
                   .arg(QFileInfo(path).fileName(), QString::fromUtf8(toString(e.code())));
+    return r;
   } catch (const std::exception& e) {
     r.error = QCoreApplication::translate("fc::ui::MainWindow", "Could not open %1: %2")
                   .arg(QFileInfo(path).fileName(), QString::fromUtf8(e.what()));
+    return r;
   }
+  r.loadMs = msSince(t);
+  if (control.cancelled()) {
+    r.cancelled = true;
+    return r;
+  }
+  t.restart();
+  const QString stage = QCoreApplication::translate("fc::ui::MainWindow", "Clustering %1…").arg(QFileInfo(path).fileName());
+  control.report(stage, 0);
+  auto rig = std::make_shared<Rig>();
+  const bool done = RigDocument::freshRig(*r.mesh, r.mesh->positions(), path, rig.get(), &r.warning,
+                                          [&](double f) { control.report(stage, f); }, control.cancel);
+  r.prepareMs = msSince(t);
+  if (!done) r.cancelled = true;
+  else r.rig = rig;
   return r;
 }
 
-AvatarLoadResult loadRigInBackground(const QString& rigPath) {
+AvatarLoadResult loadRigInBackground(const QString& rigPath, const LoadControl& control) {
   AvatarLoadResult r;
   r.rigPath = rigPath;
+  QElapsedTimer t;
+  t.start();
   try {
     auto rig = std::make_shared<Rig>(readRig(rigPath.toStdString()));
     const auto meshPath = resolveRigMeshPath(*rig, rigPath.toStdString());
+    control.report(QCoreApplication::translate("fc::ui::MainWindow", "Reading %1…")
+                       .arg(QString::fromStdString(meshPath.filename().string())), -1);
     r.mesh = std::make_shared<AvatarMesh>(loadRigMesh(*rig, rigPath.toStdString()));
     rig->mesh.path = std::filesystem::absolute(meshPath).string();  // the document keeps absolute paths
     r.path = QString::fromStdString(rig->mesh.path);
@@ -66,6 +99,7 @@ AvatarLoadResult loadRigInBackground(const QString& rigPath) {
     r.error = QCoreApplication::translate("fc::ui::MainWindow", "Could not open the rig %1: %2")
                   .arg(QFileInfo(rigPath).fileName(), QString::fromUtf8(e.what()));
   }
+  r.loadMs = msSince(t);
   return r;
 }
 
@@ -102,7 +136,18 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   createMenus();
   connect(live_, &LiveWorkspace::statsText, liveStats_, &QLabel::setText);
   retranslateUi();
-  connect(&watcher_, &QFutureWatcher<AvatarLoadResult>::finished, this, &MainWindow::onLoadFinished);
+  loader_ = new AvatarLoader(this);
+  connect(loader_, &AvatarLoader::finished, this, &MainWindow::onLoadFinished);
+  connect(loader_, &AvatarLoader::cancelled, this, [this](const QString& what) {
+    busy_->setVisible(false);
+    statusBar()->showMessage(tr("Opening %1 cancelled; the current avatar is kept.").arg(QFileInfo(what).fileName()), 6000);
+    emit loadCancelled(what);
+  });
+  autosave_ = new RigAutosave(workspace_->document(), this);
+  connect(autosave_, &RigAutosave::failed, this, [this](const QString& m) { statusBar()->showMessage(m, 8000); });
+  connect(autosave_, &RigAutosave::written, this, [this](const QString&, double ms) {
+    statusBar()->showMessage(tr("Autosaved (%1 ms)").arg(ms, 0, 'f', 0), 2000);
+  });
 
   QSettings s;
   if (!restoreGeometry(s.value("window/geometry").toByteArray())) {
@@ -112,7 +157,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   restoreState(s.value("window/state").toByteArray());
 }
 
-MainWindow::~MainWindow() { watcher_.waitForFinished(); }
+MainWindow::~MainWindow() = default;
 
 AvatarView* MainWindow::avatarView() const { return view_; }
 
@@ -222,11 +267,15 @@ void MainWindow::createMenus() {
   settingsMenu_ = menuBar()->addMenu(QString());
   languageMenu_ = settingsMenu_->addMenu(QString());
   connect(languageMenu_, &QMenu::aboutToShow, this, &MainWindow::rebuildLanguageMenu);
+  autosaveMenu_ = settingsMenu_->addMenu(QString());
+  autosaveMenu_->setObjectName("autosaveMenu");
+  connect(autosaveMenu_, &QMenu::aboutToShow, this, &MainWindow::rebuildAutosaveMenu);
 
   helpMenu_ = menuBar()->addMenu(QString());
   helpMenu_->addAction(aboutAct_);
   rebuildRecentMenu();
   rebuildLanguageMenu();
+  rebuildAutosaveMenu();
 }
 
 void MainWindow::retranslateUi() {
@@ -257,10 +306,13 @@ void MainWindow::retranslateUi() {
   wireframeAct_->setText(tr("&Wireframe"));
   settingsMenu_->setTitle(tr("&Settings"));
   languageMenu_->setTitle(tr("&Language"));
+  autosaveMenu_->setTitle(tr("&Autosave"));
+  autosaveMenu_->setToolTipsVisible(true);
   helpMenu_->setTitle(tr("&Help"));
   aboutAct_->setText(tr("&About Face Cloner Studio"));
   busy_->setToolTip(tr("Loading…"));
   rebuildLanguageMenu();
+  rebuildAutosaveMenu();
   updateStatus();
 }
 
@@ -296,6 +348,27 @@ void MainWindow::rebuildLanguageMenu() {
   }
 }
 
+void MainWindow::rebuildAutosaveMenu() {
+  autosaveMenu_->clear();
+  auto* group = new QActionGroup(autosaveMenu_);
+  const int current = autosave_->intervalSeconds();
+  for (int seconds : {10, 30, 60, 300, 0}) {
+    const QString text = seconds == 0 ? tr("&Off") : seconds < 60 ? tr("Every %n second(s)", nullptr, seconds)
+                                                                   : tr("Every %n minute(s)", nullptr, seconds / 60);
+    QAction* a = autosaveMenu_->addAction(text);
+    a->setObjectName(QStringLiteral("autosave%1Action").arg(seconds));
+    a->setCheckable(true);
+    a->setChecked(seconds == current);
+    a->setToolTip(tr("How long after a change the open rig is copied to %1 for recovery after a crash")
+                      .arg(QDir::toNativeSeparators(autosaveFolder())));
+    group->addAction(a);
+    connect(a, &QAction::triggered, this, [this, seconds] {
+      RigAutosave::saveIntervalSeconds(seconds);
+      autosave_->setIntervalSeconds(seconds);
+    });
+  }
+}
+
 bool MainWindow::isMeshFile(const QString& path) {
   return !supportedMeshExtension(path.toStdString()).empty();
 }
@@ -310,25 +383,56 @@ void MainWindow::openAvatarDialog() {
   openAvatar(path);
 }
 
-void MainWindow::startLoad(const QString& what, std::function<AvatarLoadResult()> job) {
-  if (watcher_.isRunning()) {
-    statusBar()->showMessage(tr("Still loading %1…").arg(QFileInfo(pendingPath_).fileName()), 3000);
+void MainWindow::startLoad(const QString& what, AvatarLoader::Job job) {
+  if (!loader_->start(what, std::move(job))) {
+    statusBar()->showMessage(tr("Still loading %1…").arg(QFileInfo(loader_->pendingPath()).fileName()), 3000);
     return;
   }
-  pendingPath_ = what;
   busy_->setVisible(true);
   statusBar()->showMessage(tr("Loading %1…").arg(QFileInfo(what).fileName()));
-  watcher_.setFuture(QtConcurrent::run(std::move(job)));
 }
 
 void MainWindow::openAvatar(const QString& path) {
   if (!maybeSave()) return;
-  startLoad(path, [path] { return loadInBackground(path); });
+  startLoad(path, [path](const LoadControl& c) { return loadInBackground(path, c); });
 }
 
 void MainWindow::openRig(const QString& path) {
   if (!maybeSave()) return;
-  startLoad(path, [path] { return loadRigInBackground(path); });
+  startLoad(path, [path](const LoadControl& c) { return loadRigInBackground(path, c); });
+}
+
+void MainWindow::offerRecovery(std::function<void()> otherwise) {
+  const QList<RecoverableRig> found = findRecoverableRigs();
+  if (found.isEmpty()) {
+    if (otherwise) otherwise();
+    return;
+  }
+  // The newest; older ones (several crashed studios) are offered at later launches.
+  auto r = std::make_shared<RecoverableRig>(found.first());
+  auto* box = new RecoveryDialog(*r, this);
+  box->setAttribute(Qt::WA_DeleteOnClose);
+  connect(box, &QMessageBox::finished, this, [this, box, r, otherwise] {
+    switch (box->choice()) {
+      case RecoveryDialog::Recover: {
+        const QString file = r->rigFile;
+        startLoad(file, [file, r](const LoadControl& c) {
+          AvatarLoadResult res = loadRigInBackground(file, c);
+          res.recovery = r;  // holds the claim until the document has it
+          return res;
+        });
+        return;
+      }
+      case RecoveryDialog::Discard:
+        discardRecoverable(*r);
+        break;
+      case RecoveryDialog::Later:
+        break;
+    }
+    r->claim.reset();  // release the lock: Later offers it again at the next launch
+    if (otherwise) otherwise();
+  });
+  box->open();
 }
 
 void MainWindow::showError(const QString& title, const QString& text, const char* objectName) {
@@ -362,6 +466,12 @@ bool MainWindow::saveRig(const QString& path) {
   if (!doc->hasAvatar()) return false;
   Rig r = doc->rig();
   r.mesh.path = rigMeshPathFor(doc->mesh().sourcePath, path.toStdString());  // relative when possible
+  QString backupError;
+  if (!backupExistingFile(path, &backupError)) {
+    showError(tr("Save Rig"), tr("Could not save %1: %2. The file was not changed.").arg(QFileInfo(path).fileName(), backupError),
+              "rigSaveErrorBox");
+    return false;
+  }
   try {
     writeRig(r, path.toStdString());
   } catch (const std::exception& e) {
@@ -388,6 +498,12 @@ bool MainWindow::saveRigDialog() {
 bool MainWindow::exportConfiguration(const QString& path) {
   RigDocument* doc = workspace_->document();
   if (!doc->hasAvatar()) return false;
+  QString backupError;
+  if (!backupExistingFile(path, &backupError)) {
+    showError(tr("Export Configuration"), tr("Could not export to %1: %2. The file was not changed.")
+                  .arg(QFileInfo(path).fileName(), backupError), "rigSaveErrorBox");
+    return false;
+  }
   try {
     writeRig(doc->rig(), path.toStdString());  // absolute mesh path: the file stands on its own
   } catch (const std::exception& e) {
@@ -415,27 +531,41 @@ bool MainWindow::importConfiguration(const QString& path) {
   return true;
 }
 
-void MainWindow::onLoadFinished() {
+void MainWindow::onLoadFinished(const AvatarLoadResult& r) {
   busy_->setVisible(false);
-  const AvatarLoadResult r = watcher_.result();
   const bool isRig = !r.rigPath.isEmpty();
+  if (r.cancelled) return;  // the loader was cancelled after the job looked at the flag
   if (!r.mesh) {
     if (isRig) {
       emit rigFileFailed(r.rigPath, r.error);
-      showError(tr("Open Rig"), r.error + "\n\n" + tr("The open document is kept."), "rigLoadErrorBox");
+      showError(r.recovery ? tr("Recover Unsaved Rig") : tr("Open Rig"), r.error + "\n\n" + tr("The open document is kept."),
+                "rigLoadErrorBox");
     } else {
       emit avatarLoadFailed(r.path, r.error);
       showError(tr("Open Avatar"), r.error + "\n\n" + tr("The current avatar is kept."), "avatarLoadErrorBox");
     }
-    return;
+    return;  // a failed recovery keeps its autosave (the claim ends with r): offered again next time
   }
   avatar_ = r.mesh;
+  pendingPath_ = r.path;
   view_->setAvatar(*avatar_);
-  workspace_->document()->setAvatar(avatar_, r.path);
-  if (isRig) workspace_->document()->setRig(*r.rig, QFileInfo(r.rigPath).absoluteFilePath());
-  RecentFiles().add(isRig ? r.rigPath : r.path);
-  statusBar()->showMessage(tr("Opened %1").arg(QFileInfo(isRig ? r.rigPath : r.path).fileName()), 4000);
+  RigDocument* doc = workspace_->document();
+  if (r.recovery) {
+    // The autosave's rig, under the name of the file it was edited from (if any), unsaved.
+    doc->setAvatar(avatar_, *r.rig, r.recovery->originalRigPath);
+    doc->markModified();
+    autosave_->adopt(*r.recovery);
+  } else {
+    doc->setAvatar(avatar_, *r.rig, isRig ? QFileInfo(r.rigPath).absoluteFilePath() : QString());
+    RecentFiles().add(isRig ? r.rigPath : r.path);
+  }
+  if (!r.warning.isEmpty()) statusBar()->showMessage(r.warning, 8000);
+  else if (r.recovery)
+    statusBar()->showMessage(tr("Recovered the rig autosaved at %1; save it to keep it.")
+                                 .arg(QLocale().toString(r.recovery->savedAt, QLocale::ShortFormat)), 8000);
+  else statusBar()->showMessage(tr("Opened %1").arg(QFileInfo(isRig ? r.rigPath : r.path).fileName()), 4000);
   retranslateUi();
+  if (r.recovery) emit rigRecovered(r.rigPath);
   if (isRig) emit rigLoaded(r.rigPath);
   emit avatarLoaded(r.path);
 }
@@ -459,6 +589,7 @@ void MainWindow::closeEvent(QCloseEvent* e) {
   QSettings s;
   s.setValue("window/geometry", saveGeometry());
   s.setValue("window/state", saveState());
+  autosave_->finish();  // a clean close: nothing left to recover
   e->accept();
 }
 

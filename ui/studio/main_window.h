@@ -4,8 +4,8 @@
 // preview) dock into it.
 #include "core/mesh/avatar_mesh.h"
 #include "core/rig/rig.h"
+#include "ui/studio/avatar_loader.h"
 
-#include <QFutureWatcher>
 #include <QMainWindow>
 
 #include <functional>
@@ -22,15 +22,7 @@ class AvatarView;
 class RigView;
 class RigWorkspace;
 class LiveWorkspace;
-
-// Result of loading a mesh off the GUI thread: a mesh or a message for people.
-struct AvatarLoadResult {
-  std::shared_ptr<AvatarMesh> mesh;
-  QString error;
-  QString path;        // the mesh file
-  QString rigPath;     // set when a rig file was opened
-  std::shared_ptr<Rig> rig;
-};
+class RigAutosave;
 
 class MainWindow : public QMainWindow {
   Q_OBJECT
@@ -43,7 +35,14 @@ class MainWindow : public QMainWindow {
   RigWorkspace* rigWorkspace() const { return workspace_; }
   LiveWorkspace* liveWorkspace() const { return live_; }
   const AvatarMesh* avatar() const { return avatar_.get(); }
-  bool isLoading() const { return watcher_.isRunning(); }
+  bool isLoading() const { return loader_->isRunning(); }
+  AvatarLoader* loader() const { return loader_; }
+  RigAutosave* autosave() const { return autosave_; }
+
+  // At launch: if an earlier studio left an autosave (it crashed), ask whether to recover it
+  // (RecoveryDialog, window-modal, non-blocking). `otherwise` runs when there is nothing to
+  // recover or the user declines, e.g. to open the default avatar.
+  void offerRecovery(std::function<void()> otherwise);
 
  public slots:
   // Load in the background; the current avatar stays until the new one is ready.
@@ -62,6 +61,8 @@ class MainWindow : public QMainWindow {
   void avatarLoadFailed(const QString& path, const QString& message);
   void rigLoaded(const QString& path);
   void rigFileFailed(const QString& path, const QString& message);
+  void loadCancelled(const QString& path);
+  void rigRecovered(const QString& autosaveFile);
 
  protected:
   void closeEvent(QCloseEvent* e) override;
@@ -75,19 +76,21 @@ class MainWindow : public QMainWindow {
   void retranslateUi();
   void rebuildRecentMenu();
   void rebuildLanguageMenu();
-  void onLoadFinished();
+  void onLoadFinished(const AvatarLoadResult& r);
+  void rebuildAutosaveMenu();
   void updateStatus();
   static bool isMeshFile(const QString& path);
   bool maybeSave();                    // ask before losing rig edits; false = cancelled
   void showError(const QString& title, const QString& text, const char* objectName);
-  void startLoad(const QString& what, std::function<AvatarLoadResult()> job);
+  void startLoad(const QString& what, AvatarLoader::Job job);
 
   RigView* view_ = nullptr;
   RigWorkspace* workspace_ = nullptr;
   LiveWorkspace* live_ = nullptr;
   QLabel* liveStats_ = nullptr;
   std::shared_ptr<AvatarMesh> avatar_;
-  QFutureWatcher<AvatarLoadResult> watcher_;
+  AvatarLoader* loader_ = nullptr;
+  RigAutosave* autosave_ = nullptr;
   QString pendingPath_;
 
   QMenu* fileMenu_ = nullptr;
@@ -97,6 +100,7 @@ class MainWindow : public QMainWindow {
   QMenu* viewMenu_ = nullptr;
   QMenu* settingsMenu_ = nullptr;
   QMenu* languageMenu_ = nullptr;
+  QMenu* autosaveMenu_ = nullptr;
   QMenu* helpMenu_ = nullptr;
   QAction* openAct_ = nullptr;
   QAction* astronautAct_ = nullptr;

@@ -59,28 +59,45 @@ RigDocument::~RigDocument() {
   watcher_.waitForFinished();
 }
 
-void RigDocument::setAvatar(std::shared_ptr<const AvatarMesh> mesh, const QString& meshPath) {
-  cancel_ = true;
-  watcher_.waitForFinished();
-  mesh_ = std::move(mesh);
-  rest_ = mesh_->positions();
+bool RigDocument::freshRig(const AvatarMesh& mesh, const Positions& rest, const QString& meshPath, Rig* out,
+                           QString* warning, const ProgressFn& progress, const std::atomic<bool>* cancel) {
   std::vector<Correspondence> seeds;
   const auto landmarks = landmarksPathFor(meshPath.toStdString());
   if (std::filesystem::exists(landmarks)) {
     try {
-      seeds = seedCorrespondences(mesh_->vertexCount(), landmarks);
+      seeds = seedCorrespondences(mesh.vertexCount(), landmarks);
     } catch (const RigError& e) {
-      emit editFailed(tr("The avatar's landmarks could not be used: %1").arg(QString::fromStdString(e.what())));
+      if (warning) *warning = tr("The avatar's landmarks could not be used: %1").arg(QString::fromStdString(e.what()));
     }
   }
   Rig r;
-  r.mesh = {QFileInfo(meshPath).absoluteFilePath().toStdString(), meshHash(*mesh_), mesh_->vertexCount()};
+  r.mesh = {QFileInfo(meshPath).absoluteFilePath().toStdString(), meshHash(mesh), mesh.vertexCount()};
   r.correspondences = seeds;
-  applyRecommendedSettings(r, rest_);  // the measured defaults (docs/width-rules.md), as `rig init`
-  if (clusterable(r)) reclusterRig(r, rest_);
-  else r.setLabels(std::vector<int>(size_t(mesh_->vertexCount()), -1));
-  rig_ = r;
-  rigPath_.clear();
+  applyRecommendedSettings(r, rest);  // the measured defaults (docs/width-rules.md), as `rig init`
+  if (clusterable(r)) {
+    if (!reclusterRig(r, rest, progress, cancel)) return false;
+  } else {
+    r.setLabels(std::vector<int>(size_t(mesh.vertexCount()), -1));
+  }
+  *out = std::move(r);
+  return true;
+}
+
+void RigDocument::setAvatar(std::shared_ptr<const AvatarMesh> mesh, const QString& meshPath) {
+  Rig r;
+  QString warning;
+  freshRig(*mesh, mesh->positions(), meshPath, &r, &warning);
+  if (!warning.isEmpty()) emit editFailed(warning);
+  setAvatar(std::move(mesh), r, QString());
+}
+
+void RigDocument::setAvatar(std::shared_ptr<const AvatarMesh> mesh, const Rig& rig, const QString& rigPath) {
+  cancel_ = true;
+  watcher_.waitForFinished();
+  mesh_ = std::move(mesh);
+  rest_ = mesh_->positions();
+  rig_ = rig;
+  rigPath_ = rigPath;
   undo_.clear();
   emit avatarChanged();
   emit rigChanged();

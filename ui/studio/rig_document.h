@@ -5,6 +5,7 @@
 // and pushed as one undoable step. Views listen to rigChanged() and never edit the rig.
 #include "core/mesh/avatar_mesh.h"
 #include "core/rig/rig.h"
+#include "core/rig/cluster_vertices.h"  // ProgressFn
 
 #include <QFutureWatcher>
 #include <QObject>
@@ -34,10 +35,19 @@ class RigDocument : public QObject {
   // A fresh rig for a newly opened avatar: correspondences from its landmarks.json when
   // there is one (none otherwise: every feature point starts unassigned). Clears the history.
   void setAvatar(std::shared_ptr<const AvatarMesh> mesh, const QString& meshPath);
+  // The same with the fresh rig already made (freshRig, off the GUI thread for big meshes).
+  void setAvatar(std::shared_ptr<const AvatarMesh> mesh, const Rig& rig, const QString& rigPath);
+  // What setAvatar(mesh, meshPath) starts from; thread-safe (no document state). K-means on
+  // a multi-million-vertex mesh takes seconds: progress and cancel are passed on (returns
+  // false when cancelled). A landmarks file that cannot be used is reported in *warning.
+  static bool freshRig(const AvatarMesh& mesh, const Positions& rest, const QString& meshPath, Rig* out,
+                       QString* warning, const ProgressFn& progress = {}, const std::atomic<bool>* cancel = nullptr);
   // Replace the whole rig (opened from a file). Clears the history; rigPath may be empty.
   void setRig(const Rig& rig, const QString& rigPath);
   void setRigPath(const QString& path) { rigPath_ = path; }
   void markSaved() { undo_.setClean(); }
+  // A recovered rig differs from every file on disk: modified until saved (or discarded).
+  void markModified() { undo_.resetClean(); }
 
   // Index in rig().correspondences of the feature, or -1 when it is unassigned.
   int correspondenceOf(int feature) const;
