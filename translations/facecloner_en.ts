@@ -2,14 +2,35 @@
 <!DOCTYPE TS>
 <TS version="2.1" language="en_US">
 <context>
+    <name>fc::ui::AvatarLoader</name>
+    <message>
+        <source>Reading %1…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Opening</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Cancel</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
     <name>fc::ui::ClusterPanel</name>
     <message numerus="yes">
         <source>%1 %2 — %n vertices</source>
-        <translation><numerusform>%1 %2 — %n vertex</numerusform><numerusform>%1 %2 — %n vertices</numerusform></translation>
+        <translation>
+            <numerusform>%1 %2 — %n vertex</numerusform>
+            <numerusform>%1 %2 — %n vertices</numerusform>
+        </translation>
     </message>
     <message numerus="yes">
         <source>%n vertices lie outside every region of influence</source>
-        <translation><numerusform>%n vertex lies outside every region of influence</numerusform><numerusform>%n vertices lie outside every region of influence</numerusform></translation>
+        <translation>
+            <numerusform>%n vertex lies outside every region of influence</numerusform>
+            <numerusform>%n vertices lie outside every region of influence</numerusform>
+        </translation>
     </message>
     <message>
         <source>Colour by:</source>
@@ -120,6 +141,17 @@
     </message>
     <message>
         <source>C&amp;lear</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>fc::ui::FileBackup</name>
+    <message>
+        <source>cannot read the previous file (%1)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>cannot write the backup %1 (%2)</source>
         <translation type="unfinished"></translation>
     </message>
 </context>
@@ -277,7 +309,10 @@ yaw %3°  pitch %4°  roll %5°</source>
     </message>
     <message numerus="yes">
         <source>Recorded %n frames</source>
-        <translation><numerusform>Recorded %n frame</numerusform><numerusform>Recorded %n frames</numerusform></translation>
+        <translation>
+            <numerusform>Recorded %n frame</numerusform>
+            <numerusform>Recorded %n frames</numerusform>
+        </translation>
     </message>
     <message>
         <source>Nothing recorded yet: press Record while live, or load a take.</source>
@@ -321,7 +356,10 @@ yaw %3°  pitch %4°  roll %5°</source>
     </message>
     <message numerus="yes">
         <source>Loaded take %1 (%n frames)</source>
-        <translation><numerusform>Loaded take %1 (%n frame)</numerusform><numerusform>Loaded take %1 (%n frames)</numerusform></translation>
+        <translation>
+            <numerusform>Loaded take %1 (%n frame)</numerusform>
+            <numerusform>Loaded take %1 (%n frames)</numerusform>
+        </translation>
     </message>
 </context>
 <context>
@@ -582,6 +620,115 @@ yaw %3°  pitch %4°  roll %5°</source>
         <source>Live</source>
         <translation type="unfinished"></translation>
     </message>
+    <message>
+        <source>Clustering %1…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Reading %1…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Opening %1 cancelled; the current avatar is kept.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Autosaved (%1 ms)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Autosave</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Off</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message numerus="yes">
+        <source>Every %n second(s)</source>
+        <translation type="unfinished">
+            <numerusform></numerusform>
+            <numerusform></numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>Every %n minute(s)</source>
+        <translation type="unfinished">
+            <numerusform></numerusform>
+            <numerusform></numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>How long after a change the open rig is copied to %1 for recovery after a crash</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Could not save %1: %2. The file was not changed.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Could not export to %1: %2. The file was not changed.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Recover Unsaved Rig</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Recovered the rig autosaved at %1; save it to keep it.</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>fc::ui::RecoveryDialog</name>
+    <message>
+        <source>Recover Unsaved Rig</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&lt;b&gt;Face Cloner Studio did not close normally.&lt;/b&gt;&lt;br&gt;A rig with changes that were never saved was kept automatically.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>a new rig (never saved)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>unknown</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Rig: %1
+Avatar: %2
+Last autosave: %3
+
+Recover opens it with its changes; it stays unsaved until you save it.
+Discard deletes the autosave. Later asks again at the next start.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Recover</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Discard</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Later</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>fc::ui::RigAutosave</name>
+    <message>
+        <source>Autosave failed: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The recovered autosave could not be moved to this session; it is kept in %1.</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>fc::ui::RigDocument</name>
@@ -635,7 +782,10 @@ yaw %3°  pitch %4°  roll %5°</source>
     </message>
     <message numerus="yes">
         <source>Paint %n vertices</source>
-        <translation><numerusform>Paint %n vertex</numerusform><numerusform>Paint %n vertices</numerusform></translation>
+        <translation>
+            <numerusform>Paint %n vertex</numerusform>
+            <numerusform>Paint %n vertices</numerusform>
+        </translation>
     </message>
 </context>
 <context>

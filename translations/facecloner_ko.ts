@@ -2,14 +2,33 @@
 <!DOCTYPE TS>
 <TS version="2.1" language="ko_KR">
 <context>
+    <name>fc::ui::AvatarLoader</name>
+    <message>
+        <source>Reading %1…</source>
+        <translation>%1 읽는 중…</translation>
+    </message>
+    <message>
+        <source>Opening</source>
+        <translation>여는 중</translation>
+    </message>
+    <message>
+        <source>Cancel</source>
+        <translation>취소</translation>
+    </message>
+</context>
+<context>
     <name>fc::ui::ClusterPanel</name>
     <message numerus="yes">
         <source>%1 %2 — %n vertices</source>
-        <translation><numerusform>%1 %2 — 정점 %n개</numerusform></translation>
+        <translation>
+            <numerusform>%1 %2 — 정점 %n개</numerusform>
+        </translation>
     </message>
     <message numerus="yes">
         <source>%n vertices lie outside every region of influence</source>
-        <translation><numerusform>정점 %n개가 어느 영향 영역에도 속하지 않습니다</numerusform></translation>
+        <translation>
+            <numerusform>정점 %n개가 어느 영향 영역에도 속하지 않습니다</numerusform>
+        </translation>
     </message>
     <message>
         <source>Colour by:</source>
@@ -121,6 +140,17 @@
     <message>
         <source>C&amp;lear</source>
         <translation>지우기(&amp;L)</translation>
+    </message>
+</context>
+<context>
+    <name>fc::ui::FileBackup</name>
+    <message>
+        <source>cannot read the previous file (%1)</source>
+        <translation>이전 파일을 읽을 수 없습니다 (%1)</translation>
+    </message>
+    <message>
+        <source>cannot write the backup %1 (%2)</source>
+        <translation>백업 파일 %1을(를) 쓸 수 없습니다 (%2)</translation>
     </message>
 </context>
 <context>
@@ -279,7 +309,9 @@ yaw %3°  pitch %4°  roll %5°</source>
     </message>
     <message numerus="yes">
         <source>Recorded %n frames</source>
-        <translation><numerusform>프레임 %n개 녹화됨</numerusform></translation>
+        <translation>
+            <numerusform>프레임 %n개 녹화됨</numerusform>
+        </translation>
     </message>
     <message>
         <source>Nothing recorded yet: press Record while live, or load a take.</source>
@@ -323,7 +355,9 @@ yaw %3°  pitch %4°  roll %5°</source>
     </message>
     <message numerus="yes">
         <source>Loaded take %1 (%n frames)</source>
-        <translation><numerusform>테이크 %1 불러옴 (프레임 %n개)</numerusform></translation>
+        <translation>
+            <numerusform>테이크 %1 불러옴 (프레임 %n개)</numerusform>
+        </translation>
     </message>
 </context>
 <context>
@@ -584,6 +618,118 @@ yaw %3°  pitch %4°  roll %5°</source>
         <source>Live</source>
         <translation>실시간</translation>
     </message>
+    <message>
+        <source>Clustering %1…</source>
+        <translation>%1 클러스터링 중…</translation>
+    </message>
+    <message>
+        <source>Reading %1…</source>
+        <translation>%1 읽는 중…</translation>
+    </message>
+    <message>
+        <source>Opening %1 cancelled; the current avatar is kept.</source>
+        <translation>%1 열기를 취소했습니다. 현재 아바타를 유지합니다.</translation>
+    </message>
+    <message>
+        <source>Autosaved (%1 ms)</source>
+        <translation>자동 저장됨 (%1 ms)</translation>
+    </message>
+    <message>
+        <source>&amp;Autosave</source>
+        <translation>자동 저장(&amp;A)</translation>
+    </message>
+    <message>
+        <source>&amp;Off</source>
+        <translation>끄기(&amp;O)</translation>
+    </message>
+    <message numerus="yes">
+        <source>Every %n second(s)</source>
+        <translation>
+            <numerusform>%n초마다</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>Every %n minute(s)</source>
+        <translation>
+            <numerusform>%n분마다</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>How long after a change the open rig is copied to %1 for recovery after a crash</source>
+        <translation>변경 후 얼마 뒤에 열린 리그를 %1에 복사해 둘지 정합니다 (비정상 종료 후 복구용)</translation>
+    </message>
+    <message>
+        <source>Could not save %1: %2. The file was not changed.</source>
+        <translation>%1을(를) 저장할 수 없습니다: %2. 파일은 바뀌지 않았습니다.</translation>
+    </message>
+    <message>
+        <source>Could not export to %1: %2. The file was not changed.</source>
+        <translation>%1(으)로 내보낼 수 없습니다: %2. 파일은 바뀌지 않았습니다.</translation>
+    </message>
+    <message>
+        <source>Recover Unsaved Rig</source>
+        <translation>저장하지 않은 리그 복구</translation>
+    </message>
+    <message>
+        <source>Recovered the rig autosaved at %1; save it to keep it.</source>
+        <translation>%1에 자동 저장된 리그를 복구했습니다. 유지하려면 저장하세요.</translation>
+    </message>
+</context>
+<context>
+    <name>fc::ui::RecoveryDialog</name>
+    <message>
+        <source>Recover Unsaved Rig</source>
+        <translation>저장하지 않은 리그 복구</translation>
+    </message>
+    <message>
+        <source>&lt;b&gt;Face Cloner Studio did not close normally.&lt;/b&gt;&lt;br&gt;A rig with changes that were never saved was kept automatically.</source>
+        <translation>&lt;b&gt;Face Cloner Studio가 정상적으로 종료되지 않았습니다.&lt;/b&gt;&lt;br&gt;저장하지 않은 변경 사항이 있는 리그가 자동으로 보관되어 있습니다.</translation>
+    </message>
+    <message>
+        <source>a new rig (never saved)</source>
+        <translation>새 리그 (저장한 적 없음)</translation>
+    </message>
+    <message>
+        <source>unknown</source>
+        <translation>알 수 없음</translation>
+    </message>
+    <message>
+        <source>Rig: %1
+Avatar: %2
+Last autosave: %3
+
+Recover opens it with its changes; it stays unsaved until you save it.
+Discard deletes the autosave. Later asks again at the next start.</source>
+        <translation>리그: %1
+아바타: %2
+마지막 자동 저장: %3
+
+복구하면 변경 사항과 함께 열립니다. 저장할 때까지는 저장되지 않은 상태로 남습니다.
+버리기는 자동 저장 파일을 지웁니다. 나중에를 누르면 다음에 시작할 때 다시 묻습니다.</translation>
+    </message>
+    <message>
+        <source>&amp;Recover</source>
+        <translation>복구(&amp;R)</translation>
+    </message>
+    <message>
+        <source>&amp;Discard</source>
+        <translation>버리기(&amp;D)</translation>
+    </message>
+    <message>
+        <source>&amp;Later</source>
+        <translation>나중에(&amp;L)</translation>
+    </message>
+</context>
+<context>
+    <name>fc::ui::RigAutosave</name>
+    <message>
+        <source>Autosave failed: %1</source>
+        <translation>자동 저장 실패: %1</translation>
+    </message>
+    <message>
+        <source>The recovered autosave could not be moved to this session; it is kept in %1.</source>
+        <translation>복구한 자동 저장 파일을 이 세션으로 옮길 수 없습니다. %1에 그대로 남아 있습니다.</translation>
+    </message>
 </context>
 <context>
     <name>fc::ui::RigDocument</name>
@@ -637,7 +783,9 @@ yaw %3°  pitch %4°  roll %5°</source>
     </message>
     <message numerus="yes">
         <source>Paint %n vertices</source>
-        <translation><numerusform>정점 %n개 칠하기</numerusform></translation>
+        <translation>
+            <numerusform>정점 %n개 칠하기</numerusform>
+        </translation>
     </message>
 </context>
 <context>
