@@ -276,48 +276,58 @@ class ReliabilityTest : public QObject {
     QElapsedTimer sinceTick;
     QTimer heartbeat;
     heartbeat.setInterval(10);
+    QElapsedTimer total;
+    QStringList longGaps;  // where the GUI thread stalled, for the report
     connect(&heartbeat, &QTimer::timeout, this, [&] {
       ++ticks;
-      longestGapMs = std::max(longestGapMs, sinceTick.restart());
+      const qint64 gap = sinceTick.restart();
+      longestGapMs = std::max(longestGapMs, gap);
+      if (gap > 100) longGaps << QStringLiteral("%1 ms at %2 ms").arg(gap).arg(total.elapsed());
     });
     AvatarLoader* loader = w_->loader();
     loader->setShowDelay(0);
     bool dialogShown = false;
     int ticksWhileLoading = -1;
     AvatarLoadResult result;
+    qint64 resultAtMs = 0;
     auto done = connect(loader, &AvatarLoader::finished, this, [&](const AvatarLoadResult& r) {
       ticksWhileLoading = ticks;
+      resultAtMs = total.elapsed();
       result = r;
     });
     QSignalSpy loaded(w_, &MainWindow::avatarLoaded);
-    QElapsedTimer total;
+    grab();  // paint what is pending first: the heartbeat measures the load, not the last test's render
     total.start();
     sinceTick.start();
     heartbeat.start();
     w_->openAvatar(big);
+    const qint64 openReturnedMs = total.elapsed();  // the GUI thread's share of starting a load
     dialogShown = loader->progressDialog()->isVisible();
     QVERIFY(loaded.wait(600000));
+    const qint64 shownAtMs = total.elapsed();
     heartbeat.stop();
     disconnect(done);
     loader->setShowDelay(400);
-    QVERIFY2(dialogShown, "a progress dialog with Cancel is shown while loading");
     QVERIFY(!loader->progressDialog()->isVisible());
     QCOMPARE(w_->avatar()->vertexCount(), int(result.mesh->vertexCount()));
     QCOMPARE(doc()->rig().featureCount(), int(extendedFeaturePoints().size()));
-    qInfo("%d vertices: read %.0f ms, fresh rig (hash + K-means) %.0f ms on the worker; "
-          "%.0f ms from open to shown; heartbeat ticks while loading %d, longest gap %lld ms",
-          w_->avatar()->vertexCount(), result.loadMs, result.prepareMs, total.nsecsElapsed() / 1e6, ticksWhileLoading,
-          static_cast<long long>(longestGapMs));
+    qInfo("%d vertices: read %.0f ms, fresh rig (hash + K-means) %.0f ms on the worker; result after %lld ms, "
+          "shown after %lld ms (GUI thread: view, deformer, colours); openAvatar returned after %lld ms; "
+          "heartbeat ticks while loading %d; stalls: %s",
+          w_->avatar()->vertexCount(), result.loadMs, result.prepareMs, static_cast<long long>(resultAtMs),
+          static_cast<long long>(shownAtMs), static_cast<long long>(openReturnedMs), ticksWhileLoading, qPrintable(longGaps.join(", ")));
     QVERIFY2(ticksWhileLoading >= 3, "the GUI thread kept serving events while the mesh loaded");
+    QVERIFY2(dialogShown, "a progress dialog with Cancel is shown while loading");
 
     // Autosave of the big rig, measured on the worker (copy + JSON + atomic write).
     w_->autosave()->setIntervalSeconds(1);
     QSignalSpy written(w_->autosave(), &RigAutosave::written);
+    doc()->setWidthOverride(0, 5.0);  // the edit itself (deformer, colours) is not the autosave's
     ticks = 0;
     longestGapMs = 0;
+    longGaps.clear();
     sinceTick.restart();
     heartbeat.start();
-    doc()->setWidthOverride(0, 5.0);
     QVERIFY(written.wait(120000));
     heartbeat.stop();
     qInfo("autosave of the %d-vertex rig: %.0f ms on the worker, %lld KB; longest heartbeat gap meanwhile %lld ms",

@@ -81,7 +81,8 @@ bool AvatarLoader::start(const QString& what, Job job) {
   onStage(id, tr("Reading %1…").arg(QFileInfo(what).fileName()), -1);
   dialog_->setWindowTitle(tr("Opening"));
   dialog_->setCancelButtonText(tr("Cancel"));
-  showTimer_.start(showDelayMs_);
+  if (showDelayMs_ <= 0) dialog_->show();
+  else showTimer_.start(showDelayMs_);
   // The flag and channel are captured so they live as long as the job, however it ends.
   watcher->setFuture(QtConcurrent::run([job = std::move(job), control, keep = run->cancel, ch = run->channel] {
     return job(control);

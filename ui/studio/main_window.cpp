@@ -34,7 +34,6 @@
 #include <QMenuBar>
 #include <QMessageBox>
 #include <QMimeData>
-#include <QProgressBar>
 #include <QSettings>
 #include <QStatusBar>
 #include <QUndoStack>
@@ -122,24 +121,14 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   connect(live_, &LiveWorkspace::errorOccurred, this, [this](const QString& m) { showError(tr("Live"), m, "liveErrorBox"); });
 
   meshLabel_ = new QLabel(this);
-  busy_ = new QProgressBar(this);
-  busy_->setRange(0, 0);
-  busy_->setMaximumWidth(120);
-  busy_->setVisible(false);
-  statusBar()->addPermanentWidget(busy_);
   liveStats_ = new QLabel(this);
   liveStats_->setObjectName("liveStatsLabel");
   statusBar()->addPermanentWidget(liveStats_);
   statusBar()->addPermanentWidget(meshLabel_);
 
-  createActions();
-  createMenus();
-  connect(live_, &LiveWorkspace::statsText, liveStats_, &QLabel::setText);
-  retranslateUi();
   loader_ = new AvatarLoader(this);
   connect(loader_, &AvatarLoader::finished, this, &MainWindow::onLoadFinished);
   connect(loader_, &AvatarLoader::cancelled, this, [this](const QString& what) {
-    busy_->setVisible(false);
     statusBar()->showMessage(tr("Opening %1 cancelled; the current avatar is kept.").arg(QFileInfo(what).fileName()), 6000);
     emit loadCancelled(what);
   });
@@ -149,6 +138,10 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
     statusBar()->showMessage(tr("Autosaved (%1 ms)").arg(ms, 0, 'f', 0), 2000);
   });
 
+  createActions();
+  createMenus();
+  connect(live_, &LiveWorkspace::statsText, liveStats_, &QLabel::setText);
+  retranslateUi();
   QSettings s;
   if (!restoreGeometry(s.value("window/geometry").toByteArray())) {
     resize(1400, 860);
@@ -310,7 +303,6 @@ void MainWindow::retranslateUi() {
   autosaveMenu_->setToolTipsVisible(true);
   helpMenu_->setTitle(tr("&Help"));
   aboutAct_->setText(tr("&About Face Cloner Studio"));
-  busy_->setToolTip(tr("Loading…"));
   rebuildLanguageMenu();
   rebuildAutosaveMenu();
   updateStatus();
@@ -388,7 +380,8 @@ void MainWindow::startLoad(const QString& what, AvatarLoader::Job job) {
     statusBar()->showMessage(tr("Still loading %1…").arg(QFileInfo(loader_->pendingPath()).fileName()), 3000);
     return;
   }
-  busy_->setVisible(true);
+  // No animated bar in the status bar: with a QOpenGLWidget in the window every frame of it
+  // recomposes the whole window (≈100 ms each on a software GL); AvatarLoader's dialog is its own window.
   statusBar()->showMessage(tr("Loading %1…").arg(QFileInfo(what).fileName()));
 }
 
@@ -532,7 +525,6 @@ bool MainWindow::importConfiguration(const QString& path) {
 }
 
 void MainWindow::onLoadFinished(const AvatarLoadResult& r) {
-  busy_->setVisible(false);
   const bool isRig = !r.rigPath.isEmpty();
   if (r.cancelled) return;  // the loader was cancelled after the job looked at the flag
   if (!r.mesh) {

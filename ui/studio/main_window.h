@@ -14,7 +14,6 @@
 class QAction;
 class QLabel;
 class QMenu;
-class QProgressBar;
 
 namespace fc::ui {
 
@@ -118,7 +117,6 @@ class MainWindow : public QMainWindow {
   QAction* wireframeAct_ = nullptr;
   QAction* aboutAct_ = nullptr;
   QLabel* meshLabel_ = nullptr;
-  QProgressBar* busy_ = nullptr;
 };
 
 }  // namespace fc::ui
