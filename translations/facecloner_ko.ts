@@ -443,10 +443,6 @@ yaw %3°  pitch %4°  roll %5°</source>
         <translation>Face Cloner Studio 정보(&amp;A)</translation>
     </message>
     <message>
-        <source>Loading…</source>
-        <translation>불러오는 중…</translation>
-    </message>
-    <message>
         <source>(none)</source>
         <translation>(없음)</translation>
     </message>
