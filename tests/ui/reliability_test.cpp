@@ -169,7 +169,8 @@ class ReliabilityTest : public QObject {
     QVERIFY(written.wait(20000));
     QVERIFY(QFile::exists(file));
     QVERIFY2(readRig(file.toStdString()) == doc()->rig(), "the autosave holds the unsaved rig");
-    qInfo("autosave of the default avatar's rig: %.1f ms", a->lastWriteMs());
+    qInfo("autosave of the default avatar's rig: %.1f ms on the worker, %.2f ms on the GUI thread", a->lastWriteMs(),
+          a->lastSnapshotMs());
     // Back to the saved state by undo: the saved file is the document again.
     doc()->undoStack()->undo();
     QVERIFY(!doc()->isModified());
@@ -311,10 +312,10 @@ class ReliabilityTest : public QObject {
     QVERIFY(!loader->progressDialog()->isVisible());
     QCOMPARE(w_->avatar()->vertexCount(), int(result.mesh->vertexCount()));
     QCOMPARE(doc()->rig().featureCount(), int(extendedFeaturePoints().size()));
-    qInfo("%d vertices: read %.0f ms, fresh rig (hash + K-means) %.0f ms on the worker; result after %lld ms, "
+    qInfo("%d vertices: read %.0f ms, fresh rig (hash + K-means) %.0f ms, whole job %.0f ms on the worker; result after %lld ms, "
           "shown after %lld ms (GUI thread: view, deformer, colours); openAvatar returned after %lld ms; "
           "heartbeat ticks while loading %d; stalls: %s",
-          w_->avatar()->vertexCount(), result.loadMs, result.prepareMs, static_cast<long long>(resultAtMs),
+          w_->avatar()->vertexCount(), result.loadMs, result.prepareMs, result.jobMs, static_cast<long long>(resultAtMs),
           static_cast<long long>(shownAtMs), static_cast<long long>(openReturnedMs), ticksWhileLoading, qPrintable(longGaps.join(", ")));
     QVERIFY2(ticksWhileLoading >= 3, "the GUI thread kept serving events while the mesh loaded");
     QVERIFY2(dialogShown, "a progress dialog with Cancel is shown while loading");
@@ -330,8 +331,9 @@ class ReliabilityTest : public QObject {
     heartbeat.start();
     QVERIFY(written.wait(120000));
     heartbeat.stop();
-    qInfo("autosave of the %d-vertex rig: %.0f ms on the worker, %lld KB; longest heartbeat gap meanwhile %lld ms",
-          w_->avatar()->vertexCount(), w_->autosave()->lastWriteMs(),
+    qInfo("autosave of the %d-vertex rig: %.0f ms on the worker, %.2f ms on the GUI thread, %lld KB; "
+          "longest heartbeat gap meanwhile %lld ms (includes the render of the edit)",
+          w_->avatar()->vertexCount(), w_->autosave()->lastWriteMs(), w_->autosave()->lastSnapshotMs(),
           static_cast<long long>(QFileInfo(w_->autosave()->session().rigFile()).size() / 1024),
           static_cast<long long>(longestGapMs));
     w_->autosave()->setIntervalSeconds(0);

@@ -2,6 +2,7 @@
 
 #include "ui/studio/autosave_store.h"
 
+#include <QElapsedTimer>
 #include <QFileInfo>
 #include <QFutureWatcher>
 #include <QMetaObject>
@@ -85,7 +86,11 @@ bool AvatarLoader::start(const QString& what, Job job) {
   else showTimer_.start(showDelayMs_);
   // The flag and channel are captured so they live as long as the job, however it ends.
   watcher->setFuture(QtConcurrent::run([job = std::move(job), control, keep = run->cancel, ch = run->channel] {
-    return job(control);
+    QElapsedTimer t;
+    t.start();
+    AvatarLoadResult r = job(control);
+    r.jobMs = t.nsecsElapsed() / 1e6;
+    return r;
   }));
   return true;
 }

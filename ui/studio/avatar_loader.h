@@ -35,6 +35,7 @@ struct AvatarLoadResult {
   bool cancelled = false;
   double loadMs = 0;   // reading the file
   double prepareMs = 0;  // hash, landmarks, K-means
+  double jobMs = 0;      // the whole job on the worker, from its start to its return
   std::shared_ptr<RecoverableRig> recovery;  // set when this loads an autosave
 };
 

@@ -20,7 +20,6 @@ RecoveryDialog::RecoveryDialog(const RecoverableRig& r, QWidget* parent) : QMess
                         "Recover opens it with its changes; it stays unsaved until you save it.\n"
                         "Discard deletes the autosave. Later asks again at the next start.")
                          .arg(rigName, avatar, QLocale().toString(r.savedAt, QLocale::ShortFormat)));
-  setDetailedText(r.rigFile);
   recover_ = addButton(tr("&Recover"), QMessageBox::AcceptRole);
   discard_ = addButton(tr("&Discard"), QMessageBox::DestructiveRole);
   later_ = addButton(tr("&Later"), QMessageBox::RejectRole);

@@ -48,6 +48,8 @@ void RigAutosave::writeNow() {
     onDocumentChanged();
     return;
   }
+  QElapsedTimer gui;
+  gui.start();
   const Rig rig = doc_->rig();  // a snapshot: the GUI thread may edit on while it is written
   const QString rigPath = doc_->rigPath();
   const AutosaveSession* session = &session_;  // outlives the job: the destructor waits
@@ -59,6 +61,7 @@ void RigAutosave::writeNow() {
     o.ms = t.nsecsElapsed() / 1e6;
     return o;
   }));
+  lastSnapshotMs_ = gui.nsecsElapsed() / 1e6;
 }
 
 void RigAutosave::onWriteFinished() {

@@ -30,7 +30,8 @@ class RigAutosave : public QObject {
   void setIntervalSeconds(int seconds);  // this session only; 0 stops autosaving
   const AutosaveSession& session() const { return session_; }
   bool isWriting() const { return watcher_.isRunning(); }
-  double lastWriteMs() const { return lastWriteMs_; }  // copy + JSON + write, on the worker
+  double lastWriteMs() const { return lastWriteMs_; }  // JSON + write, on the worker
+  double lastSnapshotMs() const { return lastSnapshotMs_; }  // the GUI thread's share: copy the rig, start the job
 
   // The document is saved, discarded or closed cleanly: no autosave may outlive it.
   // Waits for a write in flight (the window is closing), then removes the files.
@@ -58,6 +59,7 @@ class RigAutosave : public QObject {
   QFutureWatcher<Outcome> watcher_;
   int intervalSeconds_ = kDefaultIntervalSeconds;
   double lastWriteMs_ = 0;
+  double lastSnapshotMs_ = 0;
   bool finished_ = false;
 };
 
