@@ -290,7 +290,7 @@ class ReliabilityTest : public QObject {
     bool dialogShown = false;
     int ticksWhileLoading = -1;
     AvatarLoadResult result;
-    qint64 resultAtMs = 0;
+    qint64 resultAtMs = 0;  // connected after the window's handler: includes its GUI-thread work
     auto done = connect(loader, &AvatarLoader::finished, this, [&](const AvatarLoadResult& r) {
       ticksWhileLoading = ticks;
       resultAtMs = total.elapsed();
@@ -313,10 +313,11 @@ class ReliabilityTest : public QObject {
     QCOMPARE(w_->avatar()->vertexCount(), int(result.mesh->vertexCount()));
     QCOMPARE(doc()->rig().featureCount(), int(extendedFeaturePoints().size()));
     qInfo("%d vertices: read %.0f ms, fresh rig (hash + K-means) %.0f ms, whole job %.0f ms on the worker; result after %lld ms, "
-          "shown after %lld ms (GUI thread: view, deformer, colours); openAvatar returned after %lld ms; "
-          "heartbeat ticks while loading %d; stalls: %s",
+          "shown after %lld ms; GUI thread after the worker: view %.0f ms, document (rig, deformer, colours) %.0f ms; "
+          "openAvatar returned after %lld ms; heartbeat ticks while loading %d; stalls: %s",
           w_->avatar()->vertexCount(), result.loadMs, result.prepareMs, result.jobMs, static_cast<long long>(resultAtMs),
-          static_cast<long long>(shownAtMs), static_cast<long long>(openReturnedMs), ticksWhileLoading, qPrintable(longGaps.join(", ")));
+          static_cast<long long>(shownAtMs), w_->lastInstallTimes().viewMs, w_->lastInstallTimes().documentMs,
+          static_cast<long long>(openReturnedMs), ticksWhileLoading, qPrintable(longGaps.join(", ")));
     QVERIFY2(ticksWhileLoading >= 3, "the GUI thread kept serving events while the mesh loaded");
     QVERIFY2(dialogShown, "a progress dialog with Cancel is shown while loading");
 

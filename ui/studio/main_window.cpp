@@ -540,7 +540,11 @@ void MainWindow::onLoadFinished(const AvatarLoadResult& r) {
   }
   avatar_ = r.mesh;
   pendingPath_ = r.path;
+  QElapsedTimer install;
+  install.start();
   view_->setAvatar(*avatar_);
+  installTimes_.viewMs = msSince(install);
+  install.restart();
   RigDocument* doc = workspace_->document();
   if (r.recovery) {
     // The autosave's rig, under the name of the file it was edited from (if any), unsaved.
@@ -551,6 +555,7 @@ void MainWindow::onLoadFinished(const AvatarLoadResult& r) {
     doc->setAvatar(avatar_, *r.rig, isRig ? QFileInfo(r.rigPath).absoluteFilePath() : QString());
     RecentFiles().add(isRig ? r.rigPath : r.path);
   }
+  installTimes_.documentMs = msSince(install);
   if (!r.warning.isEmpty()) statusBar()->showMessage(r.warning, 8000);
   else if (r.recovery)
     statusBar()->showMessage(tr("Recovered the rig autosaved at %1; save it to keep it.")

@@ -37,6 +37,12 @@ class MainWindow : public QMainWindow {
   bool isLoading() const { return loader_->isRunning(); }
   AvatarLoader* loader() const { return loader_; }
   RigAutosave* autosave() const { return autosave_; }
+  // GUI-thread cost of the last open, after the worker: the view's copy of the mesh (VTK
+  // polydata) and the document (rig, deformer weights, colours, panels). Figures for docs/reliability.md.
+  struct InstallTimes {
+    double viewMs = 0, documentMs = 0;
+  };
+  InstallTimes lastInstallTimes() const { return installTimes_; }
 
   // At launch: if an earlier studio left an autosave (it crashed), ask whether to recover it
   // (RecoveryDialog, window-modal, non-blocking). `otherwise` runs when there is nothing to
@@ -89,6 +95,7 @@ class MainWindow : public QMainWindow {
   QLabel* liveStats_ = nullptr;
   std::shared_ptr<AvatarMesh> avatar_;
   AvatarLoader* loader_ = nullptr;
+  InstallTimes installTimes_;
   RigAutosave* autosave_ = nullptr;
   QString pendingPath_;
 
