@@ -23,6 +23,7 @@ class QWidget;
 namespace fc::ui {
 
 struct RecoverableRig;
+struct PreparedAvatar;
 
 // Result of loading a mesh off the GUI thread: a mesh or a message for people.
 struct AvatarLoadResult {
@@ -35,8 +36,10 @@ struct AvatarLoadResult {
   bool cancelled = false;
   double loadMs = 0;   // reading the file
   double prepareMs = 0;  // hash, landmarks, K-means
+  double viewMs = 0;     // PreparedAvatar (polydata, mesh copies)
   double jobMs = 0;      // the whole job on the worker, from its start to its return
   std::shared_ptr<RecoverableRig> recovery;  // set when this loads an autosave
+  std::shared_ptr<PreparedAvatar> view;      // the view's polydata and mesh copies, made on the worker
 };
 
 // What a job may do besides returning: say which stage it is in (fraction < 0: unknown) and

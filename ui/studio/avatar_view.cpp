@@ -27,11 +27,21 @@ AvatarView::AvatarView(QWidget* parent) : VtkOpenGLWidget(parent) {
 
 AvatarView::~AvatarView() = default;
 
-void AvatarView::setAvatar(const AvatarMesh& mesh) {
+std::shared_ptr<PreparedAvatar> PreparedAvatar::make(const AvatarMesh& mesh) {
+  auto p = std::make_shared<PreparedAvatar>();
+  p->posed = std::make_unique<AvatarMesh>(mesh);
+  p->rest = std::make_unique<AvatarMesh>(mesh);
+  p->poly = makeAvatarPolyData(mesh);
+  return p;
+}
+
+void AvatarView::setAvatar(const AvatarMesh& mesh) { setAvatar(mesh, std::move(*PreparedAvatar::make(mesh))); }
+
+void AvatarView::setAvatar(const AvatarMesh& mesh, PreparedAvatar&& prepared) {
   if (actor_) renderer()->RemoveActor(actor_);
-  posed_ = std::make_unique<AvatarMesh>(mesh);
-  rest_ = std::make_unique<AvatarMesh>(mesh);
-  poly_ = makeAvatarPolyData(mesh);
+  posed_ = std::move(prepared.posed);
+  rest_ = std::move(prepared.rest);
+  poly_ = std::move(prepared.poly);
   auto mapper = vtkSmartPointer<vtkPolyDataMapper>::New();
   mapper->SetInputData(poly_);
   actor_ = vtkSmartPointer<vtkActor>::New();

@@ -13,6 +13,15 @@
 
 namespace fc::ui {
 
+// What setAvatar builds from a mesh before anything is drawn: the VTK polydata and the view's
+// two copies of the mesh. Plain data, no GL: made on the loader's worker for big meshes
+// (seconds at millions of vertices), then handed to setAvatar on the GUI thread.
+struct PreparedAvatar {
+  std::unique_ptr<AvatarMesh> posed, rest;
+  vtkSmartPointer<vtkPolyData> poly;
+  static std::shared_ptr<PreparedAvatar> make(const AvatarMesh& mesh);
+};
+
 class AvatarView : public VtkOpenGLWidget {
   Q_OBJECT
  public:
@@ -20,6 +29,8 @@ class AvatarView : public VtkOpenGLWidget {
   ~AvatarView() override;
 
   void setAvatar(const AvatarMesh& mesh);
+  // The same with the heavy part already made (PreparedAvatar::make(mesh)); `prepared` is used up.
+  void setAvatar(const AvatarMesh& mesh, PreparedAvatar&& prepared);
   // Same topology, new positions (deformation): updates points and normals only.
   void updateAvatarPositions(const AvatarMesh& mesh);
   // The per-frame fast path: n×3 positions and normals, packed floats (row i = vertex i),

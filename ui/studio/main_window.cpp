@@ -68,6 +68,13 @@ AvatarLoadResult loadInBackground(const QString& path, const LoadControl& contro
     return r;
   }
   t.restart();
+  r.view = PreparedAvatar::make(*r.mesh);
+  r.viewMs = msSince(t);
+  if (control.cancelled()) {
+    r.cancelled = true;
+    return r;
+  }
+  t.restart();
   const QString stage = QCoreApplication::translate("fc::ui::MainWindow", "Clustering %1…").arg(QFileInfo(path).fileName());
   control.report(stage, 0);
   auto rig = std::make_shared<Rig>();
@@ -93,6 +100,7 @@ AvatarLoadResult loadRigInBackground(const QString& rigPath, const LoadControl& 
     rig->mesh.path = std::filesystem::absolute(meshPath).string();  // the document keeps absolute paths
     r.path = QString::fromStdString(rig->mesh.path);
     r.rig = rig;
+    r.view = PreparedAvatar::make(*r.mesh);
   } catch (const std::exception& e) {
     r.mesh.reset();
     r.error = QCoreApplication::translate("fc::ui::MainWindow", "Could not open the rig %1: %2")
@@ -542,7 +550,8 @@ void MainWindow::onLoadFinished(const AvatarLoadResult& r) {
   pendingPath_ = r.path;
   QElapsedTimer install;
   install.start();
-  view_->setAvatar(*avatar_);
+  if (r.view) view_->setAvatar(*avatar_, std::move(*r.view));
+  else view_->setAvatar(*avatar_);
   installTimes_.viewMs = msSince(install);
   install.restart();
   RigDocument* doc = workspace_->document();
