@@ -55,7 +55,7 @@ void trackFps(benchmark::State& state, const std::string& method) {
   std::vector<cv::Mat> frames;
   for (int k = 0; k < 60; ++k) frames.push_back(fc::renderSyntheticFrame(c, k, s.face, s.cam, s.background));
   auto tracker = makeTracker(method);
-  const auto faces = fc::makeFaceDetector()->detect(frames[0]);  // as `facecloner track` starts
+  const auto faces = fc::makeFaceDetector(fc::DetectorKind::Cascade)->detect(frames[0]);  // as `facecloner track` starts
   tracker->initialise(frames[0], faces.empty() ? fc::faceBoxAt(s.face, c.truth[0], s.cam) : cv::Rect(faces[0].box));
   int k = 1, lost = 0;
   for (auto _ : state) {
@@ -140,7 +140,7 @@ void writeReport() {
 void accuracy(benchmark::State& state, const std::string& name, const std::string& method) {
   const Scene& s = scene();
   const fc::SyntheticCase c = fc::makeSyntheticCase(name, s.face, s.cam);
-  const auto faces = fc::makeFaceDetector()->detect(fc::renderSyntheticFrame(c, 0, s.face, s.cam, s.background));
+  const auto faces = fc::makeFaceDetector(fc::DetectorKind::Cascade)->detect(fc::renderSyntheticFrame(c, 0, s.face, s.cam, s.background));
   if (faces.empty()) {
     state.SkipWithError("the face detector finds no face in frame 0");
     return;

@@ -97,9 +97,12 @@ int runTrack(const std::vector<std::string>& argv) {
   }
 
   // The face box: given, else detected (the detector also serves re-detection), else centred.
+  // The Haar cascade, not the default BlazeFace: the cylinder's share of the box
+  // (kDetectorBoxCylinderShare) was measured on the cascade's framing; BlazeFace frames the
+  // rendered astronaut 14 % wider and then leaks 2.7° of yaw into pitch (docs/head-pose.md).
   std::unique_ptr<FaceDetector> detector;
   try {
-    detector = makeFaceDetector();
+    detector = makeFaceDetector(DetectorKind::Cascade);
   } catch (const std::exception& e) {
     std::cerr << "track: no face detector (" << e.what() << ")\n";
   }

@@ -54,7 +54,8 @@ class RenderedSequence : public ::testing::Test {
       const SynthFrame f = scene.frame(k);
       TrackResult r;
       if (k == 0) {
-        const auto faces = makeFaceDetector()->detect(f.image);
+        // The cascade, as `facecloner track` starts (the cylinder share is measured on its box).
+        const auto faces = makeFaceDetector(DetectorKind::Cascade)->detect(f.image);
         EXPECT_FALSE(faces.empty()) << "the detector finds the rendered face";
         const cv::Rect box = faces.empty() ? cv::boundingRect(renderer->head().silhouette(nullptr, f.pose, base.camera))
                                            : cv::Rect(faces[0].box);
