@@ -1,5 +1,7 @@
 #include "core/clone/clone_pipeline.h"
 
+#include <sstream>
+
 namespace fc {
 namespace {
 
@@ -56,6 +58,7 @@ void ClonePipeline::start() {
 
 void ClonePipeline::stop() {
   stopRequested_ = true;
+  source_->interrupt();  // a capture thread blocked inside next() must come back to be joined
   // Closing every queue wakes any stage blocked on a full or empty queue.
   q1_.close();
   q2_.close();
@@ -76,11 +79,25 @@ void ClonePipeline::fail(const std::string& what) {
 
 void ClonePipeline::captureLoop() {
   try {
+    cv::Size size;  // of the first frame: the tracker and the warp are built for it
     while (!stopRequested_) {
       const auto t0 = Clock::now();
       auto f = source_->next();
       if (!f) break;
       const auto t1 = Clock::now();
+      if (f->image.empty()) {
+        // A camera may hand over a zero-size frame on a hiccup; nothing to analyse in it,
+        // and the next good frame continues the run.
+        ++emptyFrames_;
+        continue;
+      }
+      if (size.empty()) size = f->image.size();
+      if (f->image.size() != size) {
+        std::ostringstream m;
+        m << "frame " << f->index << " is " << f->image.cols << "x" << f->image.rows << ", the run started at "
+          << size.width << "x" << size.height << " (the source changed resolution)";
+        throw FrameSourceError(m.str());
+      }
       ++captured_;
       if (!q1_.push(Captured{std::move(*f), t1, msBetween(t0, t1)})) break;
     }
@@ -178,6 +195,7 @@ PipelineStats ClonePipeline::stats() const {
   s.droppedBeforeAnalysis = q1_.dropped();
   s.droppedBeforeDeformation = q2_.dropped();
   s.droppedAtOutput = out_.dropped();
+  s.emptyFrames = emptyFrames_;
   return s;
 }
 

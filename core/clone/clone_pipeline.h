@@ -62,6 +62,7 @@ struct PipelineOptions {
 struct PipelineStats {
   long captured = 0, analysed = 0, delivered = 0;
   long droppedBeforeAnalysis = 0, droppedBeforeDeformation = 0, droppedAtOutput = 0;
+  long emptyFrames = 0;  // zero-size images from the source: skipped, never analysed
 };
 
 class ClonePipeline {
@@ -85,6 +86,8 @@ class ClonePipeline {
   // The source is exhausted and every frame has been delivered (pull queue drained too).
   bool finished() const;
   // An error raised by a stage (the source, the tracker); the pipeline stops at the first one.
+  // Every frame captured before it is still analysed and delivered, so what a consumer wrote
+  // up to the error is a complete prefix of the run.
   std::optional<std::string> error() const;
 
   void setSettings(const CloneSettings& s);
@@ -118,7 +121,7 @@ class ClonePipeline {
   BoundedQueue<ClonedFrame> out_;
   std::thread capture_, analysis_, deform_;
   std::atomic<bool> running_{false}, stopRequested_{false}, recalibrate_{false}, deformDone_{false};
-  std::atomic<long> captured_{0}, analysed_{0}, delivered_{0};
+  std::atomic<long> captured_{0}, analysed_{0}, delivered_{0}, emptyFrames_{0};
   mutable std::mutex m_;
   CloneSettings settings_;
   std::shared_ptr<const Retargeter> retargeter_;

@@ -31,6 +31,9 @@ class FrameSource {
  public:
   virtual ~FrameSource() = default;
   // The next frame, or nothing at the end. Called from one thread (the capture stage).
+  // A source that fails part-way (a camera unplugged, a truncated file) throws
+  // FrameSourceError saying so instead of ending quietly, so the run is not mistaken for
+  // a complete one. An empty image is allowed (the pipeline skips and counts it).
   virtual std::optional<SourceFrame> next() = 0;
   // True for a camera: frames keep coming whether or not they are consumed, so the pipeline
   // drops stale frames instead of queueing them.
@@ -39,6 +42,10 @@ class FrameSource {
   // Frames in the source, or -1 if unknown (camera).
   virtual int frameCount() const = 0;
   virtual std::string describe() const = 0;  // for logs and the CLI ("video movie.avi, 160x120, 68 frames")
+  // Called by ClonePipeline::stop() from another thread while next() may be running. A source
+  // whose next() can block for long (a camera that stopped sending, a network stream) makes
+  // it return nothing soon after this, so stop() never hangs on a dead device.
+  virtual void interrupt() {}
 };
 
 }  // namespace fc

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <sstream>
+#include <thread>
 
 namespace fc {
 namespace {
@@ -30,7 +31,18 @@ VideoFileSource::VideoFileSource(const std::filesystem::path& path) : path_(path
 
 std::optional<SourceFrame> VideoFileSource::next() {
   cv::Mat m;
-  if (!cap_.read(m) || m.empty()) return std::nullopt;
+  if (!cap_.read(m) || m.empty()) {
+    // The container's header says how many frames there are. Ending well short of that is a
+    // cut or damaged file, and a run on it must not look complete. One frame of slack: some
+    // containers only estimate the count from duration × rate.
+    if (count_ > 0 && next_ < count_ - 1) {
+      std::ostringstream s;
+      s << "video " << path_.string() << " ended after " << next_ << " of the " << count_
+        << " frames its header announces: the file is truncated or damaged";
+      throw FrameSourceError(s.str());
+    }
+    return std::nullopt;
+  }
   SourceFrame f;
   f.index = next_++;
   f.image = toBgr(m);
@@ -85,7 +97,20 @@ CameraSource::CameraSource(int device, int width, int height) : device_(device) 
 
 std::optional<SourceFrame> CameraSource::next() {
   cv::Mat m;
-  if (!cap_.read(m) || m.empty()) return std::nullopt;
+  // A USB camera may miss a frame or two; one that delivers nothing for kRetries reads in a
+  // row (about a second at 30 fps, V4L2 reads block for up to a frame time) is gone.
+  constexpr int kRetries = 30;
+  int failures = 0;
+  while (!cap_.read(m) || m.empty()) {
+    if (interrupted_) return std::nullopt;
+    if (++failures >= kRetries) {
+      std::ostringstream s;
+      s << "camera /dev/video" << device_ << " stopped delivering frames after " << next_
+        << " frames (unplugged, or taken by another program)";
+      throw FrameSourceError(s.str());
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(30));
+  }
   SourceFrame f;
   f.index = next_++;
   f.image = toBgr(m);

@@ -6,6 +6,7 @@
 
 #include <opencv2/videoio.hpp>
 
+#include <atomic>
 #include <chrono>
 #include <filesystem>
 #include <vector>
@@ -42,9 +43,11 @@ class CameraSource final : public FrameSource {
   double fps() const override { return fps_; }
   int frameCount() const override { return -1; }
   std::string describe() const override;
+  void interrupt() override { interrupted_ = true; }
 
  private:
   int device_;
+  std::atomic<bool> interrupted_{false};
   cv::VideoCapture cap_;
   double fps_ = 30;
   int next_ = 0;
