@@ -6,9 +6,12 @@
 #include "app/cli/args.h"
 #include "app/cli/command.h"
 #include "core/clone/clone_evaluation.h"
+#include "core/clone/atomic_write.h"
 #include "core/clone/clone_pipeline.h"
+#include "core/clone/clone_progress.h"
 #include "core/clone/clone_recorder.h"
 #include "core/clone/image_sequence_source.h"
+#include "core/clone/soak.h"
 #include "core/clone/video_frame_source.h"
 #include "core/synth/scripted_scene.h"
 #include "core/mesh/builtin_avatars.h"
@@ -27,6 +30,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <fstream>
 #include <iostream>
 #include <numeric>
 #include <unistd.h>
@@ -38,7 +42,7 @@ namespace fs = std::filesystem;
 using Clock = std::chrono::steady_clock;
 
 const char* kCloneUsage =
-    "usage: facecloner clone <video|image-folder|camera[:N]> --out DIR [--rig rig.json]\n"
+    "usage: facecloner clone <video|image-folder|camera[:N]> --out DIR [--rig rig.json] [--resume]\n"
     "                        [--anim anim.json] [--meshes obj|ply|none] [--posed]\n"
     "                        [--tracker chm|features] [--no-smoothing] [--gain G] [--mirror]\n"
     "                        [--calibration N] [--min-cutoff HZ] [--beta B]\n\n"
@@ -50,7 +54,15 @@ const char* kCloneUsage =
     "  DIR/meshes/frame_NNNNN.obj the deformed avatar (--meshes obj|ply; none by default);\n"
     "                             --posed applies the head's rigid motion to it too.\n"
     "Without --rig the built-in avatar is rigged on the fly (constant width rule, sigma 20).\n"
-    "The first --calibration frames (default 10) are taken as the neutral face.\n";
+    "The first --calibration frames (default 10) are taken as the neutral face.\n\n"
+    "Interrupted runs: each mesh is written atomically and DIR/progress.json counts the frames\n"
+    "on disk; anim.json and anim.csv appear only when the run ends (anim.csv.partial until then).\n"
+    "  --resume        carry on an interrupted run in DIR (same source and options): the frames\n"
+    "                  already written are re-analysed but not rewritten, so the result equals\n"
+    "                  an uninterrupted run's.\n"
+    "  --stop-after N  stop after N frames as if interrupted (for testing --resume).\n"
+    "A source that fails part-way (truncated video, camera gone) ends the run with an error;\n"
+    "the frames before it are written and anim.json's summary names the error.\n";
 
 const char* kBenchUsage =
     "usage: facecloner bench [--frames N] [--big-rig-levels L] [--accuracy] [--tracker chm|features]\n\n"
@@ -114,17 +126,82 @@ struct Figures {
   }
 };
 
+// What makes one run's output differ from another's: a --resume must be given the same.
+nlohmann::json outputOptions(const Args& a, const std::string& source, const std::string& meshes,
+                             const std::string& tracker, const CloneSettings& s, int calibration) {
+  std::error_code ec;
+  const fs::path abs = fs::absolute(source, ec);
+  return {{"source", ec ? source : abs.lexically_normal().string()},
+          {"rig", a.valueOr("--rig", "")},
+          {"meshes", meshes},
+          {"posed", a.has("--posed")},
+          {"tracker", tracker},
+          {"smoothing", s.smoothing},
+          {"min_cutoff_hz", s.filter.minCutoffHz},
+          {"beta", s.filter.beta},
+          {"gain", s.retarget.gain},
+          {"mirror", s.retarget.mirror},
+          {"calibration", calibration}};
+}
+
+fs::path meshPath(const fs::path& out, int index, const std::string& ext) {
+  char name[64];
+  std::snprintf(name, sizeof name, "frame_%05d.%s", index, ext.c_str());
+  return out / "meshes" / name;
+}
+
+// A fresh run owns the files it writes: old frame meshes of an earlier (longer) run in the
+// same folder would otherwise mix with the new ones.
+void clearPreviousOutput(const fs::path& out) {
+  std::error_code ec;
+  for (const auto& e : fs::directory_iterator(out / "meshes", ec))
+    if (e.path().filename().string().rfind("frame_", 0) == 0) fs::remove(e.path(), ec);
+  for (const char* f : {"progress.json", "anim.json", "anim.csv", "anim.csv.partial"}) fs::remove(out / f, ec);
+}
+
 int runClone(const std::vector<std::string>& argv) {
   Args a(argv,
-         {"--out", "--rig", "--anim", "--meshes", "--tracker", "--gain", "--calibration", "--min-cutoff", "--beta"},
-         {"--no-smoothing", "--mirror", "--posed"});
+         {"--out", "--rig", "--anim", "--meshes", "--tracker", "--gain", "--calibration", "--min-cutoff", "--beta",
+          "--stop-after"},
+         {"--no-smoothing", "--mirror", "--posed", "--resume"});
   if (a.positional().size() != 1) throw UsageError("expected one video, image folder or camera[:N]");
-  const auto out = a.value("--out");
-  if (!out) throw UsageError("--out DIR is required");
+  const auto outArg = a.value("--out");
+  if (!outArg) throw UsageError("--out DIR is required");
+  const fs::path out = *outArg;
   const std::string meshes = a.valueOr("--meshes", "none");
   if (meshes != "obj" && meshes != "ply" && meshes != "none") throw UsageError("--meshes must be obj, ply or none");
   const std::string tracker = a.valueOr("--tracker", "chm");
   if (tracker != "chm" && tracker != "features") throw UsageError("--tracker must be chm or features");
+  const std::string sourceSpec = a.positional()[0];
+  const bool resume = a.has("--resume");
+  if (resume && sourceSpec.rfind("camera", 0) == 0 && !fs::exists(sourceSpec))
+    throw UsageError("--resume needs a video or an image folder: a camera cannot replay what it showed");
+  const long stopAfter = long(a.number("--stop-after", -1));
+
+  CloneSettings s;
+  s.smoothing = !a.has("--no-smoothing");
+  s.filter.minCutoffHz = a.number("--min-cutoff", s.filter.minCutoffHz);
+  s.filter.beta = a.number("--beta", s.filter.beta);
+  s.retarget.gain = a.number("--gain", 1);
+  s.retarget.mirror = a.has("--mirror");
+  const int calibration = int(a.number("--calibration", 10));
+  const nlohmann::json options = outputOptions(a, sourceSpec, meshes, tracker, s, calibration);
+
+  // --resume: the manifest says how many frames are already on disk, for which options.
+  const fs::path progressPath = out / "progress.json";
+  long done = 0;
+  if (resume) {
+    const auto prev = readCloneProgress(progressPath);
+    if (!prev) throw UsageError("--resume: " + progressPath.string() + " does not exist (no run to resume there)");
+    if (prev->options != options)
+      throw UsageError("--resume: the options differ from the interrupted run's (" + prev->options.dump() +
+                       "); give the same ones, or drop --resume to start again");
+    if (prev->finished) {
+      std::cout << "already complete: " << prev->completeFrames << " frames in " << out.string() << "\n";
+      return kExitOk;
+    }
+    done = prev->completeFrames;
+  }
 
   auto [rig, mesh] = defaultRig();
   std::string rigName = "built-in astronaut_face (constant widths)";
@@ -133,33 +210,36 @@ int runClone(const std::vector<std::string>& argv) {
     mesh = loadRigMesh(rig, *rp);
     rigName = *rp;
   }
-  fs::create_directories(*out);
-  if (meshes != "none") fs::create_directories(fs::path(*out) / "meshes");
+  fs::create_directories(out);
+  if (meshes != "none") fs::create_directories(out / "meshes");
+  if (!resume) clearPreviousOutput(out);
+  // A run killed inside an atomic write leaves its temporary behind; never a frame file.
+  removeStaleTemporaries(out);
+  if (meshes != "none") removeStaleTemporaries(out / "meshes");
 
-  auto source = openSource(a.positional()[0]);
+  auto source = openSource(sourceSpec);
   const std::string sourceName = source->describe();
   const int total = source->frameCount();
   PipelineOptions po;
-  po.analyser.calibrationFrames = int(a.number("--calibration", 10));
+  po.analyser.calibrationFrames = calibration;
   auto retargeter = std::make_shared<Retargeter>(rig, mesh);
   ClonePipeline pipeline(std::move(source), retargeter, namedTracker(tracker), detectorInitialiser(), po,
                          std::make_shared<FaceShapePrior>(defaultFaceShapePrior()));
-  CloneSettings s;
-  s.smoothing = !a.has("--no-smoothing");
-  s.filter.minCutoffHz = a.number("--min-cutoff", s.filter.minCutoffHz);
-  s.filter.beta = a.number("--beta", s.filter.beta);
-  s.retarget.gain = a.number("--gain", 1);
-  s.retarget.mirror = a.has("--mirror");
   pipeline.setSettings(s);
 
-  const fs::path animPath = a.valueOr("--anim", (fs::path(*out) / "anim.json").string());
-  CloneRecorder rec(animPath, fs::path(*out) / "anim.csv",
+  const fs::path animPath = a.valueOr("--anim", (out / "anim.json").string());
+  CloneRecorder rec(animPath, out / "anim.csv",
                     {{"source", sourceName}, {"rig", rigName}, {"tracker", tracker}, {"smoothing", s.smoothing},
                      {"one_euro", {{"min_cutoff_hz", s.filter.minCutoffHz}, {"beta", s.filter.beta},
                                    {"derivative_cutoff_hz", s.filter.derivativeCutoffHz}}}});
+  CloneProgress manifest;
+  manifest.options = options;
+  manifest.completeFrames = done;
+  if (!resume) writeCloneProgress(progressPath, manifest);
   Figures fig;
   std::map<std::string, int> statusCount;
-  int n = 0;
+  long n = 0;
+  bool interrupted = false;
   const auto t0 = Clock::now();
   pipeline.start();
   AvatarMesh outMesh = mesh;
@@ -167,31 +247,56 @@ int runClone(const std::vector<std::string>& argv) {
     rec.add(*f);
     fig.add(f->timing);
     ++statusCount[toString(f->status)];
-    if (meshes != "none") {
+    // The tracker, filter and calibration state of frame k depends on every frame before it
+    // and is not saved, so a resumed run replays the analysis of the frames already written
+    // and only skips writing them again: its files equal an uninterrupted run's.
+    const bool alreadyWritten = n < done && (meshes == "none" || fs::exists(meshPath(out, f->index, meshes)));
+    if (meshes != "none" && !alreadyWritten) {
       Positions p = f->positions.cast<double>();
       if (a.has("--posed")) p = ((f->avatarTransform.linear() * p.transpose()).colwise() + f->avatarTransform.translation()).transpose();
       outMesh.setPositions(p);
-      char name[64];
-      std::snprintf(name, sizeof name, "frame_%05d.%s", f->index, meshes.c_str());
-      saveAvatarMesh(outMesh, fs::path(*out) / "meshes" / name);
+      saveAvatarMesh(outMesh, meshPath(out, f->index, meshes));  // atomic: temporary + rename
     }
-    progress(++n, total);
+    ++n;
+    if (n > manifest.completeFrames) {
+      manifest.completeFrames = n;
+      manifest.lastIndex = f->index;
+      if (meshes != "none") writeCloneProgress(progressPath, manifest);
+    }
+    progress(int(n), total);
+    if (stopAfter >= 0 && n >= stopAfter) {
+      interrupted = true;
+      break;
+    }
   }
   if (::isatty(STDERR_FILENO)) std::fprintf(stderr, "\n");
   pipeline.stop();
-  const double wall = std::chrono::duration<double>(Clock::now() - t0).count();
-  if (auto e = pipeline.error()) {
-    std::cerr << "facecloner clone: " << *e << "\n";
+  if (interrupted) {
+    // For tests of --resume: as if killed here, only without the kill.
+    std::cerr << "facecloner clone: stopped after " << n << " frames (--stop-after); resume with --resume\n";
     return kExitFailure;
   }
+  const double wall = std::chrono::duration<double>(Clock::now() - t0).count();
   nlohmann::json summary = fig.json();
   summary["frames"] = n;
-  summary["fps"] = wall > 0 ? n / wall : 0;
+  summary["fps"] = wall > 0 ? double(n) / wall : 0;
   summary["status_counts"] = statusCount;
+  summary["empty_frames_skipped"] = pipeline.stats().emptyFrames;
+  const auto error = pipeline.error();
+  if (error) summary["error"] = *error;
+  // On an error the frames delivered before it are still written out whole: a truncated
+  // video gives the animation of its readable part, marked with the error.
   rec.finish(summary);
+  manifest.finished = true;
+  manifest.error = error.value_or("");
+  writeCloneProgress(progressPath, manifest);
+  if (error) {
+    std::cerr << "facecloner clone: " << *error << " (the " << n << " frames before it were written)\n";
+    return kExitFailure;
+  }
   std::cout << "source:  " << sourceName << "\nframes:  " << n << " (" << summary["fps"].get<double>() << " fps)\n"
             << "status:  " << nlohmann::json(statusCount).dump() << "\n"
-            << "written: " << animPath.string() << ", " << (fs::path(*out) / "anim.csv").string()
+            << "written: " << animPath.string() << ", " << (out / "anim.csv").string()
             << (meshes != "none" ? ", meshes/" : "") << "\n";
   return statusCount["tracking"] > 0 ? kExitOk : kExitFailure;
 }
@@ -307,6 +412,59 @@ int runBench(const std::vector<std::string>& argv) {
 #endif
 }
 
+const char* kSoakUsage =
+    "usage: facecloner soak [--frames N] [--loss-every N] [--loss-frames N] [--recover-within N]\n"
+    "                       [--tracker chm|features] [--size WxH] [--json FILE]\n\n"
+    "Long run of the whole cloning pipeline (issue 9): the default avatar drawn by the OpenCV\n"
+    "renderer under a looping head motion (no display needed), N frames (default 100000),\n"
+    "black for --loss-frames (30) every --loss-every (3000) frames. Prints frames, time,\n"
+    "resident memory at start / after warm-up / end, losses and recoveries (tracking again\n"
+    "within --recover-within frames, default 60). Exit 1 if a loss was not recovered.\n";
+
+int runSoakCommand(const std::vector<std::string>& argv) {
+  Args a(argv, {"--frames", "--loss-every", "--loss-frames", "--recover-within", "--tracker", "--size", "--json"}, {});
+  SoakOptions o;
+  o.frames = long(a.number("--frames", double(o.frames)));
+  o.lossEvery = int(a.number("--loss-every", o.lossEvery));
+  o.lossFrames = int(a.number("--loss-frames", o.lossFrames));
+  o.recoverWithin = int(a.number("--recover-within", o.recoverWithin));
+  o.tracker = a.valueOr("--tracker", o.tracker);
+  if (o.tracker != "chm" && o.tracker != "features") throw UsageError("--tracker must be chm or features");
+  if (auto sz = a.value("--size")) {
+    if (std::sscanf(sz->c_str(), "%dx%d", &o.width, &o.height) != 2 || o.width < 64 || o.height < 48)
+      throw UsageError("--size must be WxH, at least 64x48");
+  }
+  if (o.frames <= 0) throw UsageError("--frames must be positive");
+  const SoakReport r = runSoak(o, [](const SoakReport& p) {
+    if (p.frames % 10000 == 0)
+      std::fprintf(stderr, "soak: %ld frames, %.0f s, RSS %.1f MB\n", p.frames, p.seconds, p.rssMax / 1048576.0);
+  });
+  nlohmann::json losses = nlohmann::json::array();
+  for (const auto& l : r.losses)
+    losses.push_back({{"start", l.start}, {"detected", l.detected}, {"recovered_after_frames", l.recoveredAfter}});
+  const nlohmann::json j = {{"frames", r.frames},         {"seconds", r.seconds},
+                            {"fps", r.seconds > 0 ? double(r.frames) / r.seconds : 0},
+                            {"tracking_frames", r.tracking}, {"lost_frames", r.lost},
+                            {"rss_start_bytes", r.rssStart}, {"rss_after_warmup_bytes", r.rssAfterWarmup},
+                            {"rss_end_bytes", r.rssEnd},     {"rss_max_bytes", r.rssMax},
+                            {"losses", r.losses.size()},     {"recoveries", r.recoveries()},
+                            {"loss_detail", losses},         {"error", r.error},
+                            {"options", {{"loss_every", o.lossEvery}, {"loss_frames", o.lossFrames},
+                                         {"recover_within", o.recoverWithin}, {"tracker", o.tracker},
+                                         {"size", std::to_string(o.width) + "x" + std::to_string(o.height)}}}};
+  if (auto path = a.value("--json")) std::ofstream(*path) << j.dump(1) << "\n";
+  std::printf("frames %ld in %.0f s (%.0f fps); RSS start %.1f MB, after %ld frames %.1f MB, end %.1f MB, max %.1f MB; "
+              "losses %zu, detected %ld, recovered %d%s%s\n",
+              r.frames, r.seconds, r.seconds > 0 ? double(r.frames) / r.seconds : 0.0, r.rssStart / 1048576.0,
+              o.warmupFrames, r.rssAfterWarmup / 1048576.0, r.rssEnd / 1048576.0, r.rssMax / 1048576.0,
+              r.losses.size(),
+              long(std::count_if(r.losses.begin(), r.losses.end(), [](const SoakLoss& l) { return l.detected; })),
+              r.recoveries(), r.error.empty() ? "" : "; error: ", r.error.c_str());
+  return r.error.empty() && r.recoveries() == int(r.losses.size()) ? kExitOk : kExitFailure;
+}
+
+RegisterCommand regSoak{{"soak", "long run of the cloning pipeline with induced face losses (memory, recovery)",
+                         kSoakUsage, runSoakCommand}};
 RegisterCommand regClone{{"clone", "clone facial expressions from a video onto a rigged avatar", kCloneUsage, runClone}};
 RegisterCommand regBench{{"bench", "benchmark the cloning pipeline on a synthetic sequence (JSON figures)", kBenchUsage,
                           runBench}};

@@ -16,6 +16,9 @@ fc_core_module(clone
   face_analyser.cpp
   clone_pipeline.cpp
   clone_evaluation.cpp
-  clone_recorder.cpp)
+  clone_recorder.cpp
+  atomic_write.cpp
+  clone_progress.cpp
+  soak.cpp)
 target_link_libraries(fc_clone PUBLIC fc_track fc_detect fc_synth fc_rig fc_features fc_pose fc_mesh
   Eigen3::Eigen Threads::Threads nlohmann_json::nlohmann_json opencv_core opencv_imgproc opencv_imgcodecs opencv_video opencv_videoio)

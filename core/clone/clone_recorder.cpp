@@ -1,5 +1,6 @@
 #include "core/clone/clone_recorder.h"
 
+#include "core/clone/atomic_write.h"
 #include "core/features/feature_points.h"
 
 #include <cmath>
@@ -14,7 +15,7 @@ double finiteOr0(double v) { return std::isfinite(v) ? v : 0.0; }
 
 CloneRecorder::CloneRecorder(std::filesystem::path jsonPath, const std::filesystem::path& csvPath,
                              nlohmann::json header)
-    : jsonPath_(std::move(jsonPath)), doc_(std::move(header)) {
+    : jsonPath_(std::move(jsonPath)), csvPath_(csvPath), doc_(std::move(header)) {
   auto& names = doc_["features"] = nlohmann::json::array();
   for (const auto& d : extendedFeaturePoints()) names.push_back(d.name);
   doc_["units"] = {{"translation", "mm, camera frame (x right, y down, z forward)"},
@@ -22,8 +23,8 @@ CloneRecorder::CloneRecorder(std::filesystem::path jsonPath, const std::filesyst
                    {"dv", "inter-ocular distances, head frame (x right, y down, z away from camera)"}};
   doc_["frames"] = nlohmann::json::array();
   if (!csvPath.empty()) {
-    csv_.open(csvPath);
-    if (!csv_) throw std::runtime_error("cannot write " + csvPath.string());
+    csv_.open(partialCsvPath());
+    if (!csv_) throw std::runtime_error("cannot write " + partialCsvPath().string());
     csv_ << "frame,time,status,quality,qw,qx,qy,qz,tx,ty,tz,yaw,pitch,roll,latency_ms";
     for (const auto& d : extendedFeaturePoints()) csv_ << "," << d.name << "_x," << d.name << "_y," << d.name << "_z";
     csv_ << "\n";
@@ -71,15 +72,14 @@ void CloneRecorder::add(const ClonedFrame& f) {
 
 void CloneRecorder::finish(const nlohmann::json& summary) {
   doc_["summary"] = summary;
-  const auto tmp = jsonPath_.string() + ".tmp";
-  {
-    std::ofstream out(tmp);
-    if (!out) throw std::runtime_error("cannot write " + tmp);
-    out << doc_.dump(1) << "\n";
-    if (!out) throw std::runtime_error("write failed: " + tmp);
+  writeFileAtomically(jsonPath_, doc_.dump(1) + "\n");
+  if (csv_.is_open()) {
+    csv_.close();
+    if (!csv_) throw std::runtime_error("write failed (disk full?): " + partialCsvPath().string());
+    std::filesystem::rename(partialCsvPath(), csvPath_);
   }
-  std::filesystem::rename(tmp, jsonPath_);
-  if (csv_.is_open()) csv_.close();
 }
+
+std::filesystem::path CloneRecorder::partialCsvPath() const { return csvPath_.string() + ".partial"; }
 
 }  // namespace fc

@@ -18,14 +18,17 @@ namespace fc {
 class CloneRecorder {
  public:
   // csvPath may be empty (no CSV). Throws std::runtime_error if the CSV cannot be opened.
+  // The CSV is streamed to "<csvPath>.partial" and only renamed to csvPath by finish(), so
+  // an interrupted run never leaves a csvPath that looks complete.
   CloneRecorder(std::filesystem::path jsonPath, const std::filesystem::path& csvPath, nlohmann::json header);
   void add(const ClonedFrame& f);
-  // Writes the JSON (atomically: temporary file, then rename) and closes the CSV.
+  // Writes the JSON (atomically: temporary file, then rename) and closes and renames the CSV.
   void finish(const nlohmann::json& summary);
+  std::filesystem::path partialCsvPath() const;
   static nlohmann::json frameJson(const ClonedFrame& f);
 
  private:
-  std::filesystem::path jsonPath_;
+  std::filesystem::path jsonPath_, csvPath_;
   nlohmann::json doc_;
   std::ofstream csv_;
 };

@@ -73,6 +73,15 @@ bool FaceAnalyser::start(const SourceFrame& frame, Analysis& a) {
     cylinder = opt_.truthCylinder;
   } else {
     tracker_ = trackers_(cam);
+    // When the face is lost (it left the frame, the camera went dark), the tracker searches
+    // again with the same face finder that started it, not only around the last pose.
+    if (init_) {
+      tracker_->setRedetector([find = init_](const cv::Mat& f) -> std::optional<cv::Rect> {
+        const auto i = find(f);
+        if (!i || i->box.area() <= 0) return std::nullopt;
+        return i->box;
+      });
+    }
     const TrackResult r = tracker_->initialise(frame.image, init->box);
     neutralPose_ = r.pose;
     cylinder = tracker_->cylinder();

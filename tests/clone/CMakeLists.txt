@@ -2,7 +2,7 @@
 # (CI runs `xvfb-run -a ctest`).
 fc_add_gtest(fc_clone_tests
   SOURCES one_euro_filter_test.cpp bounded_queue_test.cpp frame_sources_test.cpp retargeter_test.cpp
-    face_analyser_test.cpp clone_pipeline_test.cpp
+    face_analyser_test.cpp clone_pipeline_test.cpp source_failure_test.cpp soak_test.cpp
   LIBS fc_clone)
 
 if(TARGET fc_render)
@@ -15,4 +15,11 @@ if(TARGET fc_render)
   target_include_directories(clone_report PRIVATE ${PROJECT_SOURCE_DIR})
   target_link_libraries(clone_report PRIVATE fc_clone fc_render)
   vtk_module_autoinit(TARGETS clone_report MODULES ${VTK_LIBRARIES})
+endif()
+
+# `facecloner clone` end to end: interrupted, killed, resumed, on a truncated video.
+if(TARGET facecloner)
+  fc_add_gtest(fc_clone_cli_tests SOURCES clone_cli_test.cpp LIBS fc_mesh nlohmann_json::nlohmann_json)
+  add_dependencies(fc_clone_cli_tests facecloner)
+  target_compile_definitions(fc_clone_cli_tests PRIVATE FC_FACECLONER_EXE="$<TARGET_FILE:facecloner>")
 endif()
