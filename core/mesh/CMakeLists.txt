@@ -4,6 +4,7 @@ fc_core_module(mesh
   load_avatar_mesh.cpp
   check_connectivity.cpp
   check_mesh_file.cpp
+  check_om_file.cpp
   save_avatar_mesh.cpp
   builtin_avatars.cpp)
 target_link_libraries(fc_mesh PUBLIC Eigen3::Eigen OpenMeshCore)

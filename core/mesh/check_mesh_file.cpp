@@ -1,5 +1,7 @@
 #include "core/mesh/check_mesh_file.h"
 
+#include "core/mesh/check_om_file.h"
+
 #include <cstdint>
 #include <cstring>
 #include <fstream>
@@ -266,12 +268,13 @@ std::string objProblem(std::istream& in) {
 }  // namespace
 
 std::string meshFileProblem(const std::filesystem::path& path, const std::string& ext) {
-  if (ext != ".ply" && ext != ".off" && ext != ".obj") return {};
+  if (ext != ".ply" && ext != ".off" && ext != ".obj" && ext != ".om") return {};
   std::error_code ec;
   const Bytes bytes = std::filesystem::file_size(path, ec);
   std::ifstream in(path, std::ios::binary);
   if (!in || ec) return "cannot open";
   if (ext == ".obj") return objProblem(in);
+  if (ext == ".om") return omFileProblem(in, bytes);
   return ext == ".ply" ? plyProblem(in, bytes) : offProblem(in, bytes);
 }
 

@@ -4,7 +4,7 @@
 
 namespace fc {
 
-// What makes a PLY, OFF or OBJ file unsafe to hand to OpenMesh, or "" if nothing does (other
+// What makes a PLY, OFF, OBJ or OM (check_om_file.h) file unsafe to hand to OpenMesh, or "" if nothing does (other
 // extensions always pass). Their readers trust the file: a PLY "property" line before any
 // "element" line dereferences an empty list (SEGV in can_u_read), and a face that declares
 // two billion corners in a binary OFF or PLY is read corner by corner past the end of the

@@ -9,6 +9,7 @@ if(TARGET fc_rig)
       mesh_size_test.cpp
       rig_bad_input_test.cpp
       corpus_replay_test.cpp
+      mesh_om_chunks_test.cpp
     LIBS fc_rig)
   target_compile_definitions(fc_reliability_tests PRIVATE
     FC_FUZZ_CORPUS_DIR="${PROJECT_SOURCE_DIR}/tests/fuzz/corpus")
