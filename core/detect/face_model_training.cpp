@@ -108,7 +108,12 @@ AverageFace trainAverageFace(const LabelledFacePhoto& photo, int components) {
   std::vector<cv::Mat> faces;
   for (int i = 0; i < 240; ++i) {
     const double s = scale(rng), side = photo.faceBox.width * s;
-    const cv::Point2f cc(c.x + float(shift(rng) * side), c.y + float(shift(rng) * side));
+    // One draw per statement: two draws in one argument list come out in the compiler's
+    // argument order (gcc right to left, clang left to right), which swapped x and y under
+    // clang and trained a different face. This order is gcc's, which made the shipped file.
+    const double dy = shift(rng);
+    const double dx = shift(rng);
+    const cv::Point2f cc(c.x + float(dx * side), c.y + float(dy * side));
     // Rotate about the crop centre, then cut the square out at the sampled scale.
     cv::Mat rot = cv::getRotationMatrix2D(cc, tilt(rng), 1.0);
     rot.at<double>(0, 2) += side / 2 - cc.x;
@@ -128,7 +133,9 @@ AverageFace trainAverageFace(const LabelledFacePhoto& photo, int components) {
   std::uniform_real_distribution<double> u(0, 1);
   while (negative.size() < 2000) {
     const int side = int(photo.faceBox.width * (0.5 + u(rng)));
-    const cv::Rect r(int(u(rng) * (grey.cols - side)), int(u(rng) * (grey.rows - side)), side, side);
+    const double v = u(rng);  // sequenced as above (gcc's order: the y draw first)
+    const double h = u(rng);
+    const cv::Rect r(int(h * (grey.cols - side)), int(v * (grey.rows - side)), side, side);
     if (detail::intersectionOverUnion(cv::Rect2f(r), photo.faceBox) > 0.05f) continue;
     const double e = a.windowError(grey(r));
     if (std::isfinite(e)) negative.push_back(e);
