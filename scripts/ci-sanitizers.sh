@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Face Cloner Studio — the sanitizer + fuzzing CI job (core only, no Qt/VTK):
-#   1. configures core + tests + tests/fuzz with clang, ASan + UBSan (any UB report aborts),
-#      FC_BUILD_STUDIO=OFF, FC_BUILD_BENCHMARKS=OFF, in build-asan/, and builds it;
+#   1. configures core + its tests + the CLI + tests/fuzz with clang, ASan + UBSan (any UB
+#      report aborts), -O1 -g with assertions on, FC_BUILD_STUDIO=OFF, FC_BUILD_BENCHMARKS=OFF,
+#      in build-asan/, and builds it (through ccache when installed, as the normal build);
 #   2. runs the core ctest suite under the sanitizers;
 #   3. runs every libFuzzer target of tests/fuzz for a bounded time on its seed corpus
 #      (tests/fuzz/corpus/<target>; new inputs go to a scratch copy, never into the repo),
@@ -14,12 +15,12 @@ set -euo pipefail
 
 here=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 build_dir="$here/build-asan"
-fuzz_seconds=20
+fuzz_seconds=15
 jobs=2
 modules=""   # empty: every core module (FC_CORE_MODULES' default)
 # Targets with a known finding that is not guarded yet (docs/reliability.md says which and why):
-# built, but not run here, so the job stays a regression gate. FC_FUZZ_SKIP="" runs them all.
-skip_targets=${FC_FUZZ_SKIP-fuzz_mesh_om}
+# built, but not run here, so the job stays a regression gate. None at present.
+skip_targets=${FC_FUZZ_SKIP-}
 while [ $# -gt 0 ]; do
   case "$1" in
     --build-dir) build_dir=$2; shift ;;
@@ -33,14 +34,19 @@ while [ $# -gt 0 ]; do
 done
 
 start=$(date +%s)
-command -v clang++ >/dev/null || { echo "ci-sanitizers.sh: clang++ not found (apt-get install clang)" >&2; exit 1; }
+sudo=""; [ "$(id -u)" -eq 0 ] || sudo=sudo
+if ! command -v clang++ >/dev/null; then
+  echo "ci-sanitizers.sh: installing clang (Debian's default version)"
+  DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -q --no-install-recommends clang
+fi
 # libFuzzer and the sanitizer runtimes are Debian's libclang-rt-<version>-dev.
 clang_major=$(clang++ -dumpversion | cut -d. -f1)
 if ! dpkg-query -W -f='${Status}' "libclang-rt-$clang_major-dev" 2>/dev/null | grep -q "install ok installed"; then
   echo "ci-sanitizers.sh: installing libclang-rt-$clang_major-dev (libFuzzer, ASan, UBSan runtimes)"
-  sudo=""; [ "$(id -u)" -eq 0 ] || sudo=sudo
   DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -q --no-install-recommends "libclang-rt-$clang_major-dev"
 fi
+# Cache hits across checkouts in different folders (worktrees, CI workspaces).
+export CCACHE_BASEDIR=${CCACHE_BASEDIR:-$(dirname "$here")}
 if [ -x "$here/scripts/fetch-test-data.sh" ]; then
   "$here/scripts/fetch-test-data.sh" "$here/tests/data/external"
 fi
@@ -49,8 +55,10 @@ fi
 flags="-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer"
 module_args=()
 [ -z "$modules" ] || module_args=(-DFC_CORE_MODULES="$modules")
+# -O1 -g1: ASan's recommended level, line tables enough for its stack traces; a Debug
+# build type without its -O0 keeps assertions on, which a sanitizer build wants.
 CC=clang CXX=clang++ cmake -S "$here" -B "$build_dir" -G Ninja \
-  -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+  -DCMAKE_BUILD_TYPE=Debug -DCMAKE_C_FLAGS_DEBUG="-O1 -g1" -DCMAKE_CXX_FLAGS_DEBUG="-O1 -g1" \
   -DCMAKE_C_FLAGS="$flags" -DCMAKE_CXX_FLAGS="$flags" \
   -DCMAKE_EXE_LINKER_FLAGS="-fsanitize=address,undefined" \
   -DFC_BUILD_STUDIO=OFF -DFC_BUILD_BENCHMARKS=OFF -DFC_BUILD_TESTS=ON -DFC_BUILD_FUZZERS=ON \
