@@ -45,8 +45,10 @@ if ! dpkg-query -W -f='${Status}' "libclang-rt-$clang_major-dev" 2>/dev/null | g
   echo "ci-sanitizers.sh: installing libclang-rt-$clang_major-dev (libFuzzer, ASan, UBSan runtimes)"
   DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -q --no-install-recommends "libclang-rt-$clang_major-dev"
 fi
-# Cache hits across checkouts in different folders (worktrees, CI workspaces).
+# Cache hits across checkouts in different folders (worktrees, CI workspaces): paths relative
+# to the base, and (this build has -g1) the build folder left out of the hash.
 export CCACHE_BASEDIR=${CCACHE_BASEDIR:-$(dirname "$here")}
+export CCACHE_NOHASHDIR=${CCACHE_NOHASHDIR:-1}
 if [ -x "$here/scripts/fetch-test-data.sh" ]; then
   "$here/scripts/fetch-test-data.sh" "$here/tests/data/external"
 fi
