@@ -71,18 +71,28 @@ const std::vector<TrackedPoint>& FeatureTracker::track(const cv::Mat& stabilised
   if (!idx.empty()) {
     // Two seeds per point: where it was last frame (the usual case) and its neutral position
     // (recovers a point that drifted onto moving texture as soon as its neighbourhood looks
-    // neutral again). The seed whose match comes home best wins.
+    // neutral again). The seed whose match comes home best wins. A point that sits within
+    // half a pixel of neutral has one seed in effect, so it is tracked once (at rest that is
+    // most points: LK's cost is per tracked point).
     const size_t n = idx.size();
     std::vector<cv::Point2f> from2(from), seed2(seed);
-    from2.insert(from2.end(), from.begin(), from.end());
-    seed2.insert(seed2.end(), from.begin(), from.end());
+    std::vector<size_t> second;  // j of the points that also try the neutral seed
+    for (size_t j = 0; j < n; ++j)
+      if (cv::norm(seed[j] - from[j]) > 0.5) {
+        second.push_back(j);
+        from2.push_back(from[j]);
+        seed2.push_back(from[j]);
+      }
     std::vector<float> fb2x;
     trackFb(neutralPyr_, pyr, from2, seed2, fb2x);
-    std::vector<float> fb(n);
-    for (size_t j = 0; j < n; ++j) {
-      const bool neutralBetter = fb2x[n + j] < fb2x[j];
-      seed[j] = neutralBetter ? seed2[n + j] : seed2[j];
-      fb[j] = neutralBetter ? fb2x[n + j] : fb2x[j];
+    std::vector<float> fb(fb2x.begin(), fb2x.begin() + std::ptrdiff_t(n));
+    for (size_t j = 0; j < n; ++j) seed[j] = seed2[j];
+    for (size_t k = 0; k < second.size(); ++k) {
+      const size_t j = second[k];
+      if (fb2x[n + k] < fb[j]) {
+        seed[j] = seed2[n + k];
+        fb[j] = fb2x[n + k];
+      }
     }
     const float thr = float(opt_.fbThresholdPx);
 
