@@ -110,13 +110,32 @@ void drawProjectedFace(const ProjectedFace& face, const HeadPose& pose, const Pi
 cv::Mat trackingTestBackground(cv::Size size, unsigned seed) {
   cv::RNG rng(seed);
   cv::Mat bg(size, CV_8UC3, cv::Scalar(120, 130, 140));
+  // One draw per statement: the order in which a call's arguments are evaluated is
+  // unspecified, and gcc and clang differ, so draws inside one argument list would give each
+  // compiler another image. The order below is the one gcc used when the tests' bounds were
+  // measured (right to left), so those images are unchanged.
   for (int i = 0; i < 60; ++i) {
-    const cv::Point a(rng.uniform(0, size.width), rng.uniform(0, size.height));
-    const cv::Scalar col(rng.uniform(30, 230), rng.uniform(30, 230), rng.uniform(30, 230));
+    const int ay = rng.uniform(0, size.height);
+    const int ax = rng.uniform(0, size.width);
+    const cv::Point a(ax, ay);
+    const int c2 = rng.uniform(30, 230);
+    const int c1 = rng.uniform(30, 230);
+    const int c0 = rng.uniform(30, 230);
+    const cv::Scalar col(c0, c1, c2);
     switch (i % 3) {
-      case 0: cv::rectangle(bg, a, a + cv::Point(rng.uniform(10, size.width / 4), rng.uniform(10, size.height / 4)), col, cv::FILLED); break;
+      case 0: {
+        const int h = rng.uniform(10, size.height / 4);
+        const int w = rng.uniform(10, size.width / 4);
+        cv::rectangle(bg, a, a + cv::Point(w, h), col, cv::FILLED);
+        break;
+      }
       case 1: cv::circle(bg, a, rng.uniform(5, size.height / 8), col, cv::FILLED); break;
-      default: cv::line(bg, a, cv::Point(rng.uniform(0, size.width), rng.uniform(0, size.height)), col, rng.uniform(1, 4));
+      default: {
+        const int thickness = rng.uniform(1, 4);
+        const int by = rng.uniform(0, size.height);
+        const int bx = rng.uniform(0, size.width);
+        cv::line(bg, a, cv::Point(bx, by), col, thickness);
+      }
     }
   }
   cv::Mat noise(size, CV_8UC3);
