@@ -187,7 +187,13 @@ std::string offProblem(std::istream& in, Bytes fileBytes) {
   std::istringstream hs(line);
   std::string magic, binaryWord;
   hs >> magic >> binaryWord;
-  if (magic.size() < 3 || magic.compare(magic.size() - 3, 3, "OFF") != 0) return "does not start with an OFF keyword";
+  // The keyword exactly as OpenMesh parses it: optional ST, C, N, 4, n in this order, then OFF.
+  // Anything else ("OFFOFF", found by fuzz_mesh_off) OpenMesh reads as text OFF even when
+  // BINARY follows, and its text reader then loops on the binary bytes.
+  std::string keyword = magic;
+  for (const char* prefix : {"ST", "C", "N", "4", "n"})
+    if (keyword.rfind(prefix, 0) == 0) keyword.erase(0, std::char_traits<char>::length(prefix));
+  if (keyword != "OFF") return "does not start with an OFF keyword";
   const bool binary = binaryWord == "BINARY";
   long long nv = 0, nf = 0;
   if (binary) {
