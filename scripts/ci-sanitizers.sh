@@ -10,12 +10,13 @@
 # Exits non-zero on any failing test, sanitizer report or fuzzer finding (crash, leak,
 # timeout, out-of-memory); the input that triggered a finding is kept in
 # <build>/fuzz-artifacts/ — add it to the target's corpus once fixed.
-#   scripts/ci-sanitizers.sh [--build-dir DIR] [--fuzz-seconds N] [--jobs N] [--modules "mesh;pose;..."]
+#   scripts/ci-sanitizers.sh [--build-dir DIR] [--fuzz-seconds N] [--fuzz-runs N] [--jobs N] [--modules "mesh;pose;..."]
 set -euo pipefail
 
 here=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 build_dir="$here/build-asan"
 fuzz_seconds=15
+fuzz_runs=0  # > 0: exactly this many inputs per target, from a fixed seed (a deterministic gate)
 jobs=2
 modules=""   # empty: every core module (FC_CORE_MODULES' default)
 # Targets with a known finding that is not guarded yet (docs/reliability.md says which and why):
@@ -25,6 +26,7 @@ while [ $# -gt 0 ]; do
   case "$1" in
     --build-dir) build_dir=$2; shift ;;
     --fuzz-seconds) fuzz_seconds=$2; shift ;;
+    --fuzz-runs) fuzz_runs=$2; shift ;;
     --jobs) jobs=$2; shift ;;
     --modules) modules=$2; shift ;;
     -h|--help) sed -n '2,13p' "$0"; exit 0 ;;
@@ -97,7 +99,13 @@ for fuzzer in "$build_dir"/tests/fuzz/fuzz_*; do
   rm -rf "$work"; mkdir -p "$work"
   log="$build_dir/fuzz-$name.log"
   status=ok
-  "$fuzzer" -max_total_time="$fuzz_seconds" -timeout=10 -rss_limit_mb=2048 -malloc_limit_mb=1024 \
+  # With --fuzz-runs, a fixed seed and a fixed number of inputs: CI then tries the same
+  # inputs on every machine and every run, so a red CI means a change broke something, not
+  # that the fuzzer got lucky (a fuzz run with a clock limit found a new OFF hang in CI once;
+  # it is fixed and in the corpus). Longer, random runs: --fuzz-seconds alone.
+  limit=(-max_total_time="$fuzz_seconds")
+  [ "$fuzz_runs" -le 0 ] || limit+=(-runs="$fuzz_runs" -seed=1)
+  "$fuzzer" "${limit[@]}" -timeout=10 -rss_limit_mb=2048 -malloc_limit_mb=1024 \
     -print_final_stats=1 -artifact_prefix="$artifacts/$name-" "$work" "$seeds" >"$log" 2>&1 || status=FINDING
   execs=$(sed -n 's/^stat::number_of_executed_units: *//p' "$log" | tail -1)
   seeds_n=$(find "$seeds" -type f | wc -l)
@@ -109,7 +117,7 @@ for fuzzer in "$build_dir"/tests/fuzz/fuzz_*; do
     tail -40 "$log"
   fi
 done
-echo "ci-sanitizers.sh: fuzzing, ${fuzz_seconds} s per target:"
+echo "ci-sanitizers.sh: fuzzing, $([ "$fuzz_runs" -gt 0 ] && echo "$fuzz_runs inputs (seed 1, at most ${fuzz_seconds} s)" || echo "${fuzz_seconds} s") per target:"
 printf '  %s\n' "${report[@]}"
 echo "ci-sanitizers.sh: total $(( $(date +%s) - start )) s"
 exit $failed
