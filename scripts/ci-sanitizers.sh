@@ -103,8 +103,10 @@ for fuzzer in "$build_dir"/tests/fuzz/fuzz_*; do
   # inputs on every machine and every run, so a red CI means a change broke something, not
   # that the fuzzer got lucky (a fuzz run with a clock limit found a new OFF hang in CI once;
   # it is fixed and in the corpus). Longer, random runs: --fuzz-seconds alone.
+  # (no clock limit then: libFuzzer would stop early on a slow machine and still exit 0; the
+  # per-input -timeout guards against hangs)
   limit=(-max_total_time="$fuzz_seconds")
-  [ "$fuzz_runs" -le 0 ] || limit+=(-runs="$fuzz_runs" -seed=1)
+  [ "$fuzz_runs" -le 0 ] || limit=(-runs="$fuzz_runs" -seed=1)
   "$fuzzer" "${limit[@]}" -timeout=10 -rss_limit_mb=2048 -malloc_limit_mb=1024 \
     -print_final_stats=1 -artifact_prefix="$artifacts/$name-" "$work" "$seeds" >"$log" 2>&1 || status=FINDING
   execs=$(sed -n 's/^stat::number_of_executed_units: *//p' "$log" | tail -1)
@@ -117,7 +119,7 @@ for fuzzer in "$build_dir"/tests/fuzz/fuzz_*; do
     tail -40 "$log"
   fi
 done
-echo "ci-sanitizers.sh: fuzzing, $([ "$fuzz_runs" -gt 0 ] && echo "$fuzz_runs inputs (seed 1, at most ${fuzz_seconds} s)" || echo "${fuzz_seconds} s") per target:"
+echo "ci-sanitizers.sh: fuzzing, $([ "$fuzz_runs" -gt 0 ] && echo "$fuzz_runs inputs (seed 1)" || echo "${fuzz_seconds} s") per target:"
 printf '  %s\n' "${report[@]}"
 echo "ci-sanitizers.sh: total $(( $(date +%s) - start )) s"
 exit $failed

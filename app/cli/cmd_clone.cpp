@@ -279,6 +279,9 @@ int runClone(const std::vector<std::string>& argv) {
     }
   }
   if (::isatty(STDERR_FILENO)) std::fprintf(stderr, "\n");
+  // next() also returns nothing after its 60 s timeout: a source that hangs (a camera that
+  // stops delivering) must not be written up as a complete run.
+  const bool sourceEnded = pipeline.finished() || pipeline.error().has_value();
   pipeline.stop();
   if (interrupted) {
     // For tests of --resume: as if killed here, only without the kill.
@@ -291,7 +294,8 @@ int runClone(const std::vector<std::string>& argv) {
   summary["fps"] = wall > 0 ? double(n) / wall : 0;
   summary["status_counts"] = statusCount;
   summary["empty_frames_skipped"] = pipeline.stats().emptyFrames;
-  const auto error = pipeline.error();
+  std::optional<std::string> error = pipeline.error();
+  if (!error && !sourceEnded) error = "the source gave no frame for 60 s; stopped";
   if (error) summary["error"] = *error;
   // On an error the frames delivered before it are still written out whole: a truncated
   // video gives the animation of its readable part, marked with the error.

@@ -11,8 +11,9 @@ namespace fc {
 // Throws std::runtime_error naming the path if the data cannot be written.
 void writeFileAtomically(const std::filesystem::path& path, const std::string& bytes);
 
-// Temporary files such a write (or saveAvatarMesh) leaves behind when killed mid-write:
-// names starting ".tmp-" or ending ".tmp" directly in `dir`. Returns how many were removed.
+// Temporary files a clone run's writes (this one or saveAvatarMesh) leave behind when killed
+// mid-write: ".tmp-<digits>-" followed by frame_*, anim.* or progress.json, directly in `dir`;
+// no other file of the folder is touched. Returns how many were removed.
 int removeStaleTemporaries(const std::filesystem::path& dir);
 
 }  // namespace fc

@@ -158,7 +158,13 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   restoreState(s.value("window/state").toByteArray());
 }
 
-MainWindow::~MainWindow() = default;
+MainWindow::~MainWindow() {
+  // The rig document (inside the workspace) is destroyed before this window's other children,
+  // and its undo stack announces its clearing on the way out: the autosave must not hear that
+  // (it would ask a half-destroyed document whether it is modified).
+  delete autosave_;
+  autosave_ = nullptr;
+}
 
 AvatarView* MainWindow::avatarView() const { return view_; }
 
