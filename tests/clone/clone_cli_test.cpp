@@ -4,6 +4,8 @@
 // video ends the run with an error, and the frames before the cut are written out.
 #include "core/mesh/load_avatar_mesh.h"
 
+#include "tests/support/run_cli.h"
+
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
@@ -27,15 +29,9 @@ namespace fs = std::filesystem;
 const fs::path kMovie = fs::path(FC_TEST_DATA_DIR) / "external" / "kphotoalbum" / "movie.avi";
 
 int run(const std::string& args, std::string* output = nullptr) {
-  const std::string cmd = std::string(FC_FACECLONER_EXE) + " " + args + " 2>&1";
-  FILE* p = popen(cmd.c_str(), "r");
-  if (!p) return -1;
-  char buf[512];
-  std::string out;
-  while (fgets(buf, sizeof buf, p)) out += buf;
-  const int status = pclose(p);
-  if (output) *output = out;
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  const test::CliRun r = test::runCli(FC_FACECLONER_EXE, args);
+  if (output) *output = r.output;
+  return r.code;
 }
 
 std::string slurp(const fs::path& p) {

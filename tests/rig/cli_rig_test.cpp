@@ -2,6 +2,8 @@
 #include "core/rig/rig_io.h"
 #include "tests/rig/rig_test_util.h"
 
+#include "tests/support/run_cli.h"
+
 #include <gtest/gtest.h>
 
 #include <array>
@@ -14,23 +16,9 @@ namespace {
 
 namespace fs = std::filesystem;
 
-struct CliRun {
-  int code;
-  std::string output;  // stdout and stderr together
-};
+using test::CliRun;
 
-CliRun run(const std::string& args) {
-  const std::string cmd = std::string("'") + FC_FACECLONER + "' " + args + " 2>&1";
-  FILE* p = popen(cmd.c_str(), "r");
-  CliRun r{-1, ""};
-  if (!p) return r;
-  std::array<char, 4096> buf;
-  size_t n;
-  while ((n = fread(buf.data(), 1, buf.size(), p)) > 0) r.output.append(buf.data(), n);
-  const int status = pclose(p);
-  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return r;
-}
+CliRun run(const std::string& args) { return test::runCli(FC_FACECLONER, args); }
 
 struct CliRig : ::testing::Test {
   fs::path dir;

@@ -4,6 +4,8 @@
 #include "core/mesh/load_avatar_mesh.h"
 #include "core/track/synthetic_face_sequence.h"
 
+#include "tests/support/run_cli.h"
+
 #include <gtest/gtest.h>
 #include <opencv2/imgcodecs.hpp>
 
@@ -18,15 +20,9 @@ namespace {
 namespace fs = std::filesystem;
 
 int run(const std::string& args, std::string* output = nullptr) {
-  const std::string cmd = std::string(FC_FACECLONER_EXE) + " " + args + " 2>&1";
-  FILE* p = popen(cmd.c_str(), "r");
-  if (!p) return -1;
-  char buf[512];
-  std::string out;
-  while (fgets(buf, sizeof buf, p)) out += buf;
-  const int status = pclose(p);
-  if (output) *output = out;
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  const test::CliRun r = test::runCli(FC_FACECLONER_EXE, args);
+  if (output) *output = r.output;
+  return r.code;
 }
 
 TEST(TrackCli, WritesOnePoseRowPerFrameAndReportsAccuracy) {
