@@ -71,27 +71,30 @@ const std::vector<TrackedPoint>& FeatureTracker::track(const cv::Mat& stabilised
   if (!idx.empty()) {
     // Two seeds per point: where it was last frame (the usual case) and its neutral position
     // (recovers a point that drifted onto moving texture as soon as its neighbourhood looks
-    // neutral again). The seed whose match comes home best wins. A point that sits within
-    // half a pixel of neutral has one seed in effect, so it is tracked once (at rest that is
-    // most points: LK's cost is per tracked point).
+    // neutral again). The seed whose match comes home best wins. A point within half a pixel
+    // of neutral has one seed in effect, so it is tracked once (at rest that is most points).
     const size_t n = idx.size();
-    std::vector<cv::Point2f> from2(from), seed2(seed);
+    std::vector<float> fb;
+    trackFb(neutralPyr_, pyr, from, seed, fb);
+    // The neutral seed only where the last position's match did not come home well: in
+    // smooth motion the first match is good, and LK's cost is per tracked point.
     std::vector<size_t> second;  // j of the points that also try the neutral seed
+    std::vector<cv::Point2f> from2, seed2;
     for (size_t j = 0; j < n; ++j)
-      if (cv::norm(seed[j] - from[j]) > 0.5) {
+      if (cv::norm(prevPos[j] - from[j]) > 0.5 && !(fb[j] <= float(opt_.secondSeedAboveFbPx))) {
         second.push_back(j);
         from2.push_back(from[j]);
         seed2.push_back(from[j]);
       }
-    std::vector<float> fb2x;
-    trackFb(neutralPyr_, pyr, from2, seed2, fb2x);
-    std::vector<float> fb(fb2x.begin(), fb2x.begin() + std::ptrdiff_t(n));
-    for (size_t j = 0; j < n; ++j) seed[j] = seed2[j];
-    for (size_t k = 0; k < second.size(); ++k) {
-      const size_t j = second[k];
-      if (fb2x[n + k] < fb[j]) {
-        seed[j] = seed2[n + k];
-        fb[j] = fb2x[n + k];
+    if (!second.empty()) {
+      std::vector<float> fb2;
+      trackFb(neutralPyr_, pyr, from2, seed2, fb2);
+      for (size_t k = 0; k < second.size(); ++k) {
+        const size_t j = second[k];
+        if (fb2[k] < fb[j]) {
+          seed[j] = seed2[k];
+          fb[j] = fb2[k];
+        }
       }
     }
     const float thr = float(opt_.fbThresholdPx);

@@ -34,6 +34,9 @@ struct FeatureTrackOptions {
   double fbThresholdPx = 1.0;  // forward–backward error above which a match is not trusted
   int maxIterations = 30;
   double epsilon = 0.01;
+  // The second (neutral) seed is tried only when the first match's forward–backward error is
+  // above this (pixels); 0 = always try both.
+  double secondSeedAboveFbPx = 0.5;
   double highPassSigma = 3;  // stabilised pixels (≈ 1/30 IOD); 0 = LK on the raw image
 };
 
