@@ -1,6 +1,7 @@
 #include "core/synth/cluttered_background.h"
 
 #include <gtest/gtest.h>
+#include <cstdint>
 #include <opencv2/imgproc.hpp>
 
 namespace fc {
@@ -28,3 +29,17 @@ TEST(ClutteredBackground, IsClutteredNotFlat) {
 
 }  // namespace
 }  // namespace fc
+
+// The picture a seed gives must not depend on the compiler: gcc's Release build and the
+// clang sanitizer build (scripts/ci-sanitizers.sh) both run this test, and measured figures
+// (docs/head-pose.md) are taken on these backgrounds. The hash was taken with gcc 12 before
+// the RNG draws were put one per statement; clang gave another picture then.
+TEST(ClutteredBackground, SamePictureUnderEveryCompiler) {
+  const cv::Mat m = fc::clutteredBackground({640, 480}, 42);
+  std::uint64_t h = 1469598103934665603ull;  // FNV-1a over the pixel bytes
+  for (size_t i = 0; i < m.total() * m.elemSize(); ++i) {
+    h ^= m.data[i];
+    h *= 1099511628211ull;
+  }
+  EXPECT_EQ(h, 0x3d0574d492318285ull);
+}
