@@ -9,8 +9,10 @@
 
 #include "core/detect/blazeface_detector.h"
 #include "core/detect/cascade_face_detector.h"
+#include "core/detect/cnn_landmarks.h"
 #include "core/detect/face_detector.h"
 #include "core/detect/feature_point_init.h"
+#include "core/detect/landmark_net.h"
 #include "core/detect/skin_pca_face_detector.h"
 
 namespace {
@@ -78,7 +80,9 @@ void BM_InitFeaturePointsFromKeypoints(benchmark::State& state) {
     state.SkipWithError("no face");
     return;
   }
-  for (auto _ : state) benchmark::DoNotOptimize(fc::initFeaturePoints(frame640x480(), faces.front()));
+  fc::FeatureInitOptions o;
+  o.landmarks = fc::LandmarkMethod::Geometric;
+  for (auto _ : state) benchmark::DoNotOptimize(fc::initFeaturePoints(frame640x480(), faces.front(), o));
 }
 BENCHMARK(BM_InitFeaturePointsFromKeypoints)->Unit(benchmark::kMillisecond);
 
@@ -91,27 +95,65 @@ void BM_InitFeaturePoints(benchmark::State& state) {
     return;
   }
   fc::FeatureInitOptions o;
+  o.landmarks = fc::LandmarkMethod::Geometric;
   o.useEyeAlignment = state.range(0) >= 1;
   o.refineEyes = o.refineMouth = state.range(0) >= 2;
   for (auto _ : state) benchmark::DoNotOptimize(fc::initFeaturePoints(frame640x480(), faces.front().box, o));
 }
 BENCHMARK(BM_InitFeaturePoints)->Arg(0)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond);
 
-// The headline figure: what the tracker pays to (re)start: a detector with its default
-// settings + all default feature-point stages. Argument: 0 = the default kind (BlazeFace),
-// 1 = the Haar cascade, for comparison; 2 = BlazeFace without re-framing (the fast setting).
+// One forward pass of the 68-point landmark network on the BlazeFace face's crop.
+void BM_LandmarkNetForward(benchmark::State& state) {
+  fc::BlazeFaceDetector det;
+  const auto faces = det.detect(frame640x480());
+  if (faces.empty()) {
+    state.SkipWithError("no face");
+    return;
+  }
+  fc::LandmarkNet68 net;
+  const cv::Rect2f crop = fc::landmarkCropFromBox(faces.front().box);
+  for (auto _ : state) benchmark::DoNotOptimize(net.run(frame640x480(), crop));
+}
+BENCHMARK(BM_LandmarkNetForward)->Unit(benchmark::kMillisecond);
+
+// Feature points from the landmark network. Arguments: mirrored second opinion, second pass
+// (1, 1 = the default: four forward passes).
+void BM_InitFeaturePointsCnn(benchmark::State& state) {
+  fc::BlazeFaceDetector det;
+  const auto faces = det.detect(frame640x480());
+  if (faces.empty()) {
+    state.SkipWithError("no face");
+    return;
+  }
+  fc::FeatureInitOptions o;
+  o.landmarks = fc::LandmarkMethod::Cnn;
+  o.cnnMirror = state.range(0) != 0;
+  o.cnnSecondPass = state.range(1) != 0;
+  for (auto _ : state) benchmark::DoNotOptimize(fc::initFeaturePoints(frame640x480(), faces.front(), o));
+}
+BENCHMARK(BM_InitFeaturePointsCnn)->Args({1, 1})->Args({0, 1})->Args({1, 0})->Args({0, 0})->Unit(benchmark::kMillisecond);
+
+// The headline figure: what the tracker pays to (re)start: a detector + feature points.
+// Argument: 0 = the library defaults (makeFaceDetector(), initFeaturePoints' defaults);
+// 1 = the Haar cascade + geometric stages, for comparison; 2 = BlazeFace without re-framing
+// + geometric; 3 = BlazeFace with re-framing + geometric (the previous default);
+// 4 = BlazeFace without re-framing + the network, one pass, no mirror (the fastest network setting).
 void BM_DetectAndInitFeaturePoints(benchmark::State& state) {
-  auto det = fc::makeFaceDetector(state.range(0) == 1 ? fc::DetectorKind::Cascade : fc::defaultDetectorKind());
-  if (state.range(0) == 2) dynamic_cast<fc::BlazeFaceDetector&>(*det).refineKeypoints = false;
+  const int setting = int(state.range(0));
+  auto det = fc::makeFaceDetector(setting == 1 ? fc::DetectorKind::Cascade : fc::defaultDetectorKind());
+  fc::FeatureInitOptions o;
+  if (setting >= 1 && setting <= 3) o.landmarks = fc::LandmarkMethod::Geometric;
+  if (setting >= 2) dynamic_cast<fc::BlazeFaceDetector&>(*det).refineKeypoints = setting == 3;
+  if (setting == 4) o.landmarks = fc::LandmarkMethod::Cnn, o.cnnMirror = o.cnnSecondPass = false;
   size_t faces = 0;
   for (auto _ : state) {
     const auto found = det->detect(frame640x480());
     faces = found.size();
-    if (!found.empty()) benchmark::DoNotOptimize(fc::initFeaturePoints(frame640x480(), found.front()));
+    if (!found.empty()) benchmark::DoNotOptimize(fc::initFeaturePoints(frame640x480(), found.front(), o));
   }
   state.counters["faces"] = double(faces);
 }
-BENCHMARK(BM_DetectAndInitFeaturePoints)->Arg(0)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_DetectAndInitFeaturePoints)->Arg(0)->Arg(1)->Arg(2)->Arg(3)->Arg(4)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 

@@ -28,8 +28,9 @@ namespace {
 const char* kUsage =
     "usage: facecloner detect <image|video> [--json out.json] [--draw out.png]\n"
     "                         [--detector cascade|blazeface|skin-pca] [--max-frames N]\n"
+    "                         [--landmarks cnn|geometric] [--no-mirror] [--single-pass]\n"
     "                         [--no-keypoints] [--no-eyes] [--no-eye-match] [--no-mouth] [--no-lips] [--brows]\n"
-    "                         [--min-face F] [--no-reframe] [--cascade haarcascades/<file>.xml [--scale-step S]]\n"
+    "                         [--min-face F] [--no-reframe|--reframe] [--cascade haarcascades/<file>.xml [--scale-step S]]\n"
     "       facecloner detect eval <annotations.xml> [--detector …] [--no-…] (as above)\n"
     "       facecloner detect train [--out DIR] [--dlib-training training_with_face_landmarks.xml]\n\n"
     "Find faces and place the 12 MPEG-4 feature points (+4 eyelid points) in each. Prints one\n"
@@ -37,12 +38,17 @@ const char* kUsage =
     "first frame with boxes and points drawn; --json writes everything. For a video, every frame\n"
     "is processed (up to --max-frames) and the number of frames with a face is reported.\n"
     "Exit status 1 when no frame had a face.\n\n"
-    "Stages of the feature points can be switched for comparison: --no-keypoints (BlazeFace\n"
+    "--landmarks picks how the points are placed: cnn (the 68-point landmark network, the\n"
+    "default; falls back to geometric when its model file is missing) or geometric. With cnn,\n"
+    "--no-mirror skips the mirrored second opinion (faster, fixed confidences) and --single-pass\n"
+    "the re-cropped second pass.\n"
+    "Stages of the geometric points can be switched for comparison: --no-keypoints (BlazeFace\n"
     "keypoint alignment), --no-eyes (eye cascade alignment, used without keypoints),\n"
     "--no-eye-match and --no-mouth (part templates), --no-lips (lip colour), --brows (brow\n"
     "templates, off by default). --min-face is the smallest face searched for (fraction of\n"
     "the shorter image side; BlazeFace and --cascade); --no-reframe skips BlazeFace's second pass\n"
-    "per face (faster, less precise keypoints). --cascade picks another OpenCV cascade\n"
+    "per face (faster, less precise keypoints; the default with --landmarks cnn, which does\n"
+    "not use them; --reframe forces it). --cascade picks another OpenCV cascade\n"
     "(path relative to /usr/share/opencv4).\n\n"
     "eval measures on dlib-style annotations (68 iBUG points per face): detection rate and\n"
     "point errors normalised by the inter-ocular distance.\n"
@@ -51,6 +57,7 @@ const char* kUsage =
     "scripts/fetch-test-data.sh).\n";
 
 std::unique_ptr<FaceDetector> makeDetector(const Args& a);
+FeatureInitOptions parseInitOptions(const Args& a);
 
 DetectorKind parseKind(const Args& a) {
   const std::string k = a.valueOr("--detector", toString(defaultDetectorKind()));
@@ -73,10 +80,31 @@ std::unique_ptr<FaceDetector> makeDetector(const Args& a) {
   if (kind == DetectorKind::BlazeFace) {
     auto d = std::make_unique<BlazeFaceDetector>();
     d->minFaceFraction = a.number("--min-face", d->minFaceFraction);
-    d->refineKeypoints = !a.has("--no-reframe");
+    // Re-framing only sharpens the keypoints the geometric stages use.
+    const bool geometric = parseInitOptions(a).landmarks == LandmarkMethod::Geometric;
+    d->refineKeypoints = a.has("--reframe") || (geometric && !a.has("--no-reframe"));
     return d;
   }
   return makeFaceDetector(kind);
+}
+
+// The feature-point flags, shared by detecting and eval.
+FeatureInitOptions parseInitOptions(const Args& a) {
+  FeatureInitOptions o;
+  try {
+    o.landmarks = landmarkMethodFromString(a.valueOr("--landmarks", toString(defaultLandmarkMethod())));
+  } catch (const std::invalid_argument& e) {
+    throw UsageError(e.what());
+  }
+  o.cnnMirror = !a.has("--no-mirror");
+  o.cnnSecondPass = !a.has("--single-pass");
+  o.useEyeAlignment = !a.has("--no-eyes");
+  o.useKeypoints = !a.has("--no-keypoints");
+  o.refineEyes = !a.has("--no-eye-match");
+  o.refineMouth = !a.has("--no-mouth");
+  o.refineBrows = a.has("--brows");
+  o.lipColour = !a.has("--no-lips");
+  return o;
 }
 
 nlohmann::json faceJson(int frame, const FaceCandidate& c, const FeaturePoints2D& fp) {
@@ -88,7 +116,7 @@ nlohmann::json faceJson(int frame, const FaceCandidate& c, const FeaturePoints2D
   nlohmann::json keypoints = nlohmann::json::array();  // the detector's own (BlazeFace: 6)
   for (const auto& k : c.keypoints) keypoints.push_back({k.x, k.y});
   return {{"frame", frame}, {"box", {c.box.x, c.box.y, c.box.width, c.box.height}}, {"score", c.score},
-          {"eyes_found", fp.eyesFound}, {"keypoints_aligned", fp.keypointsAligned}, {"detector_keypoints", keypoints},
+          {"eyes_found", fp.eyesFound}, {"keypoints_aligned", fp.keypointsAligned}, {"landmark_net", fp.landmarkNet}, {"detector_keypoints", keypoints},
           {"points", pts}};
 }
 
@@ -103,13 +131,7 @@ void draw(cv::Mat& img, const FaceCandidate& c, const FeaturePoints2D& fp) {
 int runDetectFile(const Args& args) {
   const std::string input = args.positional()[0];
   const int maxFrames = int(args.number("--max-frames", 1e9));
-  FeatureInitOptions opts;
-  opts.useEyeAlignment = !args.has("--no-eyes");
-  opts.useKeypoints = !args.has("--no-keypoints");
-  opts.refineEyes = !args.has("--no-eye-match");
-  opts.refineMouth = !args.has("--no-mouth");
-  opts.refineBrows = args.has("--brows");
-  opts.lipColour = !args.has("--no-lips");
+  const FeatureInitOptions opts = parseInitOptions(args);
   auto detector = makeDetector(args);
 
   // Checked first: OpenCV would otherwise try every video backend and log each failure.
@@ -137,7 +159,7 @@ int runDetectFile(const Args& args) {
       const auto& c = cands[i];
       std::cout << "frame " << frames << " face " << i << " box " << int(c.box.x) << " " << int(c.box.y) << " "
                 << int(c.box.width) << " " << int(c.box.height) << " score " << std::setprecision(3) << c.score
-                << (fps[i].keypointsAligned ? " keypoints" : fps[i].eyesFound ? " eyes" : " no-eyes") << "\n";
+                << (fps[i].landmarkNet ? " cnn" : fps[i].keypointsAligned ? " keypoints" : fps[i].eyesFound ? " eyes" : " no-eyes") << "\n";
       for (size_t k = 0; k < size_t(kMajorFeatureCount); ++k)
         std::cout << "  " << std::left << std::setw(24) << extendedFeaturePoints()[k].name << std::right << std::fixed
                   << std::setprecision(1) << std::setw(7) << fps[i].points[k].x << std::setw(7) << fps[i].points[k].y
@@ -169,20 +191,14 @@ int runDetectFile(const Args& args) {
 int runEval(const Args& args) {
   if (args.positional().size() < 2) throw UsageError("eval needs an annotations file");
   auto detector = makeDetector(args);
-  FeatureInitOptions opts;
-  opts.useEyeAlignment = !args.has("--no-eyes");
-  opts.useKeypoints = !args.has("--no-keypoints");
-  opts.refineEyes = !args.has("--no-eye-match");
-  opts.refineMouth = !args.has("--no-mouth");
-  opts.refineBrows = args.has("--brows");
-  opts.lipColour = !args.has("--no-lips");
+  const FeatureInitOptions opts = parseInitOptions(args);
   const auto images = readDlibLandmarksXml(args.positional()[1]);
   const auto t0 = std::chrono::steady_clock::now();
   const auto ev = evaluateLandmarks(images, *detector, opts);
   const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
   int frontal = 0, eyes = 0;
   for (const auto& f : ev.faces) frontal += f.frontal, eyes += f.eyesFound;
-  std::cout << std::fixed << std::setprecision(1) << "detector " << toString(detector->kind()) << ": detected "
+  std::cout << std::fixed << std::setprecision(1) << "detector " << toString(detector->kind()) << ", landmarks " << toString(opts.landmarks) << ": detected "
             << ev.detectedCount() << "/" << ev.faces.size() << " faces (" << 100 * ev.detectionRate() << "%), "
             << ev.falsePositives << " false positives in " << ev.images << " images, eyes aligned on " << eyes
             << "\n";
@@ -205,6 +221,15 @@ int runEval(const Args& args) {
         if (f.pointError[k] > 0.2)
           std::cout << "worst: " << extendedFeaturePoints()[k].name << " " << 100 * f.pointError[k] << "% in face at "
                     << f.truthBox.x << " " << f.truthBox.y << (f.frontal ? " (frontal)" : " (turned)") << "\n";
+  // Does confidence mean something? The 12 points' error above and below confidence 0.5.
+  double hi = 0, lo = 0;
+  int nHi = 0, nLo = 0;
+  for (const auto& f : ev.faces)
+    if (f.detected)
+      for (int k = 0; k < kMajorFeatureCount; ++k)
+        (f.confidence[k] >= 0.5f ? (hi += f.pointError[k], ++nHi) : (lo += f.pointError[k], ++nLo));
+  std::cout << "confidence >= 0.5: " << nHi << " points, mean " << 100 * hi / std::max(1, nHi) << "%; below: " << nLo
+            << " points, mean " << 100 * lo / std::max(1, nLo) << "%\n";
   std::cout << "time " << ms / std::max(1, ev.images) << " ms/image (incl. decoding)\n";
   return kExitOk;
 }
@@ -230,6 +255,7 @@ int runTrain(const Args& args) {
     std::cout << "wrote " << (out / "mean_shape.yml").string() << " (" << m.faces << " faces)\n";
     BlazeFaceDetector blaze;
     blaze.minFaceFraction = 0.06;
+    blaze.refineKeypoints = true;  // the keypoint shape is placed on re-framed keypoints
     const KeypointShape k = calibrateKeypointShape(readDlibLandmarksXml(*xml), blaze);
     k.save(out / "keypoint_shape.yml");
     std::cout << "wrote " << (out / "keypoint_shape.yml").string() << " (" << k.faces << " faces)\n";
@@ -238,7 +264,7 @@ int runTrain(const Args& args) {
 }
 
 int runDetect(const std::vector<std::string>& argv) {
-  Args args(argv, {"--json", "--draw", "--detector", "--max-frames", "--out", "--dlib-training", "--cascade", "--min-face", "--scale-step"}, {"--no-eyes", "--no-keypoints", "--no-lips", "--no-reframe", "--no-eye-match", "--no-mouth", "--brows"});
+  Args args(argv, {"--json", "--draw", "--detector", "--max-frames", "--out", "--dlib-training", "--cascade", "--min-face", "--scale-step", "--landmarks"}, {"--no-mirror", "--single-pass", "--reframe", "--no-eyes", "--no-keypoints", "--no-lips", "--no-reframe", "--no-eye-match", "--no-mouth", "--brows"});
   if (args.positional().empty()) throw UsageError("expected an image or video, 'eval' or 'train'");
   const std::string& first = args.positional()[0];
   if (first == "train") return runTrain(args);

@@ -11,6 +11,9 @@ fc_core_module(detect
   skin_pca_face_detector.cpp
   mean_shape.cpp
   feature_point_init.cpp
+  tfjs_weights.cpp
+  landmark_net.cpp
+  cnn_landmarks.cpp
   local_refinement.cpp
   lip_colour.cpp
   face_frame.cpp

@@ -5,7 +5,9 @@
 
 #include <opencv2/imgproc.hpp>
 
+#include "core/detect/feature_point_init.h"
 #include "core/detect/image_utils.h"
+#include "core/detect/landmark_net.h"
 
 namespace fc {
 
@@ -38,6 +40,10 @@ void fillInput(const cv::Mat& bgr, const cv::Rect& window, cv::Mat& rgb32) {
 }  // namespace
 
 BlazeFaceDetector::BlazeFaceDetector(const std::filesystem::path& onnxFile) {
+  // The re-framing pass only refines the keypoints, which the landmark network does not use
+  // (it crops from the box and re-crops on its own points): with the network in place it is
+  // a wasted forward pass (on dlib's training faces: the same 5.1 % with or without).
+  refineKeypoints = defaultLandmarkMethod() == LandmarkMethod::Geometric || !LandmarkNet68::available();
   const auto path = onnxFile.empty() ? detectResourceDir() / "blazeface_front_128.onnx" : onnxFile;
   if (!std::filesystem::is_regular_file(path)) throw DetectError("BlazeFace model not found: " + path.string());
   try {

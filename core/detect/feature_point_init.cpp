@@ -3,11 +3,13 @@
 #include <algorithm>
 #include <cmath>
 #include <complex>
+#include <stdexcept>
 
 #include <opencv2/imgproc.hpp>
 #include <opencv2/objdetect.hpp>
 
 #include "core/detect/cascade_face_detector.h"
+#include "core/detect/cnn_landmarks.h"
 #include "core/detect/image_utils.h"
 #include "core/detect/keypoint_shape.h"
 #include "core/detect/lip_colour.h"
@@ -72,7 +74,23 @@ FeaturePoints2D initFeaturePoints(const cv::Mat& image, const cv::Rect2f& box, c
   return initFeaturePoints(image, FaceCandidate{box, 0.f, {}}, options);
 }
 
+LandmarkMethod defaultLandmarkMethod() { return LandmarkMethod::Cnn; }
+
+const char* toString(LandmarkMethod m) { return m == LandmarkMethod::Cnn ? "cnn" : "geometric"; }
+
+LandmarkMethod landmarkMethodFromString(const std::string& name) {
+  if (name == "cnn") return LandmarkMethod::Cnn;
+  if (name == "geometric") return LandmarkMethod::Geometric;
+  throw std::invalid_argument("unknown landmark method '" + name + "' (cnn, geometric)");
+}
+
 FeaturePoints2D initFeaturePoints(const cv::Mat& image, const FaceCandidate& face, const FeatureInitOptions& options) {
+  if (image.empty() || image.depth() != CV_8U) throw std::invalid_argument("initFeaturePoints: needs an 8-bit image");
+  if (options.landmarks == LandmarkMethod::Cnn) {
+    CnnLandmarkOptions co;
+    co.mirror = options.cnnMirror, co.secondPass = options.cnnSecondPass;
+    if (auto fp = cnnFeaturePoints(image, face, co)) return *fp;
+  }
   const cv::Rect2f& box = face.box;
   const MeanShape& shape = MeanShape::current();
   auto toImage = [&](const cv::Point2f& u) { return cv::Point2f(box.x + u.x * box.width, box.y + u.y * box.height); };

@@ -2,13 +2,15 @@
 // Feature-point initialisation (paper §2): the 12 major MPEG-4 points (and the 4 eyelid
 // points) placed in a detected face box, so tracking starts without a click.
 //
-// Two stages: (1) a mean shape (standard face proportions in face-box units, calibrated on
+// With LandmarkMethod::Cnn (cnn_landmarks.h) a 68-point landmark network places them;
+// otherwise, geometric stages: (1) a mean shape (standard face proportions in face-box units, calibrated on
 // annotated faces: core/detect/mean_shape.h) is laid into the box; (2) the eyes found by
 // OpenCV's eye cascade fix the scale, rotation and position of the shape; (3) local image
 // evidence (core/detect/local_refinement.h: each part matched against its template in a
 // pose-normalised crop) moves the parts. Each point carries a confidence saying which evidence placed it.
 
 #include <optional>
+#include <string>
 #include <utility>
 #include <vector>
 
@@ -30,9 +32,23 @@ struct FeaturePoints2D {
   std::vector<float> confidence;
   bool eyesFound = false;  // the eye cascade found both eyes and they fixed the shape
   bool keypointsAligned = false;  // the detector's own keypoints fixed the shape (BlazeFace)
+  bool landmarkNet = false;       // placed by the 68-point landmark network (cnn_landmarks.h)
 };
 
+// How the points are placed: the landmark network (cnn_landmarks.h) or the geometric stages
+// below (proportions, keypoints / eye cascade, templates, lip colour). The default is
+// whichever measured better on dlib's training faces (docs/detection.md).
+enum class LandmarkMethod { Geometric, Cnn };
+LandmarkMethod defaultLandmarkMethod();
+const char* toString(LandmarkMethod method);  // "geometric", "cnn"
+// The inverse of toString; throws std::invalid_argument for an unknown name.
+LandmarkMethod landmarkMethodFromString(const std::string& name);
+
 struct FeatureInitOptions {
+  // Cnn falls back to the geometric stages when the network's model file is missing.
+  LandmarkMethod landmarks = defaultLandmarkMethod();
+  bool cnnMirror = true;      // landmark network: also the mirrored crop (confidence)
+  bool cnnSecondPass = true;  // landmark network: re-crop on the first pass's points
   // Stage 2 with a detector that regresses keypoints (BlazeFace): the keypoint mean shape
   // (keypoint_shape.h) is fitted to them, and the eye cascade is not run.
   bool useKeypoints = true;

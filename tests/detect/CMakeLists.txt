@@ -6,6 +6,7 @@ fc_add_gtest(fc_detect_tests
     blazeface_test.cpp
     lip_colour_test.cpp
     feature_point_init_test.cpp
+    landmark_net_test.cpp
     dlib_landmarks_test.cpp
     webcam_video_test.cpp
   LIBS fc_detect opencv_videoio)

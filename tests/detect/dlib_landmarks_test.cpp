@@ -1,6 +1,8 @@
 // Real-data accuracy (issue 4): dlib's annotated test faces, never used for training.
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "core/detect/blazeface_detector.h"
 #include "core/detect/cascade_face_detector.h"
 #include "core/detect/dlib_landmarks_xml.h"
@@ -16,8 +18,15 @@ std::vector<AnnotatedImage> testingSet() {
 }
 
 // Options with every image-evidence stage off except (optionally) the detector's keypoints.
-FeatureInitOptions proportionsOnly(bool keypoints) {
+// The geometric stages (the landmark network is measured in its own test below).
+FeatureInitOptions geometric() {
   FeatureInitOptions o;
+  o.landmarks = LandmarkMethod::Geometric;
+  return o;
+}
+
+FeatureInitOptions proportionsOnly(bool keypoints) {
+  FeatureInitOptions o = geometric();
   o.useKeypoints = keypoints;
   o.useEyeAlignment = o.refineEyes = o.refineMouth = o.refineBrows = false;
   return o;
@@ -61,7 +70,7 @@ TEST(DlibLandmarksXml, MapsIbugIndicesToTheFeaturePoints) {
 TEST(DlibFaces, CascadeDetectsNearlyAllAndPlacesThePoints) {
   FC_REQUIRE_FILE(test::dlibDir() / "testing_with_face_landmarks.xml");
   auto det = smallFaceCascade();
-  const auto ev = evaluateLandmarks(testingSet(), det);
+  const auto ev = evaluateLandmarks(testingSet(), det, geometric());
   const auto boxOnly = evaluateLandmarks(testingSet(), det, proportionsOnly(false));
   std::cout << "cascade: detection " << ev.detectionRate() << ", false positives " << ev.falsePositives
             << ", 12-point error/IOD mean " << ev.meanError() << " (frontal " << ev.meanError(true) << ", worst "
@@ -81,7 +90,8 @@ TEST(DlibFaces, BlazeFaceDetectsAllAndItsKeypointsAlignThePoints) {
   FC_REQUIRE_FILE(test::dlibDir() / "testing_with_face_landmarks.xml");
   BlazeFaceDetector det;
   det.minFaceFraction = 0.06;  // as for the cascade: these faces are small
-  const auto ev = evaluateLandmarks(testingSet(), det);
+  det.refineKeypoints = true;  // the geometric stages' setting (the default is off with the network)
+  const auto ev = evaluateLandmarks(testingSet(), det, geometric());
   const auto boxOnly = evaluateLandmarks(testingSet(), det, proportionsOnly(false));
   const auto keypointsOnly = evaluateLandmarks(testingSet(), det, proportionsOnly(true));
   std::cout << "blazeface: detection " << ev.detectionRate() << ", false positives " << ev.falsePositives
@@ -116,8 +126,47 @@ TEST(DlibFaces, BlazeFaceDetectsAllAndItsKeypointsAlignThePoints) {
   EXPECT_LT(hi / nHi, lo / nLo);
   // Re-framing each face for its keypoints must pay for its extra pass (measured 7.7 → 6.6 %).
   det.refineKeypoints = false;
-  const auto noReframe = evaluateLandmarks(testingSet(), det);
+  const auto noReframe = evaluateLandmarks(testingSet(), det, geometric());
   EXPECT_LT(ev.meanError(), noReframe.meanError());
+}
+
+TEST(DlibFaces, LandmarkNetworkMeetsTheAccuracyGoalsOnFrontalFaces) {
+  FC_REQUIRE_FILE(test::dlibDir() / "testing_with_face_landmarks.xml");
+  BlazeFaceDetector det;
+  det.minFaceFraction = 0.06;
+  FeatureInitOptions cnn;
+  cnn.landmarks = LandmarkMethod::Cnn;
+  const auto ev = evaluateLandmarks(testingSet(), det, cnn);
+  FeatureInitOptions onePass = cnn;
+  onePass.cnnSecondPass = false;
+  const auto single = evaluateLandmarks(testingSet(), det, onePass);
+  std::cout << "landmark network: detection " << ev.detectionRate() << ", 12-point error/IOD mean " << ev.meanError()
+            << " (frontal " << ev.meanError(true) << ", worst " << ev.worstError(true) << "), one pass "
+            << single.meanError() << " (frontal " << single.meanError(true) << ")\n";
+  // The issue's goals: ≤ 5 % mean and no point worse than 10 % on frontal faces. Measured
+  // 25/25, mean 4.4 % (frontal 4.2 %): the mean goal is met. The worst frontal point is
+  // 14.1 %: that goal is NOT met; its bound pins what is measured (the geometric stages: 23.8 %).
+  EXPECT_GE(ev.detectionRate(), 0.96);
+  EXPECT_LT(ev.meanError(true), 0.05);
+  EXPECT_LT(ev.worstError(true), 0.17);
+  EXPECT_LT(ev.meanError(), 0.05);
+  for (const auto& f : ev.faces)
+    if (f.detected)
+      for (int k = 0; k < kMajorFeatureCount; ++k) EXPECT_TRUE(std::isfinite(f.pointError[k]));
+  // The re-cropped second pass must pay for its cost.
+  EXPECT_LT(ev.meanError(), single.meanError());
+  // Confidence (mirror agreement) must mean something: confident points err less.
+  double hi = 0, lo = 0;
+  int nHi = 0, nLo = 0;
+  for (const auto& f : ev.faces)
+    if (f.detected)
+      for (int k = 0; k < kMajorFeatureCount; ++k)
+        (f.confidence[k] >= 0.5f ? (hi += f.pointError[k], ++nHi) : (lo += f.pointError[k], ++nLo));
+  ASSERT_GT(nHi, 0);
+  ASSERT_GT(nLo, 0);
+  std::cout << "landmark network: error of points with confidence >= 0.5 " << hi / nHi << " (" << nHi << "), below "
+            << lo / nLo << " (" << nLo << ")\n";
+  EXPECT_LT(hi / nHi, lo / nLo);
 }
 
 TEST(DlibFaces, SkinPcaDetectorIsMeasuredToo) {

@@ -20,8 +20,16 @@ const LabelledFacePhoto& astronaut() {
   return a;
 }
 
-FeatureInitOptions noEvidence() {
+// These tests are about the geometric stages; the landmark network has its own
+// (landmark_net_test.cpp).
+FeatureInitOptions geometric() {
   FeatureInitOptions o;
+  o.landmarks = LandmarkMethod::Geometric;
+  return o;
+}
+
+FeatureInitOptions noEvidence() {
+  FeatureInitOptions o = geometric();
   o.useKeypoints = o.useEyeAlignment = o.refineEyes = o.refineMouth = o.refineBrows = false;
   return o;
 }
@@ -35,10 +43,11 @@ double meanMajorError(const FeaturePoints2D& fp, const std::vector<cv::Point2f>&
 TEST(FeaturePointInit, BlazeFaceKeypointsPlaceTheAstronautPoints) {
   const auto& a = astronaut();
   BlazeFaceDetector det;
+  det.refineKeypoints = true;  // the geometric stages' setting
   const auto faces = det.detect(a.bgr);
   ASSERT_FALSE(faces.empty());
-  const auto withKeypoints = initFeaturePoints(a.bgr, faces.front());
-  FeatureInitOptions noKeypoints;
+  const auto withKeypoints = initFeaturePoints(a.bgr, faces.front(), geometric());
+  FeatureInitOptions noKeypoints = geometric();
   noKeypoints.useKeypoints = false;
   const auto fromBox = initFeaturePoints(a.bgr, faces.front(), noKeypoints);
   const double eK = meanMajorError(withKeypoints, a.feature), eB = meanMajorError(fromBox, a.feature);
@@ -51,7 +60,7 @@ TEST(FeaturePointInit, BlazeFaceKeypointsPlaceTheAstronautPoints) {
   // A candidate without keypoints falls back to the box (and the eye cascade).
   FaceCandidate bare = faces.front();
   bare.keypoints.clear();
-  EXPECT_FALSE(initFeaturePoints(a.bgr, bare).keypointsAligned);
+  EXPECT_FALSE(initFeaturePoints(a.bgr, bare, geometric()).keypointsAligned);
 }
 
 TEST(FeaturePointInit, ReturnsSixteenPointsWithConfidencesInRange) {
@@ -67,7 +76,7 @@ TEST(FeaturePointInit, ReturnsSixteenPointsWithConfidencesInRange) {
 TEST(FeaturePointInit, PlacesTheAstronautPointsCloseToTheTruth) {
   const auto& a = astronaut();
   const auto boxOnly = initFeaturePoints(a.bgr, a.faceBox, noEvidence());
-  const auto full = initFeaturePoints(a.bgr, a.faceBox);
+  const auto full = initFeaturePoints(a.bgr, a.faceBox, geometric());
   const double eBox = meanMajorError(boxOnly, a.feature), eFull = meanMajorError(full, a.feature);
   std::cout << "astronaut 12-point error / IOD: proportions only " << eBox << ", all stages " << eFull << "\n";
   EXPECT_TRUE(full.eyesFound);
@@ -84,7 +93,7 @@ TEST(FeaturePointInit, MirroredPhotoGivesMirroredPoints) {
   cv::flip(a.bgr, flipped, 1);
   const float w = float(a.bgr.cols);
   const cv::Rect2f box(w - a.faceBox.x - a.faceBox.width, a.faceBox.y, a.faceBox.width, a.faceBox.height);
-  const auto fp = initFeaturePoints(a.bgr, a.faceBox), fm = initFeaturePoints(flipped, box);
+  const auto fp = initFeaturePoints(a.bgr, a.faceBox, geometric()), fm = initFeaturePoints(flipped, box, geometric());
   const double iod = interOcularDistance(fp.points);
   const auto& defs = extendedFeaturePoints();
   for (size_t i = 0; i < defs.size(); ++i) {
@@ -99,8 +108,8 @@ TEST(FeaturePointInit, PointsFollowTheBox) {
   const auto& a = astronaut();
   cv::Mat shifted = cv::Mat::zeros(a.bgr.rows + 40, a.bgr.cols + 60, a.bgr.type());
   a.bgr.copyTo(shifted(cv::Rect(60, 40, a.bgr.cols, a.bgr.rows)));
-  const auto fp = initFeaturePoints(a.bgr, a.faceBox);
-  const auto fs = initFeaturePoints(shifted, a.faceBox + cv::Point2f(60, 40));
+  const auto fp = initFeaturePoints(a.bgr, a.faceBox, geometric());
+  const auto fs = initFeaturePoints(shifted, a.faceBox + cv::Point2f(60, 40), geometric());
   for (size_t i = 0; i < fp.points.size(); ++i) EXPECT_LT(cv::norm(fs.points[i] - fp.points[i] - cv::Point2f(60, 40)), 1.0);
 }
 

@@ -1,0 +1,49 @@
+#pragma once
+// Feature-point initialisation by the 68-point landmark network (landmark_net.h): the
+// alternative to the geometric stages (proportions, keypoints, templates, lip colour) behind
+// initFeaturePoints, chosen by FeatureInitOptions::landmarks.
+//
+//   1. crop: a square around the detector's box (its framing is the cascade's, see
+//      FaceCandidate::box), scaled and shifted to the framing the network was trained on;
+//   2. the network on the crop, and on its mirror image (the mirrored result renumbered),
+//      averaged: the two disagree most where the network is unsure, which gives each
+//      point its confidence;
+//   3. optionally a second pass on a square re-cropped around the first pass's 68 points,
+//      which removes most of the dependence on the detector's box.
+// Crop factors were chosen on dlib's training faces (docs/detection.md).
+
+#include <optional>
+#include <vector>
+
+#include <opencv2/core.hpp>
+
+#include "core/detect/face_detector.h"
+#include "core/detect/feature_point_init.h"
+
+namespace fc {
+
+struct CnnLandmarkOptions {
+  bool mirror = true;      // also run the mirrored crop (average + confidence); 2× the cost
+  bool secondPass = true;  // re-crop on the first pass's points and run again
+};
+
+struct CnnLandmarks {
+  std::vector<cv::Point2f> ibug;      // 68, image pixels, iBUG order (index 0 = iBUG 1)
+  std::vector<float> disagreement;    // 68, |plain − mirrored| / eye distance (0 without mirror)
+};
+
+// The network's 68 points for one detected face; std::nullopt if the model file is missing.
+// Throws DetectError if the model file is there but unreadable.
+std::optional<CnnLandmarks> cnnLandmarks(const cv::Mat& bgr, const FaceCandidate& face,
+                                         const CnnLandmarkOptions& options = {});
+
+// The 16 feature points (extendedFeaturePoints() order) from cnnLandmarks, with a confidence
+// per point from the mirror disagreement; std::nullopt if the model file is missing.
+std::optional<FeaturePoints2D> cnnFeaturePoints(const cv::Mat& bgr, const FaceCandidate& face,
+                                                const CnnLandmarkOptions& options = {});
+
+// Step 1's square from a detector box, and step 3's from 68 points (image pixels).
+cv::Rect2f landmarkCropFromBox(const cv::Rect2f& box);
+cv::Rect2f landmarkCropFromPoints(const std::vector<cv::Point2f>& ibug68);
+
+}  // namespace fc

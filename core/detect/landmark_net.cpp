@@ -1,0 +1,238 @@
+#include "core/detect/landmark_net.h"
+
+#include <map>
+#include <string>
+
+#include <opencv2/imgproc.hpp>
+
+#include "core/detect/face_detector.h"
+#include "core/detect/tfjs_weights.h"
+
+namespace fc {
+
+namespace {
+
+using Weights = std::map<std::string, TfjsTensor>;
+
+const TfjsTensor& tensor(const Weights& w, const std::string& name, size_t expectedSize) {
+  const auto it = w.find(name);
+  if (it == w.end()) throw DetectError("landmark network: tensor missing: " + name);
+  if (it->second.size() != expectedSize)
+    throw DetectError("landmark network: tensor " + name + " has " + std::to_string(it->second.size()) +
+                      " values, expected " + std::to_string(expectedSize));
+  return it->second;
+}
+
+// tfjs filters are [h, w, in, out]; OpenCV wants OIHW (out, in/group, h, w).
+cv::Mat convFilter(const TfjsTensor& t, int k, int in, int out) {
+  const int sizes[] = {out, in, k, k};
+  cv::Mat m(4, sizes, CV_32F);
+  float* dst = m.ptr<float>();
+  for (int o = 0; o < out; ++o)
+    for (int i = 0; i < in; ++i)
+      for (int y = 0; y < k; ++y)
+        for (int x = 0; x < k; ++x) dst[((o * in + i) * k + y) * k + x] = t.values[((y * k + x) * in + i) * out + o];
+  return m;
+}
+
+// tfjs depthwise filters are [h, w, channels, 1]; OpenCV's grouped convolution with
+// group = channels wants (channels, 1, h, w).
+cv::Mat depthwiseFilter(const TfjsTensor& t, int k, int channels) {
+  const int sizes[] = {channels, 1, k, k};
+  cv::Mat m(4, sizes, CV_32F);
+  float* dst = m.ptr<float>();
+  for (int c = 0; c < channels; ++c)
+    for (int y = 0; y < k; ++y)
+      for (int x = 0; x < k; ++x) dst[(c * k + y) * k + x] = t.values[(y * k + x) * channels + c];
+  return m;
+}
+
+cv::Mat row(const TfjsTensor& t) { return cv::Mat(1, int(t.size()), CV_32F, const_cast<float*>(t.values.data())).clone(); }
+
+class Builder {
+ public:
+  Builder(cv::dnn::Net& net, const Weights& w) : net_(net), w_(w) {}
+
+  // A convolution with TensorFlow's "same" padding. With stride 2 on an even size TF pads
+  // only the bottom/right (one pixel); OpenCV's symmetric pad would shift the sampling grid
+  // by a pixel and its convolution refuses asymmetric pads, so an explicit zero Padding
+  // layer does it.
+  int conv(const std::string& name, int input, const cv::Mat& filter, const cv::Mat* bias, int stride, int group) {
+    const int k = filter.size[2];
+    int pad = (k - 1) / 2;
+    if (stride == 2 && k > 1) {
+      cv::dnn::LayerParams pp;
+      pp.name = name + "/pad", pp.type = "Padding";
+      const int pads[] = {0, 0, 0, 0, 0, k - 2, 0, k - 2};  // N, C, H (before, after), W
+      pp.set("paddings", cv::dnn::DictValue::arrayInt(pads, 8));
+      input = link(pp, {input});
+      pad = 0;
+    }
+    cv::dnn::LayerParams p;
+    p.name = name;
+    p.type = "Convolution";
+    p.set("kernel_h", k), p.set("kernel_w", k);
+    p.set("stride_h", stride), p.set("stride_w", stride);
+    p.set("pad_h", pad), p.set("pad_w", pad);
+    p.set("num_output", filter.size[0]);
+    p.set("group", group);
+    p.set("bias_term", bias != nullptr);
+    p.blobs.push_back(filter);
+    if (bias) p.blobs.push_back(*bias);
+    return link(p, {input});
+  }
+
+  int relu(const std::string& name, int input) {
+    cv::dnn::LayerParams p;
+    p.name = name, p.type = "ReLU";
+    return link(p, {input});
+  }
+
+  int sum(const std::string& name, const std::vector<int>& inputs) {
+    cv::dnn::LayerParams p;
+    p.name = name, p.type = "Eltwise";
+    p.set("operation", "sum");
+    return link(p, inputs);
+  }
+
+  // tfjs separableConv2d: depthwise 3×3 (with the stride), then pointwise 1×1, then the bias.
+  int separable(const std::string& prefix, int input, int in, int out, int stride) {
+    const cv::Mat dw = depthwiseFilter(tensor(w_, prefix + "/depthwise_filter", size_t(9 * in)), 3, in);
+    const cv::Mat pw = convFilter(tensor(w_, prefix + "/pointwise_filter", size_t(in * out)), 1, in, out);
+    const cv::Mat b = row(tensor(w_, prefix + "/bias", size_t(out)));
+    const int d = conv(prefix + "/dw", input, dw, nullptr, stride, in);
+    return conv(prefix + "/pw", d, pw, &b, 1, 1);
+  }
+
+  // One dense block (face-api.js denseBlock4): returns the layer id of its output.
+  int denseBlock(const std::string& prefix, int input, int in, int out, bool first) {
+    int c0;
+    if (first) {
+      const cv::Mat f = convFilter(tensor(w_, prefix + "/conv0/filters", size_t(9 * in * out)), 3, in, out);
+      const cv::Mat b = row(tensor(w_, prefix + "/conv0/bias", size_t(out)));
+      c0 = conv(prefix + "/conv0", input, f, &b, 2, 1);
+    } else {
+      c0 = separable(prefix + "/conv0", input, in, out, 2);
+    }
+    const int out1 = relu(prefix + "/relu0", c0);
+    const int out2 = separable(prefix + "/conv1", out1, out, out, 1);
+    const int in3 = relu(prefix + "/relu1", sum(prefix + "/sum1", {out1, out2}));
+    const int out3 = separable(prefix + "/conv2", in3, out, out, 1);
+    const int in4 = relu(prefix + "/relu2", sum(prefix + "/sum2", {out1, out2, out3}));
+    const int out4 = separable(prefix + "/conv3", in4, out, out, 1);
+    return relu(prefix + "/relu3", sum(prefix + "/sum3", {out1, out2, out3, out4}));
+  }
+
+  int link(cv::dnn::LayerParams& p, const std::vector<int>& inputs) {
+    const int id = net_.addLayer(p.name, p.type, p);
+    for (size_t i = 0; i < inputs.size(); ++i) net_.connect(inputs[i], 0, id, int(i));
+    return id;
+  }
+
+ private:
+  cv::dnn::Net& net_;
+  const Weights& w_;
+};
+
+}  // namespace
+
+const std::vector<int>& ibug68MirrorIndex() {
+  static const std::vector<int> m = [] {
+    std::vector<int> idx(68);
+    for (int i = 0; i < 68; ++i) idx[i] = i;
+    auto pair = [&](int a, int b) { idx[a] = b, idx[b] = a; };
+    for (int i = 0; i < 8; ++i) pair(i, 16 - i);         // jaw
+    for (int i = 0; i < 5; ++i) pair(17 + i, 26 - i);    // brows
+    pair(31, 35), pair(32, 34);                          // nostrils (27–30, 33 on the midline)
+    pair(36, 45), pair(37, 44), pair(38, 43), pair(39, 42), pair(40, 47), pair(41, 46);  // eyes
+    pair(48, 54), pair(49, 53), pair(50, 52), pair(55, 59), pair(56, 58);                // outer lips
+    pair(60, 64), pair(61, 63), pair(65, 67);                                            // inner lips
+    return idx;
+  }();
+  return m;
+}
+
+LandmarkNet68::LandmarkNet68(const std::filesystem::path& manifestFile) {
+  const auto manifest =
+      manifestFile.empty() ? detectResourceDir() / "face_landmark_68_model-weights_manifest.json" : manifestFile;
+  if (!std::filesystem::is_regular_file(manifest))
+    throw DetectError("landmark network not found: " + manifest.string());
+  const Weights w = readTfjsWeights(manifest);
+  Builder b(net_, w);
+  net_.setInputsNames({"rgb"});
+  int x = 0;  // layer 0 is the network input
+  x = b.denseBlock("dense0", x, 3, 32, true);
+  x = b.denseBlock("dense1", x, 32, 64, false);
+  x = b.denseBlock("dense2", x, 64, 128, false);
+  x = b.denseBlock("dense3", x, 128, 256, false);
+  cv::dnn::LayerParams pool;
+  pool.name = "pool", pool.type = "Pooling";
+  pool.set("pool", "ave");
+  pool.set("global_pooling", true);  // 7×7 after four halvings of 112: the tfjs 7×7 "valid" pool
+  x = b.link(pool, {x});
+  const TfjsTensor& fw = tensor(w, "fc/weights", size_t(256 * 2 * kPoints));
+  cv::dnn::LayerParams fc;
+  fc.name = "fc", fc.type = "InnerProduct";
+  fc.set("num_output", 2 * kPoints);
+  fc.set("bias_term", true);
+  fc.set("axis", 1);
+  // tfjs multiplies x·W with W [256, 136]; OpenCV computes W·x with W [136, 256].
+  fc.blobs.push_back(cv::Mat(256, 2 * kPoints, CV_32F, const_cast<float*>(fw.values.data())).t());
+  fc.blobs.push_back(row(tensor(w, "fc/bias", size_t(2 * kPoints))));
+  b.link(fc, {x});
+  net_.setPreferableBackend(cv::dnn::DNN_BACKEND_OPENCV);
+  net_.setPreferableTarget(cv::dnn::DNN_TARGET_CPU);
+}
+
+bool LandmarkNet68::available() {
+  return std::filesystem::is_regular_file(detectResourceDir() / "face_landmark_68_model-weights_manifest.json");
+}
+
+std::vector<cv::Point2f> LandmarkNet68::run(const cv::Mat& bgr, const cv::Rect2f& crop) { return forward(bgr, crop, false); }
+
+std::vector<cv::Point2f> LandmarkNet68::runMirrored(const cv::Mat& bgr, const cv::Rect2f& crop) {
+  return forward(bgr, crop, true);
+}
+
+std::vector<cv::Point2f> LandmarkNet68::forward(const cv::Mat& image, const cv::Rect2f& crop, bool mirror) {
+  CV_Assert(!image.empty() && image.depth() == CV_8U && crop.width > 0);
+  // One warp crops, scales and pads (black outside the image); mirrored, x runs right to left.
+  const double k = kInput / double(crop.width);
+  cv::Matx23d a(k, 0, -k * crop.x, 0, k, -k * crop.y);
+  if (mirror) a = cv::Matx23d(-k, 0, kInput + k * crop.x, 0, k, -k * crop.y);
+  cv::Mat src = image;
+  if (image.channels() == 1) cv::cvtColor(image, src, cv::COLOR_GRAY2BGR);
+  else if (image.channels() == 4) cv::cvtColor(image, src, cv::COLOR_BGRA2BGR);
+  cv::Mat patch;
+  // Large faces are reduced with area averaging first: bilinear sampling alone aliases
+  // when a face is several times larger than the 112-px input.
+  if (k < 0.5) {
+    cv::Mat small;
+    const double pre = 2 * k;  // leaves a ×0.5 bilinear step, which does not alias
+    cv::resize(src, small, cv::Size(), pre, pre, cv::INTER_AREA);
+    src = small;
+    a = cv::Matx23d(a(0, 0) / pre, 0, a(0, 2), 0, a(1, 1) / pre, a(1, 2));
+  }
+  cv::warpAffine(src, patch, a, cv::Size(kInput, kInput), cv::INTER_LINEAR, cv::BORDER_CONSTANT, cv::Scalar::all(0));
+  // face-api.js: RGB, minus its mean RGB, over 255. blobFromImage subtracts the mean given in
+  // the swapped (R, G, B) order, then scales.
+  const cv::Mat blob = cv::dnn::blobFromImage(patch, 1 / 255.0, cv::Size(), cv::Scalar(122.782, 117.001, 104.298), true, false);
+  net_.setInput(blob);
+  const cv::Mat out = net_.forward();
+  CV_Assert(out.total() == size_t(2 * kPoints));
+  const float* v = out.ptr<float>();
+  std::vector<cv::Point2f> pts(kPoints);
+  for (int i = 0; i < kPoints; ++i) {
+    float x = v[2 * i], y = v[2 * i + 1];
+    if (mirror) x = 1 - x;
+    pts[i] = cv::Point2f(crop.x + x * crop.width, crop.y + y * crop.width);  // square: one scale
+  }
+  if (mirror) {
+    std::vector<cv::Point2f> renumbered(kPoints);
+    for (int i = 0; i < kPoints; ++i) renumbered[ibug68MirrorIndex()[i]] = pts[i];
+    pts = renumbered;
+  }
+  return pts;
+}
+
+}  // namespace fc

@@ -1,0 +1,51 @@
+#pragma once
+// The face-api.js 68-point landmark network (FaceLandmark68Net, MIT; files in resources/detect,
+// provenance in SOURCE.md there) run through OpenCV DNN. The tfjs weights are read as shipped
+// (tfjs_weights.h) and the network is assembled layer by layer with cv::dnn LayerParams,
+// because there is no ONNX/TF file of it that OpenCV could import.
+//
+// Architecture (face-api.js src/faceFeatureExtractor, re-expressed here): 112×112 RGB input,
+// (x − mean RGB) / 255; four dense blocks (32, 64, 128, 256 channels), each halving the size:
+// conv0 (a 3×3 stride-2 convolution in the first block, a depthwise-separable one after),
+// then three depthwise-separable 3×3 convolutions whose inputs are ReLU of the running sum
+// of all earlier outputs of the block; global average pool (7×7); fully connected to 136 =
+// 68 (x, y) pairs, relative to the input square.
+
+#include <filesystem>
+#include <vector>
+
+#include <opencv2/core.hpp>
+#include <opencv2/dnn.hpp>
+
+namespace fc {
+
+class LandmarkNet68 {
+ public:
+  static constexpr int kInput = 112;
+  static constexpr int kPoints = 68;
+
+  // Defaults to detectResourceDir() / "face_landmark_68_model-weights_manifest.json".
+  // Throws DetectError if the files are missing or do not hold this architecture's tensors.
+  explicit LandmarkNet68(const std::filesystem::path& manifest = {});
+
+  // The 68 iBUG points (index 0 = iBUG 1) in image pixels for the face framed by the square
+  // `crop` (image pixels; may reach past the border, which the network sees as black, as
+  // face-api.js pads). 8-bit BGR or grey image.
+  std::vector<cv::Point2f> run(const cv::Mat& bgr, const cv::Rect2f& crop);
+  // The same on the mirrored crop, mapped back and renumbered so index i is again iBUG i+1
+  // (a second opinion for confidences, see cnn_landmarks.h).
+  std::vector<cv::Point2f> runMirrored(const cv::Mat& bgr, const cv::Rect2f& crop);
+
+  // Whether the default model file is present (no load).
+  static bool available();
+
+ private:
+  std::vector<cv::Point2f> forward(const cv::Mat& bgr, const cv::Rect2f& crop, bool mirror);
+  cv::dnn::Net net_;
+};
+
+// iBUG-68 index of each point's mirror partner (jaw 0↔16, brows 17↔26, …; points on the
+// midline map to themselves).
+const std::vector<int>& ibug68MirrorIndex();
+
+}  // namespace fc

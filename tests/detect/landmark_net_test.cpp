@@ -1,0 +1,174 @@
+// The 68-point landmark network (core/detect/landmark_net.h, cnn_landmarks.h): its weight
+// file, the layer layout (checked by where its points land on real faces: a transposed
+// filter or a shifted padding gives points far off), the mirrored second opinion, and the
+// fallback to the geometric stages when the model file is missing.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <thread>
+
+#include <unistd.h>
+
+#include <opencv2/imgproc.hpp>
+
+#include "core/detect/blazeface_detector.h"
+#include "core/detect/cnn_landmarks.h"
+#include "core/detect/dlib_landmarks_xml.h"
+#include "core/detect/face_model_training.h"
+#include "core/detect/landmark_evaluation.h"
+#include "core/detect/landmark_net.h"
+#include "core/detect/tfjs_weights.h"
+#include "tests/detect/detect_test_data.h"
+
+namespace fc {
+namespace {
+
+namespace fs = std::filesystem;
+
+fs::path manifest() { return detectResourceDir() / "face_landmark_68_model-weights_manifest.json"; }
+
+const LabelledFacePhoto& astronaut() {
+  static const LabelledFacePhoto a = astronautTrainingPhoto();
+  return a;
+}
+
+double meanMajorError(const std::vector<cv::Point2f>& pts, const std::vector<cv::Point2f>& truth) {
+  double s = 0;
+  for (int k = 0; k < kMajorFeatureCount; ++k) s += cv::norm(pts[k] - truth[k]);
+  return s / kMajorFeatureCount / interOcularDistance(truth);
+}
+
+TEST(TfjsWeights, ReadsTheShippedLandmarkModel) {
+  const auto w = readTfjsWeights(manifest());
+  // 4 dense blocks × (conv0 + 3 separable) and the fully connected layer.
+  ASSERT_TRUE(w.count("fc/weights"));
+  EXPECT_EQ(w.at("fc/weights").shape, (std::vector<int>{256, 136}));
+  EXPECT_EQ(w.at("dense0/conv0/filters").shape, (std::vector<int>{3, 3, 3, 32}));
+  EXPECT_EQ(w.at("dense3/conv3/depthwise_filter").shape, (std::vector<int>{3, 3, 256, 1}));
+  size_t values = 0;
+  for (const auto& [name, t] : w) {
+    values += t.size();
+    for (float v : t.values) ASSERT_TRUE(std::isfinite(v)) << name;
+  }
+  // uint8-quantised: one byte per value, so the values add up to the shard's size.
+  EXPECT_EQ(values, size_t(fs::file_size(detectResourceDir() / "face_landmark_68_model.bin")));
+  // Dequantised filters are small, centred numbers, not raw bytes 0..255.
+  const auto& f = w.at("dense1/conv1/pointwise_filter").values;
+  const auto [lo, hi] = std::minmax_element(f.begin(), f.end());
+  EXPECT_LT(*lo, 0.f);
+  EXPECT_GT(*hi, 0.f);
+  EXPECT_LT(*hi - *lo, 4.f);
+}
+
+TEST(TfjsWeights, RejectsMissingAndTruncatedFiles) {
+  EXPECT_THROW(readTfjsWeights("/nonexistent/manifest.json"), DetectError);
+  const fs::path dir = fs::temp_directory_path() / ("fc_tfjs_" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  fs::copy_file(manifest(), dir / manifest().filename(), fs::copy_options::overwrite_existing);
+  {
+    std::ifstream in(detectResourceDir() / "face_landmark_68_model.bin", std::ios::binary);
+    std::vector<char> bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    bytes.resize(bytes.size() - 100);
+    std::ofstream(dir / "face_landmark_68_model.bin", std::ios::binary).write(bytes.data(), std::streamsize(bytes.size()));
+  }
+  EXPECT_THROW(readTfjsWeights(dir / manifest().filename()), DetectError);
+  EXPECT_THROW(LandmarkNet68{dir / manifest().filename()}, DetectError);
+  fs::remove_all(dir);
+}
+
+TEST(LandmarkNet, MirrorIndexPairsLeftAndRight) {
+  const auto& m = ibug68MirrorIndex();
+  ASSERT_EQ(m.size(), 68u);
+  int selfMapped = 0;
+  for (int i = 0; i < 68; ++i) {
+    EXPECT_EQ(m[m[i]], i) << i;  // an involution
+    selfMapped += m[i] == i;
+  }
+  // Midline points: jaw tip, nose bridge (4), nose tip, 2 outer-lip and 2 inner-lip centres, upper/lower.
+  EXPECT_EQ(selfMapped, 1 + 4 + 1 + 2 + 2);
+  EXPECT_EQ(m[36], 45);  // outer eye corners
+  EXPECT_EQ(m[48], 54);  // mouth corners
+}
+
+TEST(LandmarkNet, PlacesTheAstronautPointsAndAgreesWithItsMirror) {
+  const auto& a = astronaut();
+  LandmarkNet68 net;
+  const cv::Rect2f crop = landmarkCropFromBox(a.faceBox);
+  const auto plain = net.run(a.bgr, crop), mirrored = net.runMirrored(a.bgr, crop);
+  ASSERT_EQ(plain.size(), 68u);
+  const double e = meanMajorError(featurePointsFromIbug68(plain), a.feature);
+  double dis = 0;
+  for (int i = 0; i < 68; ++i) dis += cv::norm(plain[i] - mirrored[i]);
+  dis /= 68 * interOcularDistance(a.feature);
+  std::cout << "astronaut, landmark network: 12-point error / IOD " << e << ", plain vs mirrored " << dis << "\n";
+  // The astronaut's points follow the avatar mesh's convention, not iBUG's (see
+  // feature_point_init_test), so the bound is loose; a wrong filter layout puts the points
+  // a face width off, a wrong padding several pixels.
+  EXPECT_LT(e, 0.08);
+  EXPECT_LT(dis, 0.05);
+}
+
+TEST(LandmarkNet, InitFeaturePointsUsesItByDefaultAndFollowsTheBox) {
+  const auto& a = astronaut();
+  const auto fp = initFeaturePoints(a.bgr, a.faceBox);
+  EXPECT_TRUE(fp.landmarkNet);
+  ASSERT_EQ(fp.points.size(), extendedFeaturePoints().size());
+  ASSERT_EQ(fp.confidence.size(), fp.points.size());
+  for (float c : fp.confidence) {
+    EXPECT_GT(c, 0.f);
+    EXPECT_LE(c, 1.f);
+  }
+  // Shifting the image and the box together shifts every point by the same amount.
+  cv::Mat shifted = cv::Mat::zeros(a.bgr.rows + 40, a.bgr.cols + 60, a.bgr.type());
+  a.bgr.copyTo(shifted(cv::Rect(60, 40, a.bgr.cols, a.bgr.rows)));
+  const auto fs = initFeaturePoints(shifted, a.faceBox + cv::Point2f(60, 40));
+  for (size_t i = 0; i < fp.points.size(); ++i) EXPECT_LT(cv::norm(fs.points[i] - fp.points[i] - cv::Point2f(60, 40)), 1.0);
+  EXPECT_THROW(initFeaturePoints(cv::Mat(), a.faceBox), std::invalid_argument);
+}
+
+TEST(LandmarkNet, FallsBackToTheGeometricStagesWithoutItsModel) {
+  // A resource folder with everything but the network. The network is loaded once per
+  // thread, so the check runs in a fresh thread.
+  const fs::path root = fs::temp_directory_path() / ("fc_nolmk_" + std::to_string(::getpid()));
+  fs::create_directories(root / "detect");
+  for (const auto& e : fs::directory_iterator(detectResourceDir()))
+    if (e.path().filename().string().rfind("face_landmark_68", 0) != 0)
+      fs::copy_file(e.path(), root / "detect" / e.path().filename(), fs::copy_options::overwrite_existing);
+  const std::string old = detectResourceDir().parent_path().string();
+  const auto& a = astronaut();  // read before the resource folder moves (it needs the avatar)
+  bool usedNet = true, available = true;
+  ::setenv("FC_RESOURCE_DIR", root.c_str(), 1);
+  std::thread([&] {
+    available = LandmarkNet68::available();
+    usedNet = initFeaturePoints(a.bgr, a.faceBox).landmarkNet;
+  }).join();
+  ::setenv("FC_RESOURCE_DIR", old.c_str(), 1);
+  fs::remove_all(root);
+  EXPECT_FALSE(available);
+  EXPECT_FALSE(usedNet);
+  EXPECT_THROW(LandmarkNet68(root / "missing.json"), DetectError);
+}
+
+TEST(LandmarkNet, BeatsTheGeometricStagesOnDlibTrainingFaces) {
+  // The choice of default (FeatureInitOptions::landmarks) was made on these faces.
+  const auto xml = test::dlibDir() / "training_with_face_landmarks.xml";
+  FC_REQUIRE_FILE(xml);
+  BlazeFaceDetector det;
+  det.minFaceFraction = 0.06;
+  const auto images = readDlibLandmarksXml(xml);
+  FeatureInitOptions cnn, geometric;
+  cnn.landmarks = LandmarkMethod::Cnn;
+  geometric.landmarks = LandmarkMethod::Geometric;
+  const auto ec = evaluateLandmarks(images, det, cnn), eg = evaluateLandmarks(images, det, geometric);
+  std::cout << "dlib training faces, 12-point error / IOD: cnn " << ec.meanError() << " (frontal "
+            << ec.meanError(true) << "), geometric " << eg.meanError() << " (frontal " << eg.meanError(true) << ")\n";
+  EXPECT_LT(ec.meanError(), eg.meanError());
+  EXPECT_LT(ec.meanError(true), eg.meanError(true));
+}
+
+}  // namespace
+}  // namespace fc
