@@ -57,10 +57,13 @@ std::optional<CnnLandmarks> cnnLandmarks(const cv::Mat& bgr, const FaceCandidate
   if (!net) return std::nullopt;
   CnnLandmarks out;
   auto pass = [&](const cv::Rect2f& crop) {
-    out.ibug = net->run(bgr, crop);
-    out.disagreement.assign(out.ibug.size(), 0.f);
-    if (!o.mirror) return;
-    const auto m = net->runMirrored(bgr, crop);
+    out.disagreement.assign(LandmarkNet68::kPoints, 0.f);
+    if (!o.mirror) {
+      out.ibug = net->run(bgr, crop);
+      return;
+    }
+    auto [plain, m] = net->runBoth(bgr, crop);
+    out.ibug = std::move(plain);
     const double iod = cv::norm(out.ibug[36] - out.ibug[45]) + 1e-6;  // outer eye corners
     for (size_t i = 0; i < m.size(); ++i) {
       out.disagreement[i] = float(cv::norm(out.ibug[i] - m[i]) / iod);

@@ -188,13 +188,21 @@ bool LandmarkNet68::available() {
   return std::filesystem::is_regular_file(detectResourceDir() / "face_landmark_68_model-weights_manifest.json");
 }
 
-std::vector<cv::Point2f> LandmarkNet68::run(const cv::Mat& bgr, const cv::Rect2f& crop) { return forward(bgr, crop, false); }
-
-std::vector<cv::Point2f> LandmarkNet68::runMirrored(const cv::Mat& bgr, const cv::Rect2f& crop) {
-  return forward(bgr, crop, true);
+std::vector<cv::Point2f> LandmarkNet68::run(const cv::Mat& bgr, const cv::Rect2f& crop) {
+  return forward(bgr, crop, {false}).front();
 }
 
-std::vector<cv::Point2f> LandmarkNet68::forward(const cv::Mat& image, const cv::Rect2f& crop, bool mirror) {
+std::vector<cv::Point2f> LandmarkNet68::runMirrored(const cv::Mat& bgr, const cv::Rect2f& crop) {
+  return forward(bgr, crop, {true}).front();
+}
+
+std::pair<std::vector<cv::Point2f>, std::vector<cv::Point2f>> LandmarkNet68::runBoth(const cv::Mat& bgr,
+                                                                                      const cv::Rect2f& crop) {
+  auto both = forward(bgr, crop, {false, true});
+  return {std::move(both[0]), std::move(both[1])};
+}
+
+cv::Mat LandmarkNet68::patch(const cv::Mat& image, const cv::Rect2f& crop, bool mirror) {
   CV_Assert(!image.empty() && image.depth() == CV_8U && crop.width > 0);
   // One warp crops, scales and pads (black outside the image); mirrored, x runs right to left.
   const double k = kInput / double(crop.width);
@@ -203,7 +211,6 @@ std::vector<cv::Point2f> LandmarkNet68::forward(const cv::Mat& image, const cv::
   cv::Mat src = image;
   if (image.channels() == 1) cv::cvtColor(image, src, cv::COLOR_GRAY2BGR);
   else if (image.channels() == 4) cv::cvtColor(image, src, cv::COLOR_BGRA2BGR);
-  cv::Mat patch;
   // Large faces are reduced with area averaging first: bilinear sampling alone aliases
   // when a face is several times larger than the 112-px input.
   if (k < 0.5) {
@@ -213,26 +220,40 @@ std::vector<cv::Point2f> LandmarkNet68::forward(const cv::Mat& image, const cv::
     src = small;
     a = cv::Matx23d(a(0, 0) / pre, 0, a(0, 2), 0, a(1, 1) / pre, a(1, 2));
   }
-  cv::warpAffine(src, patch, a, cv::Size(kInput, kInput), cv::INTER_LINEAR, cv::BORDER_CONSTANT, cv::Scalar::all(0));
-  // face-api.js: RGB, minus its mean RGB, over 255. blobFromImage subtracts the mean given in
-  // the swapped (R, G, B) order, then scales.
-  const cv::Mat blob = cv::dnn::blobFromImage(patch, 1 / 255.0, cv::Size(), cv::Scalar(122.782, 117.001, 104.298), true, false);
+  cv::Mat out;
+  cv::warpAffine(src, out, a, cv::Size(kInput, kInput), cv::INTER_LINEAR, cv::BORDER_CONSTANT, cv::Scalar::all(0));
+  return out;
+}
+
+std::vector<std::vector<cv::Point2f>> LandmarkNet68::forward(const cv::Mat& image, const cv::Rect2f& crop,
+                                                             const std::vector<bool>& mirrors) {
+  std::vector<cv::Mat> patches;
+  for (bool m : mirrors) patches.push_back(patch(image, crop, m));
+  // face-api.js: RGB, minus its mean RGB, over 255. blobFromImages subtracts the mean given in
+  // the swapped (R, G, B) order, then scales. Several crops go through as one batch: the
+  // small late layers (7×7, 14×14) use the cores better that way.
+  const cv::Mat blob =
+      cv::dnn::blobFromImages(patches, 1 / 255.0, cv::Size(), cv::Scalar(122.782, 117.001, 104.298), true, false);
   net_.setInput(blob);
   const cv::Mat out = net_.forward();
-  CV_Assert(out.total() == size_t(2 * kPoints));
-  const float* v = out.ptr<float>();
-  std::vector<cv::Point2f> pts(kPoints);
-  for (int i = 0; i < kPoints; ++i) {
-    float x = v[2 * i], y = v[2 * i + 1];
-    if (mirror) x = 1 - x;
-    pts[i] = cv::Point2f(crop.x + x * crop.width, crop.y + y * crop.width);  // square: one scale
+  CV_Assert(out.total() == mirrors.size() * size_t(2 * kPoints));
+  std::vector<std::vector<cv::Point2f>> result;
+  for (size_t b = 0; b < mirrors.size(); ++b) {
+    const float* v = out.ptr<float>() + b * 2 * kPoints;
+    std::vector<cv::Point2f> pts(kPoints);
+    for (int i = 0; i < kPoints; ++i) {
+      float x = v[2 * i], y = v[2 * i + 1];
+      if (mirrors[b]) x = 1 - x;
+      pts[i] = cv::Point2f(crop.x + x * crop.width, crop.y + y * crop.width);  // square: one scale
+    }
+    if (mirrors[b]) {
+      std::vector<cv::Point2f> renumbered(kPoints);
+      for (int i = 0; i < kPoints; ++i) renumbered[ibug68MirrorIndex()[i]] = pts[i];
+      pts = renumbered;
+    }
+    result.push_back(std::move(pts));
   }
-  if (mirror) {
-    std::vector<cv::Point2f> renumbered(kPoints);
-    for (int i = 0; i < kPoints; ++i) renumbered[ibug68MirrorIndex()[i]] = pts[i];
-    pts = renumbered;
-  }
-  return pts;
+  return result;
 }
 
 }  // namespace fc

@@ -12,6 +12,7 @@
 // 68 (x, y) pairs, relative to the input square.
 
 #include <filesystem>
+#include <utility>
 #include <vector>
 
 #include <opencv2/core.hpp>
@@ -36,11 +37,15 @@ class LandmarkNet68 {
   // (a second opinion for confidences, see cnn_landmarks.h).
   std::vector<cv::Point2f> runMirrored(const cv::Mat& bgr, const cv::Rect2f& crop);
 
+  // Both at once, as one batch of two (cheaper than two calls): {plain, mirrored}.
+  std::pair<std::vector<cv::Point2f>, std::vector<cv::Point2f>> runBoth(const cv::Mat& bgr, const cv::Rect2f& crop);
+
   // Whether the default model file is present (no load).
   static bool available();
 
  private:
-  std::vector<cv::Point2f> forward(const cv::Mat& bgr, const cv::Rect2f& crop, bool mirror);
+  static cv::Mat patch(const cv::Mat& bgr, const cv::Rect2f& crop, bool mirror);
+  std::vector<std::vector<cv::Point2f>> forward(const cv::Mat& bgr, const cv::Rect2f& crop, const std::vector<bool>& mirrors);
   cv::dnn::Net net_;
 };
 

@@ -40,7 +40,9 @@ TEST(WebcamVideo, FaceFoundInEveryFrameWithSteadyPoints) {
   ASSERT_FALSE(jumps.empty());
   const double median = jumps[jumps.size() / 2];
   std::cout << "median frame-to-frame point jump / IOD: " << median << "\n";
-  EXPECT_LT(median, 0.15);
+  // Measured 3.0 % with the landmark network (4.4 % with the geometric stages); bound
+  // tightened from 0.15 when the network became the default.
+  EXPECT_LT(median, 0.06);
 }
 
 }  // namespace
