@@ -4,6 +4,7 @@
 #include "app/cli/command.h"
 #include "core/detect/blazeface_detector.h"
 #include "core/detect/cascade_face_detector.h"
+#include "core/detect/cnn_point_offsets.h"
 #include "core/detect/face_detector.h"
 #include "core/detect/face_model_training.h"
 #include "core/detect/feature_point_init.h"
@@ -259,6 +260,12 @@ int runTrain(const Args& args) {
     const KeypointShape k = calibrateKeypointShape(readDlibLandmarksXml(*xml), blaze);
     k.save(out / "keypoint_shape.yml");
     std::cout << "wrote " << (out / "keypoint_shape.yml").string() << " (" << k.faces << " faces)\n";
+    // The landmark network's offsets, found with the default detector settings it runs with.
+    BlazeFaceDetector forNet;
+    forNet.minFaceFraction = 0.06;
+    const CnnPointOffsets off = calibrateCnnPointOffsets(readDlibLandmarksXml(*xml), forNet);
+    off.save(out / "cnn_point_offsets.yml");
+    std::cout << "wrote " << (out / "cnn_point_offsets.yml").string() << " (" << off.faces << " faces)\n";
   }
   return kExitOk;
 }

@@ -14,6 +14,7 @@ fc_core_module(detect
   tfjs_weights.cpp
   landmark_net.cpp
   cnn_landmarks.cpp
+  cnn_point_offsets.cpp
   local_refinement.cpp
   lip_colour.cpp
   face_frame.cpp

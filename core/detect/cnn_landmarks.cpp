@@ -4,6 +4,7 @@
 #include <cmath>
 #include <memory>
 
+#include "core/detect/cnn_point_offsets.h"
 #include "core/detect/dlib_landmarks_xml.h"
 #include "core/detect/landmark_net.h"
 
@@ -81,6 +82,7 @@ std::optional<FeaturePoints2D> cnnFeaturePoints(const cv::Mat& bgr, const FaceCa
   if (!lm) return std::nullopt;
   FeaturePoints2D fp;
   fp.points = featurePointsFromIbug68(lm->ibug);
+  if (const CnnPointOffsets* off = CnnPointOffsets::current(); off && o.applyOffsets) off->apply(fp.points);
   fp.landmarkNet = true;
   for (const auto& d : extendedFeaturePoints()) {
     // Without the mirror pass there is no evidence of doubt: a fixed middling confidence.

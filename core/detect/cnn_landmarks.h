@@ -25,6 +25,9 @@ namespace fc {
 struct CnnLandmarkOptions {
   bool mirror = true;      // also run the mirrored crop (average + confidence); 2× the cost
   bool secondPass = true;  // re-crop on the first pass's points and run again
+  // Move the 16 points by the per-point offsets calibrated on dlib's training faces
+  // (cnn_point_offsets.h), when that file is there.
+  bool applyOffsets = true;
 };
 
 struct CnnLandmarks {

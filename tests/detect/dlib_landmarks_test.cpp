@@ -144,8 +144,8 @@ TEST(DlibFaces, LandmarkNetworkMeetsTheAccuracyGoalsOnFrontalFaces) {
             << " (frontal " << ev.meanError(true) << ", worst " << ev.worstError(true) << "), one pass "
             << single.meanError() << " (frontal " << single.meanError(true) << ")\n";
   // The goals: ≤ 5 % mean and no point worse than 10 % on frontal faces. Measured
-  // 25/25, mean 4.4 % (frontal 4.2 %): the mean goal is met. The worst frontal point is
-  // 14.1 %: that goal is NOT met; its bound pins what is measured (the geometric stages: 23.8 %).
+  // 25/25, mean 3.6 % (frontal 3.3 %): the mean goal is met. The worst frontal point is
+  // 13.6 %: that goal is NOT met; its bound pins what is measured (the geometric stages: 23.8 %).
   EXPECT_GE(ev.detectionRate(), 0.96);
   EXPECT_LT(ev.meanError(true), 0.05);
   EXPECT_LT(ev.worstError(true), 0.17);

@@ -17,6 +17,7 @@
 
 #include "core/detect/blazeface_detector.h"
 #include "core/detect/cnn_landmarks.h"
+#include "core/detect/cnn_point_offsets.h"
 #include "core/detect/dlib_landmarks_xml.h"
 #include "core/detect/face_model_training.h"
 #include "core/detect/landmark_evaluation.h"
@@ -168,6 +169,47 @@ TEST(LandmarkNet, BeatsTheGeometricStagesOnDlibTrainingFaces) {
             << ec.meanError(true) << "), geometric " << eg.meanError() << " (frontal " << eg.meanError(true) << ")\n";
   EXPECT_LT(ec.meanError(), eg.meanError());
   EXPECT_LT(ec.meanError(true), eg.meanError(true));
+}
+
+}  // namespace
+}  // namespace fc
+
+namespace fc {
+namespace {
+
+TEST(CnnPointOffsets, ShippedOffsetsAreSmallAndSymmetric) {
+  const CnnPointOffsets* o = CnnPointOffsets::current();
+  ASSERT_NE(o, nullptr) << "resources/detect/cnn_point_offsets.yml missing";
+  ASSERT_EQ(o->offsets.size(), extendedFeaturePoints().size());
+  EXPECT_GT(o->faces, 10);
+  const auto& defs = extendedFeaturePoints();
+  for (size_t i = 0; i < defs.size(); ++i) {
+    // A convention difference, not a different face: well under a tenth of the eye distance.
+    EXPECT_LT(cv::norm(o->offsets[i]), 0.1) << defs[i].name;
+    const cv::Point2f& m = o->offsets[defs[i].mirror];
+    EXPECT_NEAR(o->offsets[i].x, -m.x, 1e-6) << defs[i].name;
+    EXPECT_NEAR(o->offsets[i].y, m.y, 1e-6) << defs[i].name;
+  }
+  // Applying them to a level face of eye-centre distance 100 px moves points by offset × 100.
+  std::vector<cv::Point2f> pts(defs.size(), cv::Point2f(200, 200));
+  pts[4] = {140, 200}, pts[5] = {160, 200}, pts[12] = pts[14] = {150, 200};  // right eye centre (150, 200)
+  pts[6] = {240, 200}, pts[7] = {260, 200}, pts[13] = pts[15] = {250, 200};  // left eye centre (250, 200)
+  auto moved = pts;
+  o->apply(moved);
+  for (size_t i = 0; i < pts.size(); ++i) EXPECT_LT(cv::norm(moved[i] - pts[i] - 100.f * o->offsets[i]), 1e-3);
+}
+
+TEST(CnnPointOffsets, TrainingReproducesTheShippedFile) {
+  // `facecloner detect train --dlib-training …` writes the shipped file from these faces.
+  const auto xml = test::dlibDir() / "training_with_face_landmarks.xml";
+  FC_REQUIRE_FILE(xml);
+  BlazeFaceDetector det;
+  det.minFaceFraction = 0.06;
+  const CnnPointOffsets fresh = calibrateCnnPointOffsets(readDlibLandmarksXml(xml), det);
+  const CnnPointOffsets* shipped = CnnPointOffsets::current();
+  ASSERT_NE(shipped, nullptr);
+  EXPECT_EQ(fresh.faces, shipped->faces);
+  for (size_t i = 0; i < fresh.offsets.size(); ++i) EXPECT_LT(cv::norm(fresh.offsets[i] - shipped->offsets[i]), 1e-4) << i;
 }
 
 }  // namespace
