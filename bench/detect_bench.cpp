@@ -117,7 +117,7 @@ void BM_LandmarkNetForward(benchmark::State& state) {
 BENCHMARK(BM_LandmarkNetForward)->Unit(benchmark::kMillisecond);
 
 // Feature points from the landmark network. Arguments: mirrored second opinion, second pass
-// (1, 1 = the default: four forward passes).
+// (1, 0 = the default: one batch of two crops; 1, 1 = four forward passes).
 void BM_InitFeaturePointsCnn(benchmark::State& state) {
   fc::BlazeFaceDetector det;
   const auto faces = det.detect(frame640x480());

@@ -29,7 +29,7 @@ namespace {
 const char* kUsage =
     "usage: facecloner detect <image|video> [--json out.json] [--draw out.png]\n"
     "                         [--detector cascade|blazeface|skin-pca] [--max-frames N]\n"
-    "                         [--landmarks cnn|geometric] [--no-mirror] [--single-pass]\n"
+    "                         [--landmarks cnn|geometric] [--no-mirror] [--second-pass]\n"
     "                         [--no-keypoints] [--no-eyes] [--no-eye-match] [--no-mouth] [--no-lips] [--brows]\n"
     "                         [--min-face F] [--no-reframe|--reframe] [--cascade haarcascades/<file>.xml [--scale-step S]]\n"
     "       facecloner detect eval <annotations.xml> [--detector …] [--no-…] (as above)\n"
@@ -41,8 +41,8 @@ const char* kUsage =
     "Exit status 1 when no frame had a face.\n\n"
     "--landmarks picks how the points are placed: cnn (the 68-point landmark network, the\n"
     "default; falls back to geometric when its model file is missing) or geometric. With cnn,\n"
-    "--no-mirror skips the mirrored second opinion (faster, fixed confidences) and --single-pass\n"
-    "the re-cropped second pass.\n"
+    "--no-mirror skips the mirrored second opinion (faster, fixed confidences); --second-pass\n"
+    "adds a pass re-cropped on the first pass's points (twice the time).\n"
     "Stages of the geometric points can be switched for comparison: --no-keypoints (BlazeFace\n"
     "keypoint alignment), --no-eyes (eye cascade alignment, used without keypoints),\n"
     "--no-eye-match and --no-mouth (part templates), --no-lips (lip colour), --brows (brow\n"
@@ -98,7 +98,7 @@ FeatureInitOptions parseInitOptions(const Args& a) {
     throw UsageError(e.what());
   }
   o.cnnMirror = !a.has("--no-mirror");
-  o.cnnSecondPass = !a.has("--single-pass");
+  o.cnnSecondPass = a.has("--second-pass");
   o.useEyeAlignment = !a.has("--no-eyes");
   o.useKeypoints = !a.has("--no-keypoints");
   o.refineEyes = !a.has("--no-eye-match");
@@ -271,7 +271,7 @@ int runTrain(const Args& args) {
 }
 
 int runDetect(const std::vector<std::string>& argv) {
-  Args args(argv, {"--json", "--draw", "--detector", "--max-frames", "--out", "--dlib-training", "--cascade", "--min-face", "--scale-step", "--landmarks"}, {"--no-mirror", "--single-pass", "--reframe", "--no-eyes", "--no-keypoints", "--no-lips", "--no-reframe", "--no-eye-match", "--no-mouth", "--brows"});
+  Args args(argv, {"--json", "--draw", "--detector", "--max-frames", "--out", "--dlib-training", "--cascade", "--min-face", "--scale-step", "--landmarks"}, {"--no-mirror", "--second-pass", "--reframe", "--no-eyes", "--no-keypoints", "--no-lips", "--no-reframe", "--no-eye-match", "--no-mouth", "--brows"});
   if (args.positional().empty()) throw UsageError("expected an image or video, 'eval' or 'train'");
   const std::string& first = args.positional()[0];
   if (first == "train") return runTrain(args);

@@ -8,7 +8,7 @@
 //   2. the network on the crop, and on its mirror image (the mirrored result renumbered),
 //      averaged: the two disagree most where the network is unsure, which gives each
 //      point its confidence;
-//   3. optionally a second pass on a square re-cropped around the first pass's 68 points,
+//   3. optionally (off by default) a second pass on a square re-cropped around the first pass's 68 points,
 //      which removes most of the dependence on the detector's box.
 // Crop factors were chosen on dlib's training faces (docs/detection.md).
 
@@ -24,7 +24,9 @@ namespace fc {
 
 struct CnnLandmarkOptions {
   bool mirror = true;      // also run the mirrored crop (average + confidence); 2× the cost
-  bool secondPass = true;  // re-crop on the first pass's points and run again
+  // Re-crop on the first pass's points and run again. Off by default: with the offsets in
+  // place it bought 0.1 % of the eye distance on dlib's training faces for twice the time.
+  bool secondPass = false;
   // Move the 16 points by the per-point offsets calibrated on dlib's training faces
   // (cnn_point_offsets.h), when that file is there.
   bool applyOffsets = true;

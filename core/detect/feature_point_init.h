@@ -48,7 +48,7 @@ struct FeatureInitOptions {
   // Cnn falls back to the geometric stages when the network's model file is missing.
   LandmarkMethod landmarks = defaultLandmarkMethod();
   bool cnnMirror = true;      // landmark network: also the mirrored crop (confidence)
-  bool cnnSecondPass = true;  // landmark network: re-crop on the first pass's points
+  bool cnnSecondPass = false;  // landmark network: re-crop on the first pass's points (2× the time)
   // Stage 2 with a detector that regresses keypoints (BlazeFace): the keypoint mean shape
   // (keypoint_shape.h) is fitted to them, and the eye cascade is not run.
   bool useKeypoints = true;

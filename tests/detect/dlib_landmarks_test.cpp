@@ -137,15 +137,15 @@ TEST(DlibFaces, LandmarkNetworkMeetsTheAccuracyGoalsOnFrontalFaces) {
   FeatureInitOptions cnn;
   cnn.landmarks = LandmarkMethod::Cnn;
   const auto ev = evaluateLandmarks(testingSet(), det, cnn);
-  FeatureInitOptions onePass = cnn;
-  onePass.cnnSecondPass = false;
-  const auto single = evaluateLandmarks(testingSet(), det, onePass);
+  FeatureInitOptions noMirror = cnn;
+  noMirror.cnnMirror = false;
+  const auto single = evaluateLandmarks(testingSet(), det, noMirror);
   std::cout << "landmark network: detection " << ev.detectionRate() << ", 12-point error/IOD mean " << ev.meanError()
-            << " (frontal " << ev.meanError(true) << ", worst " << ev.worstError(true) << "), one pass "
+            << " (frontal " << ev.meanError(true) << ", worst " << ev.worstError(true) << "), without the mirror "
             << single.meanError() << " (frontal " << single.meanError(true) << ")\n";
   // The goals: ≤ 5 % mean and no point worse than 10 % on frontal faces. Measured
-  // 25/25, mean 3.6 % (frontal 3.3 %): the mean goal is met. The worst frontal point is
-  // 13.6 %: that goal is NOT met; its bound pins what is measured (the geometric stages: 23.8 %).
+  // 25/25, mean 3.4 % (frontal 3.1 %): the mean goal is met. The worst frontal point is
+  // 14.1 %: that goal is NOT met; its bound pins what is measured (the geometric stages: 23.8 %).
   EXPECT_GE(ev.detectionRate(), 0.96);
   EXPECT_LT(ev.meanError(true), 0.05);
   EXPECT_LT(ev.worstError(true), 0.17);
@@ -153,7 +153,7 @@ TEST(DlibFaces, LandmarkNetworkMeetsTheAccuracyGoalsOnFrontalFaces) {
   for (const auto& f : ev.faces)
     if (f.detected)
       for (int k = 0; k < kMajorFeatureCount; ++k) EXPECT_TRUE(std::isfinite(f.pointError[k]));
-  // The re-cropped second pass must pay for its cost.
+  // The mirrored second opinion must pay for its cost (measured 3.6 → 3.4 %).
   EXPECT_LT(ev.meanError(), single.meanError());
   // Confidence (mirror agreement) must mean something: confident points err less.
   double hi = 0, lo = 0;
