@@ -52,7 +52,7 @@ const char* kUsage =
     "not use them; --reframe forces it). --cascade picks another OpenCV cascade\n"
     "(path relative to /usr/share/opencv4).\n\n"
     "eval measures on dlib-style annotations (68 iBUG points per face): detection rate and\n"
-    "point errors normalised by the inter-ocular distance.\n"
+    "point errors normalised by the inter-ocular distance; lists every point worse than 10 %.\n"
     "train rebuilds resources/detect (skin model, average face and part templates from the\n"
     "astronaut photo; the mean shape from dlib's training annotations, see\n"
     "scripts/fetch-test-data.sh).\n";
@@ -215,11 +215,11 @@ int runEval(const Args& args) {
       std::cout << "  " << std::left << std::setw(24) << extendedFeaturePoints()[k].name << std::right << std::setw(6)
                 << 100 * per[k] << "%\n";
   }
-  // The worst points (over 20 % of the eye distance): where the remaining error is.
+  // The points worse than the 10 % goal: where the remaining error is.
   for (const auto& f : ev.faces)
     if (f.detected)
       for (int k = 0; k < kMajorFeatureCount; ++k)
-        if (f.pointError[k] > 0.2)
+        if (f.pointError[k] > 0.1)
           std::cout << "worst: " << extendedFeaturePoints()[k].name << " " << 100 * f.pointError[k] << "% in face at "
                     << f.truthBox.x << " " << f.truthBox.y << (f.frontal ? " (frontal)" : " (turned)") << "\n";
   // Does confidence mean something? The 12 points' error above and below confidence 0.5.

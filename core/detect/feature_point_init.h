@@ -25,7 +25,8 @@ struct FeaturePoints2D {
   // Image positions in pixels, in fc::extendedFeaturePoints() order: the 12 major points
   // (indices 0..11) then the eyelid points 3.2, 3.1, 3.4, 3.3 (12..15).
   std::vector<cv::Point2f> points;
-  // Per point, in [0, 1]: 0.3 from face proportions alone, +0.3 when the eye cascade
+  // Per point, in (0, 1]. Landmark network: 1 / (1 + (d / 0.05)²), d = disagreement of the
+  // plain and mirrored crops in eye distances (cnn_landmarks.h). Geometric stages: 0.3 from face proportions alone, +0.3 when the eye cascade
   // or the detector's keypoints aligned the shape, +0.2 when the point's own part matched its template (eyes, mouth,
   // brows), +0.1 for the mouth points when the lip colour found the lips; mouth points carry
   // 0.2 less (they vary most).
