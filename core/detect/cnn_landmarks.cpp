@@ -55,7 +55,8 @@ cv::Rect2f landmarkCropFromPoints(const std::vector<cv::Point2f>& pts) {
 
 std::optional<CnnLandmarks> cnnLandmarks(const cv::Mat& bgr, const FaceCandidate& face, const CnnLandmarkOptions& o) {
   LandmarkNet68* net = threadNet();
-  if (!net) return std::nullopt;
+  // No crop to take from an empty box: the geometric stages (proportions in the box) decide.
+  if (!net || !(face.box.width >= 1 && face.box.height >= 1)) return std::nullopt;
   CnnLandmarks out;
   auto pass = [&](const cv::Rect2f& crop) {
     out.disagreement.assign(LandmarkNet68::kPoints, 0.f);

@@ -37,7 +37,8 @@ struct CnnLandmarks {
   std::vector<float> disagreement;    // 68, |plain − mirrored| / eye distance (0 without mirror)
 };
 
-// The network's 68 points for one detected face; std::nullopt if the model file is missing.
+// The network's 68 points for one detected face; std::nullopt if the model file is missing
+// or the box is empty (under a pixel).
 // Throws DetectError if the model file is there but unreadable.
 std::optional<CnnLandmarks> cnnLandmarks(const cv::Mat& bgr, const FaceCandidate& face,
                                          const CnnLandmarkOptions& options = {});

@@ -214,3 +214,24 @@ TEST(CnnPointOffsets, TrainingReproducesTheShippedFile) {
 
 }  // namespace
 }  // namespace fc
+
+namespace fc {
+namespace {
+
+TEST(LandmarkNet, EmptyBoxFallsBackInsteadOfThrowing) {
+  const auto& a = astronaut();
+  FaceCandidate empty;
+  empty.box = cv::Rect2f(100, 100, 0, 0);
+  EXPECT_FALSE(cnnLandmarks(a.bgr, empty).has_value());
+  EXPECT_FALSE(initFeaturePoints(a.bgr, empty).landmarkNet);
+  // A box reaching past the image is padded black, as the network was trained; the points
+  // still come out finite.
+  FaceCandidate edge;
+  edge.box = cv::Rect2f(-40, -40, 120, 120);
+  const auto lm = cnnLandmarks(a.bgr, edge);
+  ASSERT_TRUE(lm.has_value());
+  for (const auto& p : lm->ibug) EXPECT_TRUE(std::isfinite(p.x) && std::isfinite(p.y));
+}
+
+}  // namespace
+}  // namespace fc
