@@ -201,7 +201,7 @@ int runEval(const Args& args) {
   for (const auto& f : ev.faces) frontal += f.frontal, eyes += f.eyesFound;
   std::cout << std::fixed << std::setprecision(1) << "detector " << toString(detector->kind()) << ", landmarks " << toString(opts.landmarks) << ": detected "
             << ev.detectedCount() << "/" << ev.faces.size() << " faces (" << 100 * ev.detectionRate() << "%), "
-            << ev.falsePositives << " false positives in " << ev.images << " images, eyes aligned on " << eyes
+            << ev.falsePositives << " false positives in " << ev.images << " images, eyes placed by evidence on " << eyes
             << "\n";
   for (const auto& f : ev.faces)
     if (!f.detected)

@@ -36,7 +36,7 @@ LandmarkEvaluation evaluateLandmarks(const std::vector<AnnotatedImage>& images, 
         used[i] = true;
         fe.detected = true;
         const FeaturePoints2D fp = initFeaturePoints(bgr, dets[i], options);
-        fe.eyesFound = fp.eyesFound || fp.keypointsAligned;
+        fe.eyesFound = fp.eyesFound || fp.keypointsAligned || fp.landmarkNet;
         fe.confidence = fp.confidence;
         for (size_t k = 0; k < truth.size(); ++k) fe.pointError.push_back(cv::norm(fp.points[k] - truth[k]) / iod);
         break;

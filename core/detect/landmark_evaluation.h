@@ -16,7 +16,7 @@ struct FaceEvaluation {
   cv::Rect truthBox;
   bool detected = false;
   bool frontal = false;            // nose tip within 10% of the IOD of the eyes' midpoint (x)
-  bool eyesFound = false;
+  bool eyesFound = false;         // image evidence placed the eyes (eye cascade, keypoints or the landmark network)
   std::vector<double> pointError;  // 16, normalised by IOD (only if detected)
   std::vector<float> confidence;   // 16, initFeaturePoints' confidence (only if detected)
 };
