@@ -21,7 +21,7 @@ constexpr double kBoxShiftY = 0.15;    // crop centre below box centre, in box s
 constexpr double kPointsScale = 1.2;   // crop side / extent of the 68 points
 constexpr double kPointsShiftY = 0.1;  // crop centre below the points' middle, in extents
 // Mirror disagreement (in eye distances) at which a point's confidence is 0.5. Set a priori
-// at half the goal of 10 %; on the training faces points above 0.5 err 4.8 %, below 6.6 %.
+// at half the goal of 10 %; on the training faces points above 0.5 err 4.4 %, below 5.3 %.
 constexpr double kHalfConfidence = 0.05;
 
 LandmarkNet68* threadNet() {

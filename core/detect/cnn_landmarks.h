@@ -8,9 +8,10 @@
 //   2. the network on the crop, and on its mirror image (the mirrored result renumbered),
 //      averaged: the two disagree most where the network is unsure, which gives each
 //      point its confidence;
-//   3. optionally (off by default) a second pass on a square re-cropped around the first pass's 68 points,
-//      which removes most of the dependence on the detector's box.
-// Crop factors were chosen on dlib's training faces (docs/detection.md).
+//   3. optionally (off by default) a second pass on a square re-cropped around the first
+//      pass's 68 points, to depend less on the detector's box;
+//   4. per-point offsets (cnn_point_offsets.h) on the 16 feature points.
+// Crop factors and offsets were chosen on dlib's training faces (docs/detection.md).
 
 #include <optional>
 #include <vector>
@@ -25,7 +26,7 @@ namespace fc {
 struct CnnLandmarkOptions {
   bool mirror = true;      // also run the mirrored crop (average + confidence); 2× the cost
   // Re-crop on the first pass's points and run again. Off by default: with the offsets in
-  // place it bought 0.1 % of the eye distance on dlib's training faces for twice the time.
+  // place, dlib's training faces measured 4.6 % with it against 4.5 % without, for twice the time.
   bool secondPass = false;
   // Move the 16 points by the per-point offsets calibrated on dlib's training faces
   // (cnn_point_offsets.h), when that file is there.
