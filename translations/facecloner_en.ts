@@ -786,6 +786,13 @@ Discard deletes the autosave. Later asks again at the next start.</source>
 </context>
 <context>
     <name>fc::ui::RigWorkspace</name>
+    <message numerus="yes">
+        <source>Preparing the deformation of %n vertices…</source>
+        <translation>
+            <numerusform>Preparing the deformation of %n vertex…</numerusform>
+            <numerusform>Preparing the deformation of %n vertices…</numerusform>
+        </translation>
+    </message>
     <message>
         <source>Select a cluster to paint with first.</source>
         <translation type="unfinished"></translation>

@@ -363,6 +363,18 @@ yaw %3°  pitch %4°  roll %5°</source>
 <context>
     <name>fc::ui::MainWindow</name>
     <message>
+        <source>Preparing the deformation of %1…</source>
+        <translation>%1 변형 준비 중…</translation>
+    </message>
+    <message>
+        <source>Preparing the view of %1…</source>
+        <translation>%1 보기 준비 중…</translation>
+    </message>
+    <message>
+        <source> · showing a %1-triangle preview of %2 triangles</source>
+        <translation> · 삼각형 %2개 중 %1개로 된 미리보기 표시 중</translation>
+    </message>
+    <message>
         <source>Could not open %1: %2.</source>
         <translation>%1 파일을 열 수 없습니다: %2.</translation>
     </message>
@@ -786,6 +798,12 @@ Discard deletes the autosave. Later asks again at the next start.</source>
 </context>
 <context>
     <name>fc::ui::RigWorkspace</name>
+    <message numerus="yes">
+        <source>Preparing the deformation of %n vertices…</source>
+        <translation>
+            <numerusform>정점 %n개의 변형 준비 중…</numerusform>
+        </translation>
+    </message>
     <message>
         <source>Select a cluster to paint with first.</source>
         <translation>먼저 칠할 클러스터를 선택하세요.</translation>

@@ -9,6 +9,7 @@
 #include "core/clone/atomic_write.h"
 #include "core/clone/clone_pipeline.h"
 #include "core/clone/clone_progress.h"
+#include "core/clone/input_fingerprint.h"
 #include "core/clone/clone_recorder.h"
 #include "core/clone/image_sequence_source.h"
 #include "core/clone/soak.h"
@@ -153,6 +154,22 @@ nlohmann::json outputOptions(const Args& a, const std::string& source, const std
           {"calibration", calibration}};
 }
 
+// The files behind the options, as they are now: a resume also refuses when one of them
+// changed (same name, other content), since the frames on disk were made from the old one.
+nlohmann::json inputFingerprints(const std::string& source, const std::optional<std::string>& rigPath) {
+  nlohmann::json j;
+  if (fs::exists(source)) j["source"] = fileFingerprint(source);
+  if (rigPath) {
+    j["rig"] = fileFingerprint(*rigPath, 0);  // the whole rig: its content is what is resumed
+    try {
+      j["rig mesh"] = fileFingerprint(resolveRigMeshPath(readRig(*rigPath), *rigPath));
+    } catch (const std::exception&) {
+      // An unreadable rig fails below with its own message.
+    }
+  }
+  return j;
+}
+
 fs::path meshPath(const fs::path& out, int index, const std::string& ext) {
   char name[64];
   std::snprintf(name, sizeof name, "frame_%05d.%s", index, ext.c_str());
@@ -195,6 +212,7 @@ int runClone(const std::vector<std::string>& argv) {
   s.retarget.mirror = a.has("--mirror");
   const int calibration = int(a.number("--calibration", 10));
   const nlohmann::json options = outputOptions(a, sourceSpec, meshes, tracker, s, calibration);
+  const nlohmann::json inputs = inputFingerprints(sourceSpec, a.value("--rig"));
 
   // --resume: the manifest says how many frames are already on disk, for which options.
   const fs::path progressPath = out / "progress.json";
@@ -205,6 +223,10 @@ int runClone(const std::vector<std::string>& argv) {
     if (prev->options != options)
       throw UsageError("--resume: the options differ from the interrupted run's (" + prev->options.dump() +
                        "); give the same ones, or drop --resume to start again");
+    // Manifests of earlier builds have no fingerprints: nothing to compare them with.
+    if (const std::string changed = firstChangedInput(prev->inputs, inputs); !prev->inputs.is_null() && !changed.empty())
+      throw UsageError("--resume: the " + changed + " changed since the interrupted run (size, modification time or " +
+                       "content); its frames on disk were made from the old one. Drop --resume to start again");
     if (prev->finished) {
       std::cout << "already complete: " << prev->completeFrames << " frames in " << out.string() << "\n";
       return kExitOk;
@@ -243,6 +265,7 @@ int runClone(const std::vector<std::string>& argv) {
                                    {"derivative_cutoff_hz", s.filter.derivativeCutoffHz}}}});
   CloneProgress manifest;
   manifest.options = options;
+  manifest.inputs = inputs;
   manifest.completeFrames = done;
   if (!resume) writeCloneProgress(progressPath, manifest);
   Figures fig;

@@ -18,6 +18,7 @@ fc_core_module(clone
   clone_evaluation.cpp
   clone_recorder.cpp
   atomic_write.cpp
+  input_fingerprint.cpp
   clone_progress.cpp
   soak.cpp)
 target_link_libraries(fc_clone PUBLIC fc_track fc_detect fc_synth fc_rig fc_features fc_pose fc_mesh

@@ -1,15 +1,12 @@
 #pragma once
-// Whole-file writes that a crash or a kill cannot leave half-done: the bytes go to a
-// temporary file next to the target, which is then renamed over it (rename is atomic on
-// one POSIX filesystem), so a reader sees the old file or the new one, never a torn one.
+// The clean-up side of the clone run's atomic writes. The writes themselves are
+// core/mesh/atomic_file.h (temporary, fsync, rename, fsync of the folder), re-exported here.
+#include "core/mesh/atomic_file.h"
 
 #include <filesystem>
 #include <string>
 
 namespace fc {
-
-// Throws std::runtime_error naming the path if the data cannot be written.
-void writeFileAtomically(const std::filesystem::path& path, const std::string& bytes);
 
 // Temporary files a clone run's writes (this one or saveAvatarMesh) leave behind when killed
 // mid-write: ".tmp-<digits>-" followed by frame_*, anim.* or progress.json, directly in `dir`;

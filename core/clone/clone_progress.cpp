@@ -10,6 +10,7 @@ namespace fc {
 void writeCloneProgress(const std::filesystem::path& file, const CloneProgress& p) {
   const nlohmann::json j = {{"version", 1},
                             {"options", p.options},
+                            {"inputs", p.inputs},
                             {"complete_frames", p.completeFrames},
                             {"last_index", p.lastIndex},
                             {"finished", p.finished},
@@ -26,6 +27,7 @@ std::optional<CloneProgress> readCloneProgress(const std::filesystem::path& file
   try {
     CloneProgress p;
     p.options = j.at("options");
+    p.inputs = j.value("inputs", nlohmann::json());  // absent in manifests of earlier builds
     p.completeFrames = j.at("complete_frames").get<long>();
     p.lastIndex = j.at("last_index").get<int>();
     p.finished = j.at("finished").get<bool>();

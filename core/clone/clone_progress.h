@@ -13,6 +13,7 @@ namespace fc {
 
 struct CloneProgress {
   nlohmann::json options;    // what determines the output (source, rig, settings): a resume must match
+  nlohmann::json inputs;     // fingerprints of the files the options name (input_fingerprint.h): these too
   long completeFrames = 0;   // frames written, in delivery order
   int lastIndex = -1;        // source index of the last frame written
   bool finished = false;     // the run ended and anim.json / anim.csv are in place

@@ -76,7 +76,7 @@ void CloneRecorder::finish(const nlohmann::json& summary) {
   if (csv_.is_open()) {
     csv_.close();
     if (!csv_) throw std::runtime_error("write failed (disk full?): " + partialCsvPath().string());
-    std::filesystem::rename(partialCsvPath(), csvPath_);
+    commitFile(partialCsvPath(), csvPath_);  // synced and renamed like every other output
   }
 }
 

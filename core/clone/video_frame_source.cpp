@@ -3,6 +3,9 @@
 #include <opencv2/imgproc.hpp>
 
 #include <algorithm>
+#include <cstdlib>
+#include <fstream>
+#include <string>
 #include <sstream>
 #include <thread>
 
@@ -17,6 +20,22 @@ cv::Mat toBgr(const cv::Mat& m) {
   return out;
 }
 
+// Whether FFmpeg (OpenCV's file backend) reads the frame count from the container or makes it
+// up from duration × frame rate, which for Matroska/WebM, streams and variable-rate video is
+// an estimate, so ending "early" proves nothing. Exact: AVI (its header and index count the
+// frames) and MP4/QuickTime (the sample table does, variable rate or not; a file cut before
+// its sample table does not open at all). Decided from the file's first bytes, not its name.
+bool containerCountsFrames(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  char head[12] = {};
+  if (!in.read(head, sizeof head)) return false;
+  const std::string h(head, sizeof head);
+  const bool avi = h.compare(0, 4, "RIFF") == 0 && h.compare(8, 4, "AVI ") == 0;
+  const std::string box = h.substr(4, 4);
+  const bool isoMedia = box == "ftyp" || box == "moov" || box == "mdat" || box == "wide" || box == "free";
+  return avi || isoMedia;
+}
+
 }  // namespace
 
 VideoFileSource::VideoFileSource(const std::filesystem::path& path) : path_(path) {
@@ -27,15 +46,16 @@ VideoFileSource::VideoFileSource(const std::filesystem::path& path) : path_(path
   if (f > 0 && f < 1000) fps_ = f;
   const double n = cap_.get(cv::CAP_PROP_FRAME_COUNT);
   if (n > 0) count_ = int(n);
+  countIsExact_ = containerCountsFrames(path);
 }
 
 std::optional<SourceFrame> VideoFileSource::next() {
   cv::Mat m;
   if (!cap_.read(m) || m.empty()) {
-    // The container's header says how many frames there are. Ending well short of that is a
-    // cut or damaged file, and a run on it must not look complete. One frame of slack: some
-    // containers only estimate the count from duration × rate.
-    if (count_ > 0 && next_ < count_ - 1) {
+    // The container says how many frames there are. Ending well short of that is a cut or
+    // damaged file, and a run on it must not look complete. Only where the count is the
+    // container's own (containerCountsFrames); one frame of slack for writers that round.
+    if (countIsExact_ && count_ > 0 && next_ < count_ - 1) {
       std::ostringstream s;
       s << "video " << path_.string() << " ended after " << next_ << " of the " << count_
         << " frames its header announces: the file is truncated or damaged";
@@ -70,7 +90,16 @@ std::vector<int> listV4l2Devices() {
   return out;
 }
 
+void boundCameraReads() {
+  // OpenCV 4.6's V4L2 backend waits in select() for up to OPENCV_VIDEOIO_V4L_SELECT_TIMEOUT
+  // seconds (default 10) per read, read once, at its first read in the process: a hung camera
+  // would hold next() — and interrupt(), which is only looked at between reads — that long.
+  // A user's own setting wins.
+  ::setenv("OPENCV_VIDEOIO_V4L_SELECT_TIMEOUT", std::to_string(kCameraReadTimeoutMs / 1000).c_str(), 0);
+}
+
 CameraSource::CameraSource(int device, int width, int height) : device_(device) {
+  boundCameraReads();
   const auto devices = listV4l2Devices();
   auto fail = [&](const std::string& why) {
     std::ostringstream s;
@@ -88,6 +117,9 @@ CameraSource::CameraSource(int device, int width, int height) : device_(device) 
     fail("/dev/video" + std::to_string(device) + " does not exist");
   if (!cap_.open(device, cv::CAP_V4L2) || !cap_.isOpened())
     fail("/dev/video" + std::to_string(device) + " could not be opened through V4L2");
+  // Later OpenCV releases take the bound as a property of the V4L2 capture too; 4.6 ignores
+  // it there (false), the environment above covers it.
+  cap_.set(cv::CAP_PROP_READ_TIMEOUT_MSEC, kCameraReadTimeoutMs);
   cap_.set(cv::CAP_PROP_FRAME_WIDTH, width);
   cap_.set(cv::CAP_PROP_FRAME_HEIGHT, height);
   const double f = cap_.get(cv::CAP_PROP_FPS);
@@ -98,12 +130,15 @@ CameraSource::CameraSource(int device, int width, int height) : device_(device) 
 std::optional<SourceFrame> CameraSource::next() {
   cv::Mat m;
   // A USB camera may miss a frame or two; one that delivers nothing for kRetries reads in a
-  // row (about a second at 30 fps, V4L2 reads block for up to a frame time) is gone.
+  // row (about a second at 30 fps) or for kGoneAfter (a read that hangs returns after
+  // kCameraReadTimeoutMs) is gone.
   constexpr int kRetries = 30;
+  constexpr auto kGoneAfter = std::chrono::milliseconds(3 * kCameraReadTimeoutMs);
   int failures = 0;
+  const auto firstTry = std::chrono::steady_clock::now();
   while (!cap_.read(m) || m.empty()) {
     if (interrupted_) return std::nullopt;
-    if (++failures >= kRetries) {
+    if (++failures >= kRetries || std::chrono::steady_clock::now() - firstTry > kGoneAfter) {
       std::ostringstream s;
       s << "camera /dev/video" << device_ << " stopped delivering frames after " << next_
         << " frames (unplugged, or taken by another program)";

@@ -15,7 +15,9 @@ namespace fc {
 
 class VideoFileSource final : public FrameSource {
  public:
-  // Throws FrameSourceError if the file is missing or no backend can decode it.
+  // Throws FrameSourceError if the file is missing or no backend can decode it. next() throws
+  // FrameSourceError ("truncated") when an AVI or MP4 ends before the frames it counts; other
+  // containers (Matroska, WebM, streams) only estimate their count, and end quietly.
   explicit VideoFileSource(const std::filesystem::path& path);
   std::optional<SourceFrame> next() override;
   bool live() const override { return false; }
@@ -28,7 +30,16 @@ class VideoFileSource final : public FrameSource {
   cv::VideoCapture cap_;
   double fps_ = 25;
   int count_ = -1, next_ = 0;
+  bool countIsExact_ = false;  // the container counts its frames (AVI, MP4): an early end is a cut
 };
+
+// How long one camera read may block before it returns empty (a hung or unplugged camera),
+// so interrupt() and the "camera stopped" error come within a few seconds. Whole seconds:
+// OpenCV 4.6's V4L2 backend takes its bound in seconds.
+constexpr int kCameraReadTimeoutMs = 1000;
+// Sets that bound for OpenCV's V4L2 backend (before its first read in the process; a value
+// the user put in the environment is kept). CameraSource calls it.
+void boundCameraReads();
 
 // /dev/video* device numbers present on this machine (the V4L2 devices OpenCV can open).
 std::vector<int> listV4l2Devices();

@@ -1,6 +1,7 @@
 #include "core/rig/rig_io.h"
 
 #include "core/features/feature_points.h"
+#include "core/mesh/atomic_file.h"
 #include "core/mesh/load_avatar_mesh.h"
 #include "core/rig/check_rig.h"
 #include "core/rig/rig_error.h"
@@ -221,27 +222,10 @@ std::string rigToText(const Rig& rig) {
 
 void writeRig(const Rig& rig, const std::filesystem::path& path) {
   const std::string text = rigToText(rig);
-  std::random_device rd;
-  const auto dir = path.parent_path();
-  const auto tmp = dir / (".tmp-" + std::to_string(rd()) + "-" + path.filename().string());
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    if (!out) throw RigError("", "cannot write (folder missing or not writable)", path.string());
-    out << text;
-    out.flush();
-    if (!out) {
-      out.close();
-      std::error_code ec;
-      std::filesystem::remove(tmp, ec);
-      throw RigError("", "write failed (disk full?)", path.string());
-    }
-  }
-  std::error_code ec;
-  std::filesystem::rename(tmp, path, ec);
-  if (ec) {
-    std::error_code ec2;
-    std::filesystem::remove(tmp, ec2);
-    throw RigError("", "cannot replace the file: " + ec.message(), path.string());
+  try {
+    writeFileAtomically(path, text);
+  } catch (const AtomicWriteError& e) {
+    throw RigError("", e.reason(), path.string());
   }
 }
 

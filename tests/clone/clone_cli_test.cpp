@@ -2,6 +2,7 @@
 // with SIGKILL, it leaves only whole files (each mesh loads, no anim.json/anim.csv that look
 // finished), and `--resume` then ends with files equal to an uninterrupted run's. A truncated
 // video ends the run with an error, and the frames before the cut are written out.
+#include "core/mesh/builtin_avatars.h"
 #include "core/mesh/load_avatar_mesh.h"
 
 #include "tests/support/run_cli.h"
@@ -191,6 +192,53 @@ TEST_F(CloneCli, ResumeWithOtherOptionsOrNothingToResumeIsRefused) {
   EXPECT_EQ(run(cloneArgs(out) + " --gain 2 --resume", &log), 2) << log;
   EXPECT_NE(log.find("options differ"), std::string::npos) << log;
   EXPECT_EQ(readJson(out / "progress.json").at("complete_frames").get<long>(), 5) << "a refused resume touches nothing";
+}
+
+// The options name the video and the rig; a resume must also find them unchanged, or the
+// frames already on disk (made from the old ones) would be continued from different input.
+TEST_F(CloneCli, ResumeAfterTheVideoOrTheRigChangedIsRefused) {
+  const fs::path movie = root_ / "movie.avi";
+  fs::copy_file(kMovie, movie);
+  const fs::path rig = root_ / "face.rig.json";
+  std::string log;
+  ASSERT_EQ(run("rig init " + builtinAvatarPath().string() + " -o " + rig.string(), &log), 0) << log;
+  const fs::path out = root_ / "stopped";
+  const std::string args = "clone " + movie.string() + " --out " + out.string() + " --meshes obj --rig " + rig.string();
+  EXPECT_EQ(run(args + " --stop-after 5", &log), 1) << log;
+  const nlohmann::json inputs = readJson(out / "progress.json").at("inputs");
+  EXPECT_TRUE(inputs.contains("source") && inputs.contains("rig") && inputs.contains("rig mesh")) << inputs.dump();
+
+  // The video re-written under its name: same size, other bytes near the start.
+  std::string bytes;
+  {
+    std::ifstream in(movie, std::ios::binary);
+    bytes.assign((std::istreambuf_iterator<char>(in)), {});
+  }
+  const std::string original = bytes;
+  bytes[bytes.size() / 3] ^= 0x20;
+  std::ofstream(movie, std::ios::binary) << bytes;
+  EXPECT_EQ(run(args + " --resume", &log), 2) << log;
+  EXPECT_NE(log.find("source " + movie.string() + " changed"), std::string::npos) << log;
+  EXPECT_EQ(readJson(out / "progress.json").at("complete_frames").get<long>(), 5) << "a refused resume touches nothing";
+
+  // The video back, its time too; then the rig edited (one width changed, same size or not).
+  std::ofstream(movie, std::ios::binary) << original;
+  fs::last_write_time(movie, fs::last_write_time(movie) - std::chrono::hours(1));  // a change of time alone counts too
+  EXPECT_EQ(run(args + " --resume", &log), 2) << log;
+  EXPECT_NE(log.find("changed"), std::string::npos) << log;
+  EXPECT_EQ(run(args + " --stop-after 5", &log), 1) << log;  // a fresh run over the restored video
+  std::string rigText;
+  {
+    std::ifstream in(rig);
+    rigText.assign((std::istreambuf_iterator<char>(in)), {});
+  }
+  const size_t sigma = rigText.find("\"sigma\"");
+  ASSERT_NE(sigma, std::string::npos);
+  const size_t digit = rigText.find_first_of("123456789", sigma);
+  rigText[digit] = rigText[digit] == '9' ? '8' : char(rigText[digit] + 1);
+  std::ofstream(rig) << rigText;
+  EXPECT_EQ(run(args + " --resume", &log), 2) << log;
+  EXPECT_NE(log.find("rig " + rig.string() + " changed"), std::string::npos) << log;
 }
 
 TEST_F(CloneCli, TruncatedVideoEndsWithAnErrorAndTheFramesBeforeTheCut) {

@@ -12,6 +12,9 @@
 #include <opencv2/videoio.hpp>
 
 #include <condition_variable>
+#include <cstdint>
+#include <cstdlib>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <mutex>
@@ -147,6 +150,20 @@ TEST(SourceFailure, CameraThatHangsKeepsThePipelineWaitingAndStopStillReturns) {
   EXPECT_EQ(p->stats().captured, 5);
 }
 
+// A hung V4L2 read returns after kCameraReadTimeoutMs instead of OpenCV's 10 s: CameraSource
+// bounds the backend's select() through its environment setting, keeping a user's own value.
+// (No camera here: the bound is set before the device is looked for.)
+TEST(SourceFailure, CameraReadsAreBoundedBeforeTheFirstRead) {
+  ::unsetenv("OPENCV_VIDEOIO_V4L_SELECT_TIMEOUT");
+  EXPECT_THROW(CameraSource(97), FrameSourceError);
+  const char* v = std::getenv("OPENCV_VIDEOIO_V4L_SELECT_TIMEOUT");
+  ASSERT_NE(v, nullptr);
+  EXPECT_EQ(std::atoi(v) * 1000, kCameraReadTimeoutMs);
+  ::setenv("OPENCV_VIDEOIO_V4L_SELECT_TIMEOUT", "4", 1);
+  boundCameraReads();
+  EXPECT_STREQ(std::getenv("OPENCV_VIDEOIO_V4L_SELECT_TIMEOUT"), "4");
+}
+
 TEST(SourceFailure, ZeroSizeFramesAreSkippedAndCounted) {
   DrawnFace fx;
   const Frames fr = turning(fx, 24);
@@ -271,6 +288,82 @@ TEST_F(TruncatedVideo, PipelineOnACutFileReportsTheCutAndDeliversTheFramesBefore
     EXPECT_EQ(got[i].index, int(i));
     EXPECT_EQ(got[i].positions.rows(), fx.mesh.vertexCount());
   }
+}
+
+// Matroska counts no frames: OpenCV's count for it is duration × rate, an estimate that a
+// variable frame rate (or a muxer's rounding) puts above the real number. Such a file must
+// read to its end without a "truncated" error. Simulated exactly: an intact MKV from
+// OpenCV's FFmpeg writer with its Duration element doubled.
+TEST(SourceFailure, MatroskaWhoseCountIsAnOverestimateEndsWithoutError) {
+  const fs::path dir = fs::temp_directory_path() / ("fc_mkv_" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  const fs::path mkv = dir / "clip.mkv";
+  constexpr int kFrames = 40;
+  {
+    cv::VideoWriter w(mkv.string(), cv::CAP_FFMPEG, cv::VideoWriter::fourcc('M', 'J', 'P', 'G'), 25, cv::Size(160, 120));
+    if (!w.isOpened()) GTEST_SKIP() << "no FFmpeg Matroska writer in this OpenCV";
+    for (int i = 0; i < kFrames; ++i) {
+      cv::Mat im(120, 160, CV_8UC3, cv::Scalar(40, 80, 120));
+      cv::circle(im, {20 + 3 * i, 60}, 12, cv::Scalar(250, 250, 250), -1);
+      w.write(im);
+    }
+  }
+  std::string bytes;
+  {
+    std::ifstream in(mkv, std::ios::binary);
+    bytes.assign((std::istreambuf_iterator<char>(in)), {});
+  }
+  // Segment Info's Duration: EBML id 0x4489, then a one-byte size (0x84 float, 0x88 double), big-endian.
+  size_t at = bytes.find("\x44\x89");
+  ASSERT_NE(at, std::string::npos) << "no Duration element";
+  const unsigned char size = static_cast<unsigned char>(bytes[at + 2]);
+  ASSERT_TRUE(size == 0x84 || size == 0x88) << int(size);
+  char* v = &bytes[at + 3];
+  if (size == 0x88) {
+    uint64_t u = 0;
+    for (int k = 0; k < 8; ++k) u = (u << 8) | static_cast<unsigned char>(v[k]);
+    double d;
+    std::memcpy(&d, &u, 8);
+    d *= 2;
+    std::memcpy(&u, &d, 8);
+    for (int k = 7; k >= 0; --k, u >>= 8) v[k] = char(u & 0xff);
+  } else {
+    uint32_t u = 0;
+    for (int k = 0; k < 4; ++k) u = (u << 8) | static_cast<unsigned char>(v[k]);
+    float f;
+    std::memcpy(&f, &u, 4);
+    f *= 2;
+    std::memcpy(&u, &f, 4);
+    for (int k = 3; k >= 0; --k, u >>= 8) v[k] = char(u & 0xff);
+  }
+  const fs::path longer = dir / "longer.mkv";
+  std::ofstream(longer, std::ios::binary) << bytes;
+
+  VideoFileSource s(longer);
+  ASSERT_GT(s.frameCount(), kFrames + 10) << "the doubled duration should inflate OpenCV's estimate";
+  int n = 0;
+  EXPECT_NO_THROW({
+    while (s.next()) ++n;
+  });
+  EXPECT_EQ(n, kFrames);
+
+  // The intact file reads to its end too, and a cut one ends without a crash.
+  VideoFileSource whole(mkv);
+  n = 0;
+  EXPECT_NO_THROW({
+    while (whole.next()) ++n;
+  });
+  EXPECT_EQ(n, kFrames);
+  std::ofstream(dir / "cut.mkv", std::ios::binary) << bytes.substr(0, bytes.size() / 2);
+  try {
+    VideoFileSource cut(dir / "cut.mkv");
+    n = 0;
+    while (cut.next()) ++n;
+    EXPECT_LT(n, kFrames);
+  } catch (const FrameSourceError& e) {
+    SUCCEED() << e.what();
+  }
+  fs::remove_all(dir);
 }
 
 TEST(SourceFailure, EmptyAndGarbageVideoFilesAreRefusedAtOpen) {

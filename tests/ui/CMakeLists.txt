@@ -17,6 +17,9 @@ fc_add_gui_test(fc_rig_authoring_test rig_authoring_test.cpp gui_test_util.cpp)
 # Backups, autosave, recovery after a killed studio, big-mesh loading (docs/reliability.md).
 fc_add_gui_test(fc_studio_reliability_test reliability_test.cpp gui_test_util.cpp)
 set_tests_properties(fc_studio_reliability_test PROPERTIES TIMEOUT 300)
+# A big mesh opens without freezing the GUI thread: longest heartbeat gap, preview, picking.
+fc_add_gui_test(fc_big_mesh_test big_mesh_test.cpp gui_test_util.cpp)
+set_tests_properties(fc_big_mesh_test PROPERTIES TIMEOUT 300)
 
 # Not a test: writes the screenshots in docs/images (see the file's header).
 add_executable(fc_docs_screenshots docs_screenshots.cpp)

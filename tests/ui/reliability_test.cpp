@@ -31,6 +31,7 @@
 #include <QDir>
 #include <QElapsedTimer>
 #include <QFile>
+#include <QMessageBox>
 #include <QProcess>
 #include <QProgressDialog>
 #include <QPushButton>
@@ -247,6 +248,62 @@ class ReliabilityTest : public QObject {
     QTRY_VERIFY(declined);  // the usual start goes on
     QVERIFY(!QFile::exists(orphan));
     QVERIFY(findRecoverableRigs().isEmpty());
+  }
+
+  // Recover whose load does not end with the rig open (its mesh is gone; the user cancels the
+  // load) must go on with the usual start — in the studio the default avatar and the demo —
+  // instead of leaving a window without an avatar. The autosave stays for the next launch.
+  void recoveryThatFailsFallsBackToTheUsualStart() {
+    const QString orphan = QDir(autosaveFolder()).filePath("orphan-gone.rig.json");
+    Rig r = doc()->rig();
+    r.mesh.path = "/nonexistent/fc-gone/face.obj";
+    writeRig(r, orphan.toStdString());
+    QSignalSpy loaded(w_, &MainWindow::avatarLoaded);
+    bool fellBack = false;
+    w_->offerRecovery([&] {
+      fellBack = true;
+      w_->openAvatar(defaultAvatar());
+    });
+    auto* box = w_->findChild<RecoveryDialog*>("recoveryDialog");
+    QVERIFY(box && box->isVisible());
+    QTest::mouseClick(box->findChild<QPushButton*>("recoverButton"), Qt::LeftButton);
+    QTRY_VERIFY_WITH_TIMEOUT(fellBack, 30000);
+    QVERIFY(loaded.wait(30000));
+    QCOMPARE(w_->avatar()->vertexCount(), 468);
+    if (auto* err = w_->findChild<QMessageBox*>("rigLoadErrorBox")) err->close();
+    QVERIFY2(QFile::exists(orphan), "the autosave is kept: offered again at the next launch");
+    QFile::remove(orphan);
+  }
+
+  void cancelledRecoveryFallsBackToTheUsualStart() {
+    // A rig of the big mesh, so that its load lasts long enough to be cancelled.
+    const QString big = bigMesh();
+    const AvatarMesh mesh = loadAvatarMesh(big.toStdString());
+    Rig r;
+    QVERIFY(RigDocument::freshRig(mesh, mesh.positions(), big, &r, nullptr));
+    const QString orphan = QDir(autosaveFolder()).filePath("orphan-big.rig.json");
+    writeRig(r, orphan.toStdString());
+    w_->loader()->setShowDelay(0);
+    QSignalSpy loaded(w_, &MainWindow::avatarLoaded);
+    bool fellBack = false;
+    w_->offerRecovery([&] {
+      fellBack = true;
+      w_->openAvatar(defaultAvatar());
+    });
+    auto* box = w_->findChild<RecoveryDialog*>("recoveryDialog");
+    QVERIFY(box && box->isVisible());
+    QTest::mouseClick(box->findChild<QPushButton*>("recoverButton"), Qt::LeftButton);
+    QProgressDialog* dialog = w_->loader()->progressDialog();
+    QVERIFY(dialog->isVisible());
+    QVERIFY(!fellBack);
+    QTest::mouseClick(dialog->findChild<QPushButton*>(), Qt::LeftButton);
+    w_->loader()->setShowDelay(400);
+    QVERIFY2(fellBack, "Cancel goes on with the usual start at once");
+    QVERIFY(loaded.wait(30000));
+    QCOMPARE(w_->avatar()->vertexCount(), 468);
+    QThreadPool::globalInstance()->waitForDone(600000);  // the abandoned read
+    QVERIFY(QFile::exists(orphan));
+    QFile::remove(orphan);
   }
 
   void cleanCloseLeavesNoAutosave() {

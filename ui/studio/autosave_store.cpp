@@ -24,6 +24,7 @@ QString rigPath(const QString& folder, const QString& id) { return folder + "/" 
 QString infoPath(const QString& folder, const QString& id) { return folder + "/" + id + ".info.json"; }
 
 bool saveAtomically(const QString& path, const QByteArray& bytes, QString* error) {
+  // QSaveFile, not core's writeFileAtomically: see file_backup.cpp.
   QSaveFile f(path);
   if (f.open(QIODevice::WriteOnly) && f.write(bytes) == bytes.size() && f.commit()) return true;
   if (error) *error = f.errorString();

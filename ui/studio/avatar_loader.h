@@ -20,6 +20,10 @@
 class QProgressDialog;
 class QWidget;
 
+namespace fc {
+class RbfDeformer;
+}
+
 namespace fc::ui {
 
 struct RecoverableRig;
@@ -36,10 +40,14 @@ struct AvatarLoadResult {
   bool cancelled = false;
   double loadMs = 0;   // reading the file
   double prepareMs = 0;  // hash, landmarks, K-means
-  double viewMs = 0;     // PreparedAvatar (polydata, mesh copies)
+  double viewMs = 0;     // PreparedAvatar (polydata, mesh copies, the preview of a big mesh)
+  double deformerMs = 0; // the RBF weights of the rig
   double jobMs = 0;      // the whole job on the worker, from its start to its return
   std::shared_ptr<RecoverableRig> recovery;  // set when this loads an autosave
   std::shared_ptr<PreparedAvatar> view;      // the view's polydata and mesh copies, made on the worker
+  // Also made on the worker, so the GUI thread's share of an open is O(1) in the mesh size:
+  std::shared_ptr<const Positions> rest;     // the mesh's positions (the document's rest shape)
+  std::shared_ptr<const RbfDeformer> deformer;  // the rig's weights (null when it cannot deform)
 };
 
 // What a job may do besides returning: say which stage it is in (fraction < 0: unknown) and

@@ -11,6 +11,7 @@
 #include <vtkPoints.h>
 
 #include <algorithm>
+#include <atomic>
 #include <vtkPolyData.h>
 #include <vtkPolyDataMapper.h>
 #include <vtkProperty.h>
@@ -27,11 +28,24 @@ AvatarView::AvatarView(QWidget* parent) : VtkOpenGLWidget(parent) {
 
 AvatarView::~AvatarView() = default;
 
+namespace {
+std::atomic<int> previewAbove{kPreviewAboveTriangles};
+}
+
+int PreparedAvatar::previewThreshold() { return previewAbove; }
+void PreparedAvatar::setPreviewThreshold(int faces) { previewAbove = faces; }
+
 std::shared_ptr<PreparedAvatar> PreparedAvatar::make(const AvatarMesh& mesh) {
   auto p = std::make_shared<PreparedAvatar>();
-  p->posed = std::make_unique<AvatarMesh>(mesh);
   p->rest = std::make_unique<AvatarMesh>(mesh);
   p->poly = makeAvatarPolyData(mesh);
+  if (mesh.faceCount() > previewThreshold()) {
+    // The full polydata is only the decimator's input; the preview replaces it (memory too).
+    p->preview = std::make_shared<DisplayProxy>(makeDisplayProxy(mesh, p->poly));
+    p->poly = p->preview->poly;
+  } else {
+    p->posed = std::make_unique<AvatarMesh>(mesh);
+  }
   return p;
 }
 
@@ -42,6 +56,15 @@ void AvatarView::setAvatar(const AvatarMesh& mesh, PreparedAvatar&& prepared) {
   posed_ = std::move(prepared.posed);
   rest_ = std::move(prepared.rest);
   poly_ = std::move(prepared.poly);
+  displayToFull_.clear();
+  previewTriangles_.clear();
+  fullTriangles_ = mesh.faceCount();
+  fullPosed_.resize(0, 3);
+  deformed_ = false;
+  if (prepared.preview) {
+    displayToFull_ = std::move(prepared.preview->fullVertex);
+    previewTriangles_ = std::move(prepared.preview->triangles);
+  }
   auto mapper = vtkSmartPointer<vtkPolyDataMapper>::New();
   mapper->SetInputData(poly_);
   actor_ = vtkSmartPointer<vtkActor>::New();
@@ -61,14 +84,65 @@ void AvatarView::setAvatar(const AvatarMesh& mesh, PreparedAvatar&& prepared) {
   resetCamera();
 }
 
+int AvatarView::vertexCount() const { return rest_ ? rest_->vertexCount() : 0; }
+
+int AvatarView::drawnTriangles() const { return poly_ ? int(poly_->GetNumberOfPolys()) : 0; }
+
+Eigen::Vector3d AvatarView::vertexPosition(int v) const {
+  if (isPreview()) {
+    if (deformed_) return fullPosed_.row(v).transpose().cast<double>();
+    const auto& q = rest_->mesh.point(TriMesh::VertexHandle(v));
+    return {q[0], q[1], q[2]};
+  }
+  double p[3];
+  poly_->GetPoint(v, p);
+  return {p[0], p[1], p[2]};
+}
+
+void AvatarView::gatherIntoPreview(const float* xyz, const float* normals) {
+  auto* pts = vtkFloatArray::SafeDownCast(poly_->GetPoints()->GetData());
+  auto* nrm = vtkFloatArray::SafeDownCast(poly_->GetPointData()->GetNormals());
+  float* p = pts->GetPointer(0);
+  float* n = nrm->GetPointer(0);
+  for (size_t i = 0; i < displayToFull_.size(); ++i) {
+    const size_t v = size_t(displayToFull_[i]);
+    std::copy(xyz + 3 * v, xyz + 3 * v + 3, p + 3 * i);
+    if (normals) std::copy(normals + 3 * v, normals + 3 * v + 3, n + 3 * i);
+  }
+  // Without the full mesh's normals (a deformed frame) the preview computes its own.
+  if (!normals) triangleSoupNormals(p, int(displayToFull_.size()), previewTriangles_, n);
+  pts->Modified();
+  nrm->Modified();
+  poly_->GetPoints()->Modified();
+  poly_->Modified();
+  requestRender();
+}
+
 void AvatarView::updateAvatarPositions(const AvatarMesh& mesh) {
   if (!poly_) return;
+  if (isPreview()) {
+    static_assert(sizeof(TriMesh::Point) == 3 * sizeof(float), "packed points");
+    if (&mesh == rest_.get()) {
+      deformed_ = false;
+    } else {
+      fullPosed_ = mesh.positions().cast<float>();
+      deformed_ = true;
+    }
+    gatherIntoPreview(&mesh.mesh.point(TriMesh::VertexHandle(0))[0], &mesh.mesh.normal(TriMesh::VertexHandle(0))[0]);
+    return;
+  }
   updateAvatarPoints(poly_, mesh);
   poly_->Modified();
   requestRender();
 }
 
 void AvatarView::updateAvatarPositions(const float* xyz, const float* normals, int n) {
+  if (poly_ && isPreview() && n == vertexCount()) {
+    fullPosed_ = Eigen::Map<const Eigen::Matrix<float, Eigen::Dynamic, 3, Eigen::RowMajor>>(xyz, n, 3);
+    deformed_ = true;
+    gatherIntoPreview(xyz, normals);
+    return;
+  }
   if (!poly_ || poly_->GetNumberOfPoints() != n) return;
   auto* pts = vtkFloatArray::SafeDownCast(poly_->GetPoints()->GetData());
   auto* nrm = vtkFloatArray::SafeDownCast(poly_->GetPointData()->GetNormals());
@@ -83,6 +157,13 @@ void AvatarView::updateAvatarPositions(const float* xyz, const float* normals, i
 }
 
 bool AvatarView::showDeformed(const Eigen::Matrix<float, Eigen::Dynamic, 3, Eigen::RowMajor>& p) {
+  if (isPreview()) {
+    if (p.rows() != vertexCount()) return false;
+    fullPosed_ = p;
+    deformed_ = true;
+    gatherIntoPreview(p.data(), nullptr);  // the preview's own normals: O(preview), not O(mesh)
+    return true;
+  }
   if (!posed_ || p.rows() != posed_->vertexCount()) return false;
   TriMesh& m = posed_->mesh;
   // OpenMesh keeps points as packed Vec3f: copy the frame in, let it recompute normals.

@@ -31,13 +31,22 @@ QRgb heatColour(double v) {
   return qRgb(stops[3].r, stops[3].g, stops[3].b);
 }
 
-std::vector<QRgb> labelColours(const std::vector<int>& labels, int highlighted) {
-  std::vector<QRgb> out(labels.size());
-  for (size_t i = 0; i < labels.size(); ++i) {
-    QColor c = clusterColour(labels[i]);
-    if (highlighted >= -1 && labels[i] != highlighted) c = c.darker(260);  // dim the others
-    out[i] = c.rgb();
+std::vector<QRgb> labelColours(const std::vector<int>& labels, int highlighted, const std::vector<int>& only) {
+  // The colours repeat every 16 clusters: one table entry per cycle position (+ the grey
+  // of -1), made once per call instead of a QColor per vertex.
+  std::array<QRgb, 17> normal, dimmed;
+  for (int k = -1; k < 16; ++k) {
+    const QColor c = clusterColour(k);
+    normal[size_t(k + 1)] = c.rgb();
+    dimmed[size_t(k + 1)] = c.darker(260).rgb();  // the others, when one cluster is highlighted
   }
+  auto colourOf = [&](int label) {
+    const size_t slot = label < 0 ? 0 : size_t(label % 16) + 1;
+    return highlighted >= -1 && label != highlighted ? dimmed[slot] : normal[slot];
+  };
+  const size_t n = only.empty() ? labels.size() : only.size();
+  std::vector<QRgb> out(n);
+  for (size_t i = 0; i < n; ++i) out[i] = colourOf(labels[only.empty() ? i : size_t(only[i])]);
   return out;
 }
 

@@ -11,7 +11,8 @@ namespace fc::ui {
 QColor clusterColour(int cluster);
 // Heat-map colour for an influence value (clamped to [0, 1]): dark blue → red → yellow.
 QRgb heatColour(double value);
-// Per-vertex colours from cluster labels.
-std::vector<QRgb> labelColours(const std::vector<int>& labels, int highlighted = -2);
+// Per-vertex colours from cluster labels; with `only`, for those vertices only (in that
+// order: the points a preview draws). A table lookup per vertex: cheap at millions.
+std::vector<QRgb> labelColours(const std::vector<int>& labels, int highlighted = -2, const std::vector<int>& only = {});
 
 }  // namespace fc::ui

@@ -18,6 +18,11 @@ bool backupExistingFile(const QString& path, QString* error) {
   QFile in(path);
   if (!in.open(QIODevice::ReadOnly))
     return fail(QCoreApplication::translate("fc::ui::FileBackup", "cannot read the previous file (%1)").arg(in.errorString()));
+  // QSaveFile rather than core's writeFileAtomically (core/mesh/atomic_file.h): it is Qt's own
+  // well-kept atomic save (temporary in the same folder, fsync in commit(), rename, the target's
+  // permissions kept, Qt's error strings) and the studio writes through Qt. It does not sync the
+  // folder after the rename: a power loss right after may bring back the previous version of the
+  // file, never an empty or torn one.
   QSaveFile out(backupPathFor(path));
   if (!out.open(QIODevice::WriteOnly))
     return fail(QCoreApplication::translate("fc::ui::FileBackup", "cannot write the backup %1 (%2)")

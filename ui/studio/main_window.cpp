@@ -44,6 +44,17 @@ namespace {
 
 double msSince(const QElapsedTimer& t) { return t.nsecsElapsed() / 1e6; }
 
+// The last step of both loads: the rig's RBF weights, N × K Gaussians (seconds at millions of
+// vertices), so that the GUI thread only installs them. An error is not the load's: the
+// document opens and the workspace says why the test pose is off when the rig changes.
+void prepareDeformer(AvatarLoadResult& r, const LoadControl& control, const QString& file) {
+  QElapsedTimer t;
+  t.start();
+  control.report(QCoreApplication::translate("fc::ui::MainWindow", "Preparing the deformation of %1…").arg(file), -1);
+  r.deformer = RigWorkspace::makeDeformer(*r.rest, *r.rig, nullptr);
+  r.deformerMs = msSince(t);
+}
+
 // Read the mesh, then make its fresh rig (hash, landmarks, K-means) on the same worker: for a
 // multi-million-vertex mesh the K-means alone takes seconds and must not run on the GUI thread.
 AvatarLoadResult loadInBackground(const QString& path, const LoadControl& control) {
@@ -68,6 +79,8 @@ AvatarLoadResult loadInBackground(const QString& path, const LoadControl& contro
     return r;
   }
   t.restart();
+  const QString file = QFileInfo(path).fileName();
+  control.report(QCoreApplication::translate("fc::ui::MainWindow", "Preparing the view of %1…").arg(file), -1);
   r.view = PreparedAvatar::make(*r.mesh);
   r.viewMs = msSince(t);
   if (control.cancelled()) {
@@ -75,14 +88,19 @@ AvatarLoadResult loadInBackground(const QString& path, const LoadControl& contro
     return r;
   }
   t.restart();
-  const QString stage = QCoreApplication::translate("fc::ui::MainWindow", "Clustering %1…").arg(QFileInfo(path).fileName());
+  const QString stage = QCoreApplication::translate("fc::ui::MainWindow", "Clustering %1…").arg(file);
   control.report(stage, 0);
   auto rig = std::make_shared<Rig>();
-  const bool done = RigDocument::freshRig(*r.mesh, r.mesh->positions(), path, rig.get(), &r.warning,
+  r.rest = std::make_shared<const Positions>(r.mesh->positions());
+  const bool done = RigDocument::freshRig(*r.mesh, *r.rest, path, rig.get(), &r.warning,
                                           [&](double f) { control.report(stage, f); }, control.cancel);
   r.prepareMs = msSince(t);
-  if (!done) r.cancelled = true;
-  else r.rig = rig;
+  if (!done) {
+    r.cancelled = true;
+    return r;
+  }
+  r.rig = rig;
+  prepareDeformer(r, control, file);
   return r;
 }
 
@@ -100,7 +118,12 @@ AvatarLoadResult loadRigInBackground(const QString& rigPath, const LoadControl& 
     rig->mesh.path = std::filesystem::absolute(meshPath).string();  // the document keeps absolute paths
     r.path = QString::fromStdString(rig->mesh.path);
     r.rig = rig;
+    QElapsedTimer v;
+    v.start();
     r.view = PreparedAvatar::make(*r.mesh);
+    r.viewMs = msSince(v);
+    r.rest = std::make_shared<const Positions>(r.mesh->positions());
+    prepareDeformer(r, control, QString::fromStdString(meshPath.filename().string()));
   } catch (const std::exception& e) {
     r.mesh.reset();
     r.error = QCoreApplication::translate("fc::ui::MainWindow", "Could not open the rig %1: %2")
@@ -129,6 +152,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   connect(live_, &LiveWorkspace::errorOccurred, this, [this](const QString& m) { showError(tr("Live"), m, "liveErrorBox"); });
 
   meshLabel_ = new QLabel(this);
+  meshLabel_->setObjectName("meshLabel");
   liveStats_ = new QLabel(this);
   liveStats_->setObjectName("liveStatsLabel");
   statusBar()->addPermanentWidget(liveStats_);
@@ -139,6 +163,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   connect(loader_, &AvatarLoader::cancelled, this, [this](const QString& what) {
     statusBar()->showMessage(tr("Opening %1 cancelled; the current avatar is kept.").arg(QFileInfo(what).fileName()), 6000);
     emit loadCancelled(what);
+    runRecoveryFallback();  // a cancelled recovery goes on with the usual start
   });
   autosave_ = new RigAutosave(workspace_->document(), this);
   connect(autosave_, &RigAutosave::failed, this, [this](const QString& m) { statusBar()->showMessage(m, 8000); });
@@ -423,6 +448,7 @@ void MainWindow::offerRecovery(std::function<void()> otherwise) {
     switch (box->choice()) {
       case RecoveryDialog::Recover: {
         const QString file = r->rigFile;
+        recoveryFallback_ = otherwise;
         startLoad(file, [file, r](const LoadControl& c) {
           AvatarLoadResult res = loadRigInBackground(file, c);
           res.recovery = r;  // holds the claim until the document has it
@@ -440,6 +466,13 @@ void MainWindow::offerRecovery(std::function<void()> otherwise) {
     if (otherwise) otherwise();
   });
   box->open();
+}
+
+void MainWindow::runRecoveryFallback() {
+  if (!recoveryFallback_) return;
+  auto fallback = std::move(recoveryFallback_);
+  recoveryFallback_ = nullptr;
+  fallback();
 }
 
 void MainWindow::showError(const QString& title, const QString& text, const char* objectName) {
@@ -550,8 +583,12 @@ void MainWindow::onLoadFinished(const AvatarLoadResult& r) {
       emit avatarLoadFailed(r.path, r.error);
       showError(tr("Open Avatar"), r.error + "\n\n" + tr("The current avatar is kept."), "avatarLoadErrorBox");
     }
-    return;  // a failed recovery keeps its autosave (the claim ends with r): offered again next time
+    // A failed recovery keeps its autosave (the claim ends with r): offered again next time;
+    // meanwhile the usual start goes on.
+    if (r.recovery) runRecoveryFallback();
+    return;
   }
+  recoveryFallback_ = nullptr;  // recovered: the usual start is not wanted
   avatar_ = r.mesh;
   pendingPath_ = r.path;
   QElapsedTimer install;
@@ -561,13 +598,14 @@ void MainWindow::onLoadFinished(const AvatarLoadResult& r) {
   installTimes_.viewMs = msSince(install);
   install.restart();
   RigDocument* doc = workspace_->document();
+  if (r.deformer) workspace_->adoptDeformer(r.deformer, *r.rig);
   if (r.recovery) {
     // The autosave's rig, under the name of the file it was edited from (if any), unsaved.
-    doc->setAvatar(avatar_, *r.rig, r.recovery->originalRigPath);
+    doc->setAvatar(avatar_, *r.rig, r.recovery->originalRigPath, r.rest);
     doc->markModified();
     autosave_->adopt(*r.recovery);
   } else {
-    doc->setAvatar(avatar_, *r.rig, isRig ? QFileInfo(r.rigPath).absoluteFilePath() : QString());
+    doc->setAvatar(avatar_, *r.rig, isRig ? QFileInfo(r.rigPath).absoluteFilePath() : QString(), r.rest);
     RecentFiles().add(isRig ? r.rigPath : r.path);
   }
   installTimes_.documentMs = msSince(install);
@@ -591,6 +629,12 @@ void MainWindow::updateStatus() {
                           .arg(avatar_->vertexCount())
                           .arg(avatar_->faceCount())
                           .arg(avatar_->texturePath.empty() ? tr(" · untextured") : tr(" · textured")));
+  // A big mesh is drawn through a decimated preview (display_proxy.h): say so, and that
+  // editing and deformation still use every vertex.
+  if (view_->isPreview())
+    meshLabel_->setText(meshLabel_->text() + tr(" · showing a %1-triangle preview of %2 triangles")
+                                                 .arg(QLocale().toString(view_->drawnTriangles()),
+                                                      QLocale().toString(view_->fullTriangles())));
 }
 
 void MainWindow::closeEvent(QCloseEvent* e) {

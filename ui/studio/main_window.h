@@ -46,7 +46,8 @@ class MainWindow : public QMainWindow {
 
   // At launch: if an earlier studio left an autosave (it crashed), ask whether to recover it
   // (RecoveryDialog, window-modal, non-blocking). `otherwise` runs when there is nothing to
-  // recover or the user declines, e.g. to open the default avatar.
+  // recover or the user declines, e.g. to open the default avatar; also when the recovery's
+  // load is cancelled or fails, so the studio never sits there without an avatar.
   void offerRecovery(std::function<void()> otherwise);
 
  public slots:
@@ -98,6 +99,8 @@ class MainWindow : public QMainWindow {
   InstallTimes installTimes_;
   RigAutosave* autosave_ = nullptr;
   QString pendingPath_;
+  std::function<void()> recoveryFallback_;  // offerRecovery's `otherwise` while its Recover load runs
+  void runRecoveryFallback();
 
   QMenu* fileMenu_ = nullptr;
   QMenu* builtinMenu_ = nullptr;

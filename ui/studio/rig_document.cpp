@@ -91,11 +91,12 @@ void RigDocument::setAvatar(std::shared_ptr<const AvatarMesh> mesh, const QStrin
   setAvatar(std::move(mesh), r, QString());
 }
 
-void RigDocument::setAvatar(std::shared_ptr<const AvatarMesh> mesh, const Rig& rig, const QString& rigPath) {
+void RigDocument::setAvatar(std::shared_ptr<const AvatarMesh> mesh, const Rig& rig, const QString& rigPath,
+                            std::shared_ptr<const Positions> rest) {
   cancel_ = true;
   watcher_.waitForFinished();
   mesh_ = std::move(mesh);
-  rest_ = mesh_->positions();
+  rest_ = rest && rest->rows() == mesh_->vertexCount() ? std::move(rest) : std::make_shared<Positions>(mesh_->positions());
   rig_ = rig;
   rigPath_ = rigPath;
   undo_.clear();
@@ -150,7 +151,7 @@ void RigDocument::applyOrThrow(Rig candidate, const QString& text, bool recluste
   }
   // Small meshes recluster at once (a few ms); large ones in the background with progress.
   if (mesh_->vertexCount() <= 20000) {
-    reclusterRig(candidate, rest_);
+    reclusterRig(candidate, *rest_);
     push(candidate, text, mergeId);
     return;
   }
@@ -158,7 +159,7 @@ void RigDocument::applyOrThrow(Rig candidate, const QString& text, bool recluste
   emit busyChanged(true);
   auto result = std::make_shared<Rig>(std::move(candidate));
   auto ok = std::make_shared<bool>(false);
-  const Positions* rest = &rest_;
+  const Positions* rest = rest_.get();  // setAvatar waits for this job before replacing it
   watcher_.disconnect(this, nullptr);
   connect(&watcher_, &QFutureWatcher<void>::finished, this, [this, result, ok, text, mergeId] {
     emit busyChanged(false);
@@ -217,8 +218,8 @@ void RigDocument::mirrorFeature(int feature) {
     emit editFailed(tr("Assign %1 first, then mirror it.").arg(QString::fromUtf8(extendedFeaturePoints()[feature].label)));
     return;
   }
-  const SymmetryPlane plane = fitSymmetryPlane(rest_, rig_.correspondences);
-  const Correspondence m = mirrorCorrespondence(rig_.correspondences[k], rest_, plane);
+  const SymmetryPlane plane = fitSymmetryPlane(*rest_, rig_.correspondences);
+  const Correspondence m = mirrorCorrespondence(rig_.correspondences[k], *rest_, plane);
   if (m.feature == feature) return;  // a midline point is its own mirror
   assignFeature(m.feature, m.vertex);
 }
@@ -227,7 +228,7 @@ void RigDocument::setWidthRule(WidthRule rule) {
   if (rule == rig_.widthRule || !mesh_) return;
   Rig r = rig_;
   r.widthRule = rule;
-  if (clusterable(r)) recomputeWidths(r, rest_);
+  if (clusterable(r)) recomputeWidths(r, *rest_);
   apply(r, tr("Width rule: %1").arg(QString::fromUtf8(widthRuleName(rule))), false);
 }
 
@@ -265,7 +266,7 @@ void RigDocument::reassignVertices(const std::vector<int>& vertices, int cluster
   if (!changed) return;
   Rig r = rig_;
   r.setLabels(std::move(labels));
-  recomputeWidths(r, rest_);
+  recomputeWidths(r, *rest_);
   apply(r, tr("Paint %n vertices", nullptr, int(vertices.size())), false);
 }
 

@@ -25,7 +25,9 @@ class RigDocument : public QObject {
   bool hasAvatar() const { return mesh_ != nullptr; }
   const AvatarMesh& mesh() const { return *mesh_; }
   std::shared_ptr<const AvatarMesh> meshPtr() const { return mesh_; }
-  const Positions& rest() const { return rest_; }
+  const Positions& rest() const { return *rest_; }
+  // Shared so background jobs (the deformer's weights) keep it while the avatar changes.
+  std::shared_ptr<const Positions> restPtr() const { return rest_; }
   const Rig& rig() const { return rig_; }
   QString rigPath() const { return rigPath_; }
   QUndoStack* undoStack() { return &undo_; }
@@ -36,7 +38,10 @@ class RigDocument : public QObject {
   // there is one (none otherwise: every feature point starts unassigned). Clears the history.
   void setAvatar(std::shared_ptr<const AvatarMesh> mesh, const QString& meshPath);
   // The same with the fresh rig already made (freshRig, off the GUI thread for big meshes).
-  void setAvatar(std::shared_ptr<const AvatarMesh> mesh, const Rig& rig, const QString& rigPath);
+  // `rest` (the mesh's positions) may come from the worker that made the rig: an O(N) copy
+  // less on the GUI thread.
+  void setAvatar(std::shared_ptr<const AvatarMesh> mesh, const Rig& rig, const QString& rigPath,
+                 std::shared_ptr<const Positions> rest = nullptr);
   // What setAvatar(mesh, meshPath) starts from; thread-safe (no document state). K-means on
   // a multi-million-vertex mesh takes seconds: progress and cancel are passed on (returns
   // false when cancelled). A landmarks file that cannot be used is reported in *warning.
@@ -81,7 +86,7 @@ class RigDocument : public QObject {
   void push(const Rig& after, const QString& text, int mergeId);
 
   std::shared_ptr<const AvatarMesh> mesh_;
-  Positions rest_;
+  std::shared_ptr<const Positions> rest_ = std::make_shared<Positions>();
   Rig rig_;
   QString rigPath_;
   QUndoStack undo_;

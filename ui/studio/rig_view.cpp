@@ -27,12 +27,6 @@ RigView::RigView(QWidget* parent) : AvatarView(parent) {
 }
 RigView::~RigView() = default;
 
-Eigen::Vector3d RigView::vertexPosition(int v) const {
-  double p[3];
-  avatarPolyData()->GetPoint(v, p);
-  return {p[0], p[1], p[2]};
-}
-
 void RigView::setFeatureMarkers(const std::vector<FeatureMarker>& markers) {
   markers_ = markers;
   updateMarkerActors();
@@ -50,7 +44,7 @@ void RigView::updateMarkerActors() {
   avatarPolyData()->GetBounds(b);
   const double diag = std::sqrt((b[1] - b[0]) * (b[1] - b[0]) + (b[3] - b[2]) * (b[3] - b[2]) + (b[5] - b[4]) * (b[5] - b[4]));
   for (const FeatureMarker& m : markers_) {
-    if (m.vertex < 0 || m.vertex >= avatarPolyData()->GetNumberOfPoints()) continue;
+    if (m.vertex < 0 || m.vertex >= vertexCount()) continue;
     const Eigen::Vector3d p = vertexPosition(m.vertex);
     auto sphere = vtkSmartPointer<vtkSphereSource>::New();
     sphere->SetCenter(p.data());
@@ -91,7 +85,7 @@ void RigView::moveFeatureMarkers() {
   const double dy = 0.018 * std::sqrt((b[1] - b[0]) * (b[1] - b[0]) + (b[3] - b[2]) * (b[3] - b[2]) + (b[5] - b[4]) * (b[5] - b[4]));
   size_t i = 0;
   for (const FeatureMarker& m : markers_) {
-    if (m.vertex < 0 || m.vertex >= avatarPolyData()->GetNumberOfPoints() || i >= markerSpheres_.size()) continue;
+    if (m.vertex < 0 || m.vertex >= vertexCount() || i >= markerSpheres_.size()) continue;
     const Eigen::Vector3d p = vertexPosition(m.vertex);
     markerSpheres_[i]->SetCenter(p.data());
     labelActors_[i]->SetPosition(p.x(), p.y() + dy, p.z());
@@ -154,6 +148,9 @@ int RigView::pickVertex(const QPoint& widgetPos, Eigen::Vector3d* worldHit) {
   picker->GetPickPosition(hit);
   const Eigen::Vector3d h(hit[0], hit[1], hit[2]);
   if (worldHit) *worldHit = h;
+  // A preview's points are a subset of the vertices: the vertex meant is the full mesh's
+  // nearest to the hit, not the nearest preview point.
+  if (isPreview()) return nearestVertex(h);
   vtkNew<vtkIdList> ids;
   avatarPolyData()->GetCellPoints(picker->GetCellId(), ids);
   int best = -1;
@@ -186,11 +183,24 @@ Eigen::Vector3d RigView::displayToWorld(double x, double y, double z) const {
 
 std::vector<int> RigView::verticesNear(const Eigen::Vector3d& p, double radius) const {
   std::vector<int> out;
-  vtkPolyData* poly = avatarPolyData();
   const double r2 = radius * radius;
-  for (vtkIdType i = 0; i < poly->GetNumberOfPoints(); ++i)
-    if ((vertexPosition(int(i)) - p).squaredNorm() <= r2) out.push_back(int(i));
+  const int n = vertexCount();
+  for (int i = 0; i < n; ++i)
+    if ((vertexPosition(i) - p).squaredNorm() <= r2) out.push_back(i);
   return out;
+}
+
+int RigView::nearestVertex(const Eigen::Vector3d& p) const {
+  // A linear scan: tens of ms at millions of vertices, once per click (no index to keep
+  // in step with deformations).
+  int best = -1;
+  double bestD = 1e300;
+  const int n = vertexCount();
+  for (int i = 0; i < n; ++i) {
+    const double d = (vertexPosition(i) - p).squaredNorm();
+    if (d < bestD) bestD = d, best = i;
+  }
+  return best;
 }
 
 void RigView::mousePressEvent(QMouseEvent* e) {

@@ -38,7 +38,8 @@ class RigView : public AvatarView {
   // Move the markers to where their vertices are now (after a deformation): no new actors.
   void moveFeatureMarkers();
   void setMarkersVisible(bool on);
-  // Per-vertex colours (one per vertex); empty = show the texture (or clay).
+  // One colour per drawn point (vertex displayedVertices()[i] in a preview, vertex i
+  // otherwise); empty = show the texture (or clay).
   void setVertexColours(const std::vector<QRgb>& colours);
   void setGesture(Gesture g) { gesture_ = g; }
   Gesture gesture() const { return gesture_; }
@@ -68,7 +69,7 @@ class RigView : public AvatarView {
   void updateMarkerActors();
   int markerNear(const QPoint& widgetPos, double maxPixels) const;
   std::vector<int> verticesNear(const Eigen::Vector3d& p, double radius) const;
-  Eigen::Vector3d vertexPosition(int v) const;
+  int nearestVertex(const Eigen::Vector3d& p) const;
   Eigen::Vector3d displayToWorld(double x, double y, double z) const;
   QPointF toDisplay(const QPoint& widgetPos) const;  // VTK display coords (device px, y up)
 

@@ -10,6 +10,8 @@
 #include "ui/studio/width_panel.h"
 
 #include <QDockWidget>
+#include <QFutureWatcher>
+#include <QtConcurrent/QtConcurrentRun>
 #include <QElapsedTimer>
 #include <QEvent>
 #include <QMainWindow>
@@ -94,23 +96,74 @@ void RigWorkspace::onRigChanged() {
   rebuildDeformer();
   displacements_ = FeatureDisplacementsF::Zero(doc_->rig().featureCount(), 3);
   dragBase_ = displacements_;
-  view_->updateAvatarPositions(doc_->mesh());
+  view_->showRest();  // the view's own rest copy: in a preview only the drawn points are touched
   updateMarkers();
   updateColours();
 }
 
+std::shared_ptr<const RbfDeformer> RigWorkspace::makeDeformer(const Positions& rest, const Rig& rig, QString* error) {
+  if (rig.featureCount() == 0 || int(rig.widths.size()) != rig.featureCount()) return nullptr;
+  try {
+    return std::make_shared<const RbfDeformer>(rest, rigBasis(rig, rest), rig.rbf);
+  } catch (const RbfConditionError& e) {
+    if (error)
+      *error = tr("The RBF system is ill-conditioned (condition number %1): widen the clusters or move "
+                  "feature points apart.").arg(e.conditionNumber(), 0, 'g', 3);
+  } catch (const std::exception& e) {
+    if (error) *error = QString::fromStdString(e.what());
+  }
+  return nullptr;
+}
+
+void RigWorkspace::adoptDeformer(std::shared_ptr<const RbfDeformer> deformer, const Rig& rig) {
+  adopted_ = std::move(deformer);
+  adoptedFor_ = rig;
+}
+
 void RigWorkspace::rebuildDeformer() {
   deformer_.reset();
+  const quint64 generation = ++deformerGeneration_;
+  preparing_ = false;
   const Rig& rig = doc_->rig();
-  if (rig.featureCount() == 0 || int(rig.widths.size()) != rig.featureCount()) return;
-  try {
-    deformer_ = std::make_unique<RbfDeformer>(doc_->rest(), rigBasis(rig, doc_->rest()), rig.rbf);
-  } catch (const RbfConditionError& e) {
-    emit message(tr("The RBF system is ill-conditioned (condition number %1): widen the clusters or move "
-                    "feature points apart.").arg(e.conditionNumber(), 0, 'g', 3));
-  } catch (const std::exception& e) {
-    emit message(QString::fromStdString(e.what()));
+  auto adopted = std::move(adopted_);
+  adopted_.reset();
+  if (adopted && adopted->vertexCount() == doc_->mesh().vertexCount() && adoptedFor_ == rig) {
+    deformer_ = std::move(adopted);  // made by the loader's worker: nothing to do here
+    adoptedFor_ = Rig();
+    return;
   }
+  adoptedFor_ = Rig();
+  if (rig.featureCount() == 0 || int(rig.widths.size()) != rig.featureCount()) return;
+  QString error;
+  if (doc_->mesh().vertexCount() <= kBackgroundDeformerVertices) {
+    deformer_ = makeDeformer(doc_->rest(), rig, &error);
+    if (!error.isEmpty()) emit message(error);
+    return;
+  }
+  // N × K Gaussian weights take seconds at millions of vertices: on a worker, with the rest
+  // positions shared (the document may move on to another avatar meanwhile).
+  preparing_ = true;
+  emit message(tr("Preparing the deformation of %n vertices…", nullptr, doc_->mesh().vertexCount()));
+  struct Result {
+    std::shared_ptr<const RbfDeformer> deformer;
+    QString error;
+  };
+  auto* watcher = new QFutureWatcher<Result>(this);
+  connect(watcher, &QFutureWatcher<Result>::finished, this, [this, watcher, generation] {
+    const Result r = watcher->result();
+    watcher->deleteLater();
+    if (generation != deformerGeneration_) return;  // the rig changed again meanwhile
+    preparing_ = false;
+    deformer_ = r.deformer;
+    if (!r.error.isEmpty()) emit message(r.error);
+    updateColours();  // the influence heat map reads the weights
+    emit deformerReady();
+  });
+  watcher->setFuture(QtConcurrent::run([rest = doc_->restPtr(), rig]() {
+    Result r;
+    r.deformer = makeDeformer(*rest, rig, &r.error);
+    return r;
+  }));
 }
 
 void RigWorkspace::selectFeature(int feature) {
@@ -177,13 +230,16 @@ void RigWorkspace::updateColours() {
       view_->setVertexColours({});
       break;
     case ClusterPanel::Clusters:
-      view_->setVertexColours(labelColours(rig.labels(), k >= 0 ? k : -2));
+      // Only the drawn points' colours: a preview draws far fewer points than the mesh has.
+      view_->setVertexColours(labelColours(rig.labels(), k >= 0 ? k : -2, view_->displayedVertices()));
       break;
     case ClusterPanel::Influence: {
       // Column k of W: how far each vertex moves per unit displacement of feature k.
-      std::vector<QRgb> c(size_t(doc_->mesh().vertexCount()), heatColour(0));
-      if (deformer_ && k >= 0)
-        for (int v = 0; v < deformer_->vertexCount(); ++v) c[size_t(v)] = heatColour(deformer_->weights()(v, k));
+      const std::vector<int>& drawn = view_->displayedVertices();
+      const size_t n = drawn.empty() ? size_t(doc_->mesh().vertexCount()) : drawn.size();
+      std::vector<QRgb> c(n, heatColour(0));
+      if (deformer_ && k >= 0 && deformer_->vertexCount() == doc_->mesh().vertexCount())
+        for (size_t i = 0; i < n; ++i) c[i] = heatColour(deformer_->weights()(drawn.empty() ? int(i) : drawn[i], k));
       view_->setVertexColours(c);
       break;
     }

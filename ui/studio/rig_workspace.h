@@ -6,6 +6,7 @@
 #include "core/rig/rbf_deformer.h"
 
 #include <QObject>
+#include <QString>
 
 #include <memory>
 
@@ -32,6 +33,16 @@ class RigWorkspace : public QObject {
   WidthPanel* widthPanel() const { return widths_; }
   QList<QDockWidget*> docks() const { return docks_; }
   const RbfDeformer* deformer() const { return deformer_.get(); }
+  // The weights of a rig on its rest positions (thread-safe, seconds at millions of
+  // vertices); nullptr with *error set when the rig cannot deform (no widths, ill-conditioned).
+  static std::shared_ptr<const RbfDeformer> makeDeformer(const Positions& rest, const Rig& rig, QString* error);
+  // A deformer made off the GUI thread for `rig` (the loader's worker): the next rigChanged
+  // uses it instead of building one if the document's rig is that rig.
+  void adoptDeformer(std::shared_ptr<const RbfDeformer> deformer, const Rig& rig);
+  // Above this many vertices a rig change rebuilds the weights on a worker (test pose and
+  // influence colours wait for it); below, at once (≈ 1 ms per 10k vertices).
+  static constexpr int kBackgroundDeformerVertices = 100000;
+  bool isPreparingDeformer() const { return preparing_; }
   double lastDeformMs() const { return lastDeformMs_; }  // deformation + normals + upload of the last drag step
 
   void selectFeature(int feature);
@@ -42,6 +53,7 @@ class RigWorkspace : public QObject {
 
  signals:
   void message(const QString& text);  // for the status bar
+  void deformerReady();               // a background rebuild finished (deformer() may be null on error)
 
  private:
   void onRigChanged();
@@ -60,7 +72,11 @@ class RigWorkspace : public QObject {
   WidthPanel* widths_;
   QList<QDockWidget*> docks_;
   int selectedFeature_ = -1;
-  std::unique_ptr<RbfDeformer> deformer_;
+  std::shared_ptr<const RbfDeformer> deformer_;
+  std::shared_ptr<const RbfDeformer> adopted_;
+  Rig adoptedFor_;
+  quint64 deformerGeneration_ = 0;  // a background result for an older rig is dropped
+  bool preparing_ = false;
   FeatureDisplacementsF displacements_;  // K×3, test pose
   FeatureDisplacementsF dragBase_;
   PositionsF posedF_;

@@ -64,7 +64,8 @@ void writeTake(const Take& take, const QString& path) {
     frames.push_back(o);
   }
   j["frames"] = frames;
-  QSaveFile out(path);  // atomic: the old take survives a failed write
+  // Atomic (the old take survives a failed write); QSaveFile, not core's helper: see file_backup.cpp.
+  QSaveFile out(path);
   if (!out.open(QIODevice::WriteOnly)) throw std::runtime_error(path.toStdString() + ": " + out.errorString().toStdString());
   const std::string text = j.dump(1);
   out.write(text.data(), qint64(text.size()));

@@ -1,0 +1,217 @@
+// A big mesh opens without freezing the studio (issue 9): a 10 ms heartbeat on the GUI thread
+// records its longest gap from openAvatar until a second after the mesh's first frame is on
+// screen. Reading, clustering, the RBF weights and the view's data (a decimated preview above
+// PreparedAvatar::previewThreshold() faces) are made on the loader's worker; the GUI thread only
+// installs them and draws the preview. The window must show the mesh, say it is a preview, and
+// clicks must still name vertices of the full mesh.
+//
+// Mesh: the default avatar after FC_BIG_MESH_LEVELS rounds of Loop subdivision (default 5:
+// ≈ 450k vertices, 900k faces: above the preview threshold, a few seconds). 6 ≈ 1.8M, 7 ≈ 7.2M;
+// FC_BIG_MESH_VERTICES=n keeps the first n vertices of the next level up (e.g. 5000000 from
+// level 7) and the faces among them; FC_BIG_MESH=/path loads a file. FC_PREVIEW_ABOVE=n
+// changes the threshold (a huge n draws the full mesh: the figure before the preview).
+// Figures: docs/reliability.md.
+#include "core/mesh/builtin_avatars.h"
+#include "core/mesh/load_avatar_mesh.h"
+#include "core/mesh/save_avatar_mesh.h"
+#include "core/rig/subdivide_mesh.h"
+#include "gui_test_util.h"
+#include "ui/studio/avatar_loader.h"
+#include "ui/studio/main_window.h"
+#include "ui/studio/rig_document.h"
+#include "ui/studio/rig_view.h"
+#include "ui/studio/rig_workspace.h"
+
+#include <QApplication>
+#include <QElapsedTimer>
+#include <QLabel>
+#include <QSignalSpy>
+#include <QTest>
+#include <QTimer>
+
+#include <vtkPolyData.h>
+
+#include <cmath>
+#include <filesystem>
+
+using namespace fc;
+using namespace fc::ui;
+
+namespace {
+
+// Keep the first `keep` vertices of `m` and the faces whose corners are all among them. Loop
+// subdivision puts the original vertices (and so the landmarks) first, so the rig still seeds.
+AvatarMesh firstVertices(const AvatarMesh& m, int keep) {
+  AvatarMesh out;
+  out.hasTexCoords = m.hasTexCoords;
+  out.texturePath = m.texturePath;
+  for (int v = 0; v < keep; ++v) {
+    const auto h = out.mesh.add_vertex(m.mesh.point(TriMesh::VertexHandle(v)));
+    if (m.hasTexCoords) out.mesh.set_texcoord2D(h, m.mesh.texcoord2D(TriMesh::VertexHandle(v)));
+  }
+  for (auto f : m.mesh.faces()) {
+    std::vector<TriMesh::VertexHandle> c;
+    for (auto v : m.mesh.fv_range(f)) c.push_back(v);
+    if (c.size() == 3 && c[0].idx() < keep && c[1].idx() < keep && c[2].idx() < keep) out.mesh.add_face(c);
+  }
+  out.mesh.update_normals();
+  return out;
+}
+
+QString bigMesh() {
+  const QByteArray given = qgetenv("FC_BIG_MESH");
+  if (!given.isEmpty()) return QString::fromLocal8Bit(given);
+  const int keep = qEnvironmentVariableIntValue("FC_BIG_MESH_VERTICES");
+  int levels = qEnvironmentVariableIsSet("FC_BIG_MESH_LEVELS") ? qEnvironmentVariableIntValue("FC_BIG_MESH_LEVELS") : 5;
+  if (keep > 0) levels = int(std::ceil(std::log(std::max(1.0, keep / 468.0)) / std::log(4.0)));
+  const std::string name = "fc_big_mesh_" + std::to_string(levels) + (keep > 0 ? "_" + std::to_string(keep) : "");
+  const auto dir = std::filesystem::temp_directory_path() / name;
+  const auto file = dir / "face.ply";
+  if (!std::filesystem::exists(file)) {
+    std::filesystem::create_directories(dir);
+    QElapsedTimer t;
+    t.start();
+    AvatarMesh m = loopSubdivide(loadAvatarMesh(builtinAvatarPath()), levels);
+    if (keep > 0 && keep < m.vertexCount()) m = firstVertices(m, keep);
+    saveAvatarMesh(m, file);
+    std::filesystem::copy_file(builtinAvatarPath().parent_path() / "landmarks.json", dir / "landmarks.json",
+                               std::filesystem::copy_options::overwrite_existing);
+    qInfo("generated %s (%d vertices) in %.1f s", file.c_str(), m.vertexCount(), t.nsecsElapsed() / 1e9);
+  }
+  return QString::fromStdString(file.string());
+}
+
+// The GUI thread's longest gap between two ticks of a 10 ms timer: how long it froze.
+class StallMeter : public QObject {
+ public:
+  StallMeter() {
+    timer_.setInterval(10);
+    connect(&timer_, &QTimer::timeout, this, [this] {
+      const qint64 gap = since_.restart();
+      ++ticks_;
+      if (gap > longest_) longest_ = gap, longestAt_ = clock_.elapsed();
+      if (gap > 250) gaps_ << QStringLiteral("%1 ms at %2 s").arg(gap).arg(clock_.elapsed() / 1000.0, 0, 'f', 1);
+    });
+  }
+  void start() {
+    clock_.start();
+    since_.start();
+    timer_.start();
+  }
+  void stop() {
+    // The gap still open counts too (a freeze that lasts until now).
+    longest_ = std::max(longest_, since_.elapsed());
+    timer_.stop();
+  }
+  qint64 longestMs() const { return longest_; }
+  qint64 longestAtMs() const { return longestAt_; }
+  qint64 elapsedMs() const { return clock_.elapsed(); }
+  int ticks() const { return ticks_; }
+  QString gaps() const { return gaps_.isEmpty() ? QStringLiteral("none over 250 ms") : gaps_.join(", "); }
+
+ private:
+  QTimer timer_;
+  QElapsedTimer clock_, since_;
+  qint64 longest_ = 0, longestAt_ = 0;
+  int ticks_ = 0;
+  QStringList gaps_;
+};
+
+}  // namespace
+
+class BigMeshTest : public QObject {
+  Q_OBJECT
+
+  MainWindow* w_ = nullptr;
+
+ private slots:
+  void initTestCase() {
+    if (qEnvironmentVariableIsSet("FC_PREVIEW_ABOVE"))
+      PreparedAvatar::setPreviewThreshold(qEnvironmentVariableIntValue("FC_PREVIEW_ABOVE"));
+    w_ = new MainWindow;
+    w_->setProperty("fcNeverAsk", true);
+    w_->resize(1400, 900);
+    w_->show();
+    QVERIFY(QTest::qWaitForWindowExposed(w_));
+    QSignalSpy loaded(w_, &MainWindow::avatarLoaded);
+    w_->openAvatar(QString::fromStdString(builtinAvatarPath().string()));
+    QVERIFY(loaded.wait(60000));
+  }
+
+  void cleanupTestCase() { delete w_; }
+
+  void bigMeshOpensWithoutFreezingAndShowsAPreview() {
+    const QString big = bigMesh();
+    w_->rigView()->grabFramebuffer();  // the small avatar's frame is not part of the measurement
+    StallMeter meter;
+    AvatarLoadResult result;
+    auto done = connect(w_->loader(), &AvatarLoader::finished, this, [&](const AvatarLoadResult& r) { result = r; });
+    QSignalSpy loaded(w_, &MainWindow::avatarLoaded);
+    meter.start();
+    w_->openAvatar(big);
+    QVERIFY(loaded.wait(900000));
+    const qint64 loadedAtMs = meter.elapsedMs();
+    disconnect(done);
+    // The first frame of the new mesh: grabFramebuffer renders it on this thread, as a paint would.
+    QElapsedTimer render;
+    render.start();
+    const QImage frame = w_->rigView()->grabFramebuffer();
+    const double firstRenderMs = render.nsecsElapsed() / 1e6;
+    QTest::qWait(1000);  // and a second of the studio idling with it
+    meter.stop();
+
+    RigView* view = w_->rigView();
+    const double covered = fc::test::fractionDifferentFrom(frame, AvatarView::backgroundColor());
+    const bool preview = view->isPreview();
+    const QString status = w_->findChild<QLabel*>("meshLabel")->text();
+    qInfo("%d vertices, %d faces: drawn %d triangles (%s); worker: read %.0f ms, view/preview %.0f ms, rig %.0f ms, "
+          "weights %.0f ms, job %.0f ms; loaded after %lld ms; GUI thread: install view %.0f ms + document %.0f ms, "
+          "first render %.0f ms; heartbeat %d ticks, longest stall %lld ms (at %.1f s); stalls: %s; mesh covers %.0f%% "
+          "of the view; status \"%s\"",
+          w_->avatar()->vertexCount(), w_->avatar()->faceCount(), view->drawnTriangles(), preview ? "preview" : "full",
+          result.loadMs, result.viewMs, result.prepareMs, result.deformerMs, result.jobMs,
+          static_cast<long long>(loadedAtMs), w_->lastInstallTimes().viewMs, w_->lastInstallTimes().documentMs,
+          firstRenderMs, meter.ticks(), static_cast<long long>(meter.longestMs()), meter.longestAtMs() / 1000.0,
+          qPrintable(meter.gaps()), 100 * covered, qPrintable(status));
+
+    QVERIFY2(covered > 0.05, "the window shows the mesh");
+    QVERIFY2(w_->rigWorkspace()->deformer() != nullptr, "the weights came with the load: the test pose works at once");
+    QCOMPARE(w_->rigWorkspace()->deformer()->vertexCount(), w_->avatar()->vertexCount());
+    if (w_->avatar()->faceCount() > PreparedAvatar::previewThreshold()) {
+      QVERIFY2(preview, "a mesh above the threshold is drawn through a preview");
+      QVERIFY(view->drawnTriangles() < w_->avatar()->faceCount() / 2);
+      QVERIFY2(status.contains("preview"), qPrintable(status));
+      // Preview points are vertices of the full mesh, at their positions.
+      const auto& drawn = view->displayedVertices();
+      QCOMPARE(qsizetype(drawn.size()), qsizetype(view->avatarPolyData()->GetNumberOfPoints()));
+      for (size_t i = 0; i < drawn.size(); i += drawn.size() / 50 + 1) {
+        QVERIFY(drawn[i] >= 0 && drawn[i] < w_->avatar()->vertexCount());
+        double p[3];
+        view->avatarPolyData()->GetPoint(vtkIdType(i), p);
+        QVERIFY((view->vertexPosition(drawn[i]) - Eigen::Vector3d(p[0], p[1], p[2])).norm() < 1e-6);
+      }
+      // A click names the full mesh's vertex nearest to the surface point under the cursor.
+      Eigen::Vector3d hit;
+      const int v = view->pickVertex(QPoint(view->width() / 2, view->height() / 2), &hit);
+      QVERIFY(v >= 0 && v < w_->avatar()->vertexCount());
+      const double d = (view->vertexPosition(v) - hit).norm();
+      for (int u = 0; u < w_->avatar()->vertexCount(); u += 997)
+        QVERIFY2((view->vertexPosition(u) - hit).norm() >= d - 1e-9, "the picked vertex is the nearest one");
+    }
+    // Generous: a freeze is seconds (the full 1.8M-vertex mesh froze the window 5.9 s + 5.4 s);
+    // the preview's own first render and the hand-over are a fraction of that. Shared machine:
+    // the bound leaves room for the other builds' load.
+    const qint64 boundMs = qEnvironmentVariableIsSet("FC_STALL_BOUND_MS") ? qEnvironmentVariableIntValue("FC_STALL_BOUND_MS") : 2500;
+    QVERIFY2(meter.longestMs() < boundMs, qPrintable(QStringLiteral("the GUI thread froze for %1 ms").arg(meter.longestMs())));
+  }
+};
+
+int main(int argc, char** argv) {
+  VtkOpenGLWidget::setDefaultSurfaceFormat();
+  QApplication app(argc, argv);
+  QApplication::setOrganizationName("FaceClonerTest");
+  BigMeshTest t;
+  return QTest::qExec(&t, argc, argv);
+}
+
+#include "big_mesh_test.moc"

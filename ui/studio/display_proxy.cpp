@@ -1,0 +1,127 @@
+#include "ui/studio/display_proxy.h"
+
+#include <vtkCellArray.h>
+#include <vtkCellArrayIterator.h>
+#include <vtkFloatArray.h>
+#include <vtkNew.h>
+#include <vtkPointData.h>
+#include <vtkPoints.h>
+#include <vtkPolyData.h>
+#include <vtkQuadricClustering.h>
+#include <vtkStaticPointLocator.h>
+
+#include <algorithm>
+#include <cmath>
+
+namespace fc::ui {
+namespace {
+
+// Bins of a grid of cubes of side `h` over `b` that hold at least one point: on a surface
+// this grows with the square of the resolution, which is what picks the final grid.
+long occupiedBins(vtkPoints* pts, const double b[6], double h, int dims[3]) {
+  for (int a = 0; a < 3; ++a) dims[a] = std::max(1, int(std::ceil((b[2 * a + 1] - b[2 * a]) / h)));
+  std::vector<char> seen(size_t(dims[0]) * dims[1] * dims[2], 0);
+  long count = 0;
+  double p[3];
+  for (vtkIdType i = 0; i < pts->GetNumberOfPoints(); ++i) {
+    pts->GetPoint(i, p);
+    size_t idx = 0;
+    for (int a = 2; a >= 0; --a) idx = idx * dims[a] + size_t(std::clamp(int((p[a] - b[2 * a]) / h), 0, dims[a] - 1));
+    if (!seen[idx]) seen[idx] = 1, ++count;
+  }
+  return count;
+}
+
+}  // namespace
+
+DisplayProxy makeDisplayProxy(const AvatarMesh& mesh, vtkPolyData* full, int targetTriangles) {
+  DisplayProxy out;
+  out.fullTriangles = int(full->GetNumberOfPolys());
+  double b[6];
+  full->GetBounds(b);
+  const double extent = std::max({b[1] - b[0], b[3] - b[2], b[5] - b[4], 1e-9});
+  // A trial grid of 64 bins along the longest side; clustering leaves ≈ 2 triangles per
+  // occupied bin, and occupied bins scale with resolution², so one trial is enough.
+  int dims[3];
+  const double h0 = extent / 64;
+  const long occupied = std::max(1L, occupiedBins(full->GetPoints(), b, h0, dims));
+  const double scale = std::sqrt(double(targetTriangles) / (2.0 * occupied));
+  const double h = h0 / std::clamp(scale, 1.0 / 16, 64.0);
+  for (int a = 0; a < 3; ++a) dims[a] = std::max(1, int(std::ceil((b[2 * a + 1] - b[2 * a]) / h)));
+
+  vtkNew<vtkQuadricClustering> cluster;
+  cluster->SetInputData(full);
+  cluster->AutoAdjustNumberOfDivisionsOff();
+  cluster->SetNumberOfDivisions(dims[0], dims[1], dims[2]);
+  cluster->UseInputPointsOn();  // preview points are full-mesh vertices: see the header
+  cluster->CopyCellDataOff();
+  cluster->Update();
+  vtkPolyData* decimated = cluster->GetOutput();
+
+  // Which full-mesh vertex each kept point is: the points were copied, so the nearest one
+  // is at distance 0 (or a coincident duplicate, which draws the same).
+  vtkNew<vtkStaticPointLocator> locator;
+  locator->SetDataSet(full);
+  locator->BuildLocator();
+  const vtkIdType m = decimated->GetNumberOfPoints();
+  out.fullVertex.resize(size_t(m));
+  for (vtkIdType i = 0; i < m; ++i) out.fullVertex[size_t(i)] = int(locator->FindClosestPoint(decimated->GetPoint(i)));
+
+  out.poly = vtkSmartPointer<vtkPolyData>::New();
+  vtkNew<vtkPoints> points;
+  points->SetDataTypeToFloat();
+  points->SetNumberOfPoints(m);
+  vtkNew<vtkFloatArray> normals;
+  normals->SetName("Normals");
+  normals->SetNumberOfComponents(3);
+  normals->SetNumberOfTuples(m);
+  vtkNew<vtkFloatArray> tc;
+  tc->SetName("TCoords");
+  tc->SetNumberOfComponents(2);
+  if (mesh.hasTexCoords) tc->SetNumberOfTuples(m);
+  for (vtkIdType i = 0; i < m; ++i) {
+    const TriMesh::VertexHandle v(out.fullVertex[size_t(i)]);
+    points->SetPoint(i, mesh.mesh.point(v).data());
+    normals->SetTypedTuple(i, mesh.mesh.normal(v).data());
+    if (mesh.hasTexCoords) tc->SetTypedTuple(i, mesh.mesh.texcoord2D(v).data());
+  }
+  out.poly->SetPoints(points);
+  out.poly->GetPointData()->SetNormals(normals);
+  if (mesh.hasTexCoords) out.poly->GetPointData()->SetTCoords(tc);
+
+  vtkNew<vtkCellArray> tris;
+  tris->AllocateExact(decimated->GetNumberOfPolys(), 3 * decimated->GetNumberOfPolys());
+  auto it = vtk::TakeSmartPointer(decimated->GetPolys()->NewIterator());
+  for (it->GoToFirstCell(); !it->IsDoneWithTraversal(); it->GoToNextCell()) {
+    vtkIdType n;
+    const vtkIdType* ids;
+    it->GetCurrentCell(n, ids);
+    if (n != 3) continue;  // clustering emits triangles only; anything else is not drawn
+    tris->InsertNextCell(3, ids);
+    for (int k = 0; k < 3; ++k) out.triangles.push_back(int(ids[k]));
+  }
+  out.poly->SetPolys(tris);
+  return out;
+}
+
+void triangleSoupNormals(const float* xyz, int points, const std::vector<int>& triangles, float* normals) {
+  std::fill(normals, normals + 3 * size_t(points), 0.f);
+  for (size_t t = 0; t + 2 < triangles.size(); t += 3) {
+    const float* a = xyz + 3 * size_t(triangles[t]);
+    const float* b = xyz + 3 * size_t(triangles[t + 1]);
+    const float* c = xyz + 3 * size_t(triangles[t + 2]);
+    const float u[3] = {b[0] - a[0], b[1] - a[1], b[2] - a[2]};
+    const float w[3] = {c[0] - a[0], c[1] - a[1], c[2] - a[2]};
+    // The cross product's length is twice the area: summing it weights faces by area.
+    const float n[3] = {u[1] * w[2] - u[2] * w[1], u[2] * w[0] - u[0] * w[2], u[0] * w[1] - u[1] * w[0]};
+    for (int k = 0; k < 3; ++k)
+      for (int j = 0; j < 3; ++j) normals[3 * size_t(triangles[t + k]) + j] += n[j];
+  }
+  for (int i = 0; i < points; ++i) {
+    float* n = normals + 3 * size_t(i);
+    const float len = std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
+    if (len > 0) n[0] /= len, n[1] /= len, n[2] /= len;
+  }
+}
+
+}  // namespace fc::ui
