@@ -152,13 +152,14 @@ class BigMeshTest : public QObject {
     QVERIFY(loaded.wait(900000));
     const qint64 loadedAtMs = meter.elapsedMs();
     disconnect(done);
-    // The first frame of the new mesh: grabFramebuffer renders it on this thread, as a paint would.
+    // The window paints the new mesh by itself (its first render, inside this wait), then idles.
+    QTest::qWait(1500);
+    meter.stop();
+    // Read the pixels back (one more render, outside the measurement).
     QElapsedTimer render;
     render.start();
     const QImage frame = w_->rigView()->grabFramebuffer();
-    const double firstRenderMs = render.nsecsElapsed() / 1e6;
-    QTest::qWait(1000);  // and a second of the studio idling with it
-    meter.stop();
+    const double renderMs = render.nsecsElapsed() / 1e6;
 
     RigView* view = w_->rigView();
     const double covered = fc::test::fractionDifferentFrom(frame, AvatarView::backgroundColor());
@@ -166,12 +167,12 @@ class BigMeshTest : public QObject {
     const QString status = w_->findChild<QLabel*>("meshLabel")->text();
     qInfo("%d vertices, %d faces: drawn %d triangles (%s); worker: read %.0f ms, view/preview %.0f ms, rig %.0f ms, "
           "weights %.0f ms, job %.0f ms; loaded after %lld ms; GUI thread: install view %.0f ms + document %.0f ms, "
-          "first render %.0f ms; heartbeat %d ticks, longest stall %lld ms (at %.1f s); stalls: %s; mesh covers %.0f%% "
+          "a render %.0f ms; heartbeat %d ticks, longest stall %lld ms (at %.1f s); stalls: %s; mesh covers %.0f%% "
           "of the view; status \"%s\"",
           w_->avatar()->vertexCount(), w_->avatar()->faceCount(), view->drawnTriangles(), preview ? "preview" : "full",
           result.loadMs, result.viewMs, result.prepareMs, result.deformerMs, result.jobMs,
           static_cast<long long>(loadedAtMs), w_->lastInstallTimes().viewMs, w_->lastInstallTimes().documentMs,
-          firstRenderMs, meter.ticks(), static_cast<long long>(meter.longestMs()), meter.longestAtMs() / 1000.0,
+          renderMs, meter.ticks(), static_cast<long long>(meter.longestMs()), meter.longestAtMs() / 1000.0,
           qPrintable(meter.gaps()), 100 * covered, qPrintable(status));
 
     QVERIFY2(covered > 0.05, "the window shows the mesh");
@@ -198,10 +199,11 @@ class BigMeshTest : public QObject {
       for (int u = 0; u < w_->avatar()->vertexCount(); u += 997)
         QVERIFY2((view->vertexPosition(u) - hit).norm() >= d - 1e-9, "the picked vertex is the nearest one");
     }
-    // Generous: a freeze is seconds (the full 1.8M-vertex mesh froze the window 5.9 s + 5.4 s);
-    // the preview's own first render and the hand-over are a fraction of that. Shared machine:
-    // the bound leaves room for the other builds' load.
-    const qint64 boundMs = qEnvironmentVariableIsSet("FC_STALL_BOUND_MS") ? qEnvironmentVariableIntValue("FC_STALL_BOUND_MS") : 2500;
+    // Measured on the shared 2-core machine under load (docs/reliability.md): 0.6–0.7 s with the
+    // preview (its first render; the progress dialog's first show is 0.4–0.5 s), 1.6 s when this
+    // mesh is drawn whole with the weights already off the GUI thread, ≈ 2.5 s before that. The
+    // bound sits between, with room for the other builds' load.
+    const qint64 boundMs = qEnvironmentVariableIsSet("FC_STALL_BOUND_MS") ? qEnvironmentVariableIntValue("FC_STALL_BOUND_MS") : 1250;
     QVERIFY2(meter.longestMs() < boundMs, qPrintable(QStringLiteral("the GUI thread froze for %1 ms").arg(meter.longestMs())));
   }
 };

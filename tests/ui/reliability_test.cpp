@@ -268,7 +268,7 @@ class ReliabilityTest : public QObject {
     QVERIFY(box && box->isVisible());
     QTest::mouseClick(box->findChild<QPushButton*>("recoverButton"), Qt::LeftButton);
     QTRY_VERIFY_WITH_TIMEOUT(fellBack, 30000);
-    QVERIFY(loaded.wait(30000));
+    QTRY_COMPARE_WITH_TIMEOUT(loaded.count(), 1, 30000);  // the default avatar: it may be open already
     QCOMPARE(w_->avatar()->vertexCount(), 468);
     if (auto* err = w_->findChild<QMessageBox*>("rigLoadErrorBox")) err->close();
     QVERIFY2(QFile::exists(orphan), "the autosave is kept: offered again at the next launch");
@@ -299,7 +299,7 @@ class ReliabilityTest : public QObject {
     QTest::mouseClick(dialog->findChild<QPushButton*>(), Qt::LeftButton);
     w_->loader()->setShowDelay(400);
     QVERIFY2(fellBack, "Cancel goes on with the usual start at once");
-    QVERIFY(loaded.wait(30000));
+    QTRY_COMPARE_WITH_TIMEOUT(loaded.count(), 1, 30000);
     QCOMPARE(w_->avatar()->vertexCount(), 468);
     QThreadPool::globalInstance()->waitForDone(600000);  // the abandoned read
     QVERIFY(QFile::exists(orphan));

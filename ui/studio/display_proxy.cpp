@@ -7,8 +7,7 @@
 #include <vtkPointData.h>
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
-#include <vtkQuadricClustering.h>
-#include <vtkStaticPointLocator.h>
+#include <vtkBinnedDecimation.h>
 
 #include <algorithm>
 #include <cmath>
@@ -40,8 +39,8 @@ DisplayProxy makeDisplayProxy(const AvatarMesh& mesh, vtkPolyData* full, int tar
   double b[6];
   full->GetBounds(b);
   const double extent = std::max({b[1] - b[0], b[3] - b[2], b[5] - b[4], 1e-9});
-  // A trial grid of 64 bins along the longest side; clustering leaves ≈ 2 triangles per
-  // occupied bin, and occupied bins scale with resolution², so one trial is enough.
+  // A trial grid of 64 bins along the longest side; binning leaves ≈ 2 triangles per occupied
+  // bin, and occupied bins scale with resolution² on a surface, so one trial is enough.
   int dims[3];
   const double h0 = extent / 64;
   const long occupied = std::max(1L, occupiedBins(full->GetPoints(), b, h0, dims));
@@ -49,23 +48,40 @@ DisplayProxy makeDisplayProxy(const AvatarMesh& mesh, vtkPolyData* full, int tar
   const double h = h0 / std::clamp(scale, 1.0 / 16, 64.0);
   for (int a = 0; a < 3; ++a) dims[a] = std::max(1, int(std::ceil((b[2 * a + 1] - b[2 * a]) / h)));
 
-  vtkNew<vtkQuadricClustering> cluster;
-  cluster->SetInputData(full);
-  cluster->AutoAdjustNumberOfDivisionsOff();
-  cluster->SetNumberOfDivisions(dims[0], dims[1], dims[2]);
-  cluster->UseInputPointsOn();  // preview points are full-mesh vertices: see the header
-  cluster->CopyCellDataOff();
-  cluster->Update();
-  vtkPolyData* decimated = cluster->GetOutput();
+  vtkNew<vtkBinnedDecimation> decimate;
+  decimate->SetInputData(full);
+  decimate->AutoAdjustNumberOfDivisionsOff();
+  decimate->SetNumberOfDivisions(dims[0], dims[1], dims[2]);
+  decimate->SetPointGenerationModeToUseInputPoints();  // triangles keep the full mesh's point ids
+  decimate->ProducePointDataOff();
+  decimate->ProduceCellDataOff();
+  decimate->Update();
+  vtkPolyData* decimated = decimate->GetOutput();
 
-  // Which full-mesh vertex each kept point is: the points were copied, so the nearest one
-  // is at distance 0 (or a coincident duplicate, which draws the same).
-  vtkNew<vtkStaticPointLocator> locator;
-  locator->SetDataSet(full);
-  locator->BuildLocator();
-  const vtkIdType m = decimated->GetNumberOfPoints();
-  out.fullVertex.resize(size_t(m));
-  for (vtkIdType i = 0; i < m; ++i) out.fullVertex[size_t(i)] = int(locator->FindClosestPoint(decimated->GetPoint(i)));
+  // The output still lists every input point; keep the ones its triangles use, in id order,
+  // and renumber the triangles over them.
+  std::vector<int> slot(size_t(full->GetNumberOfPoints()), -1);
+  std::vector<int> corners;
+  corners.reserve(3 * size_t(decimated->GetNumberOfPolys()));
+  auto it = vtk::TakeSmartPointer(decimated->GetPolys()->NewIterator());
+  for (it->GoToFirstCell(); !it->IsDoneWithTraversal(); it->GoToNextCell()) {
+    vtkIdType n;
+    const vtkIdType* ids;
+    it->GetCurrentCell(n, ids);
+    if (n != 3) continue;  // the decimator emits triangles only; anything else is not drawn
+    for (int k = 0; k < 3; ++k) {
+      corners.push_back(int(ids[k]));
+      slot[size_t(ids[k])] = 0;
+    }
+  }
+  for (size_t v = 0; v < slot.size(); ++v)
+    if (slot[v] == 0) {
+      slot[v] = int(out.fullVertex.size());
+      out.fullVertex.push_back(int(v));
+    }
+  out.triangles.resize(corners.size());
+  for (size_t i = 0; i < corners.size(); ++i) out.triangles[i] = slot[size_t(corners[i])];
+  const vtkIdType m = vtkIdType(out.fullVertex.size());
 
   out.poly = vtkSmartPointer<vtkPolyData>::New();
   vtkNew<vtkPoints> points;
@@ -90,15 +106,10 @@ DisplayProxy makeDisplayProxy(const AvatarMesh& mesh, vtkPolyData* full, int tar
   if (mesh.hasTexCoords) out.poly->GetPointData()->SetTCoords(tc);
 
   vtkNew<vtkCellArray> tris;
-  tris->AllocateExact(decimated->GetNumberOfPolys(), 3 * decimated->GetNumberOfPolys());
-  auto it = vtk::TakeSmartPointer(decimated->GetPolys()->NewIterator());
-  for (it->GoToFirstCell(); !it->IsDoneWithTraversal(); it->GoToNextCell()) {
-    vtkIdType n;
-    const vtkIdType* ids;
-    it->GetCurrentCell(n, ids);
-    if (n != 3) continue;  // clustering emits triangles only; anything else is not drawn
+  tris->AllocateExact(vtkIdType(out.triangles.size() / 3), vtkIdType(out.triangles.size()));
+  for (size_t t = 0; t + 2 < out.triangles.size(); t += 3) {
+    const vtkIdType ids[3] = {out.triangles[t], out.triangles[t + 1], out.triangles[t + 2]};
     tris->InsertNextCell(3, ids);
-    for (int k = 0; k < 3; ++k) out.triangles.push_back(int(ids[k]));
   }
   out.poly->SetPolys(tris);
   return out;
