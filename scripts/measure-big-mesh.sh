@@ -2,8 +2,8 @@
 # Longest GUI-thread stall while the studio opens a big mesh, and where the time goes
 # (docs/reliability.md, "Big meshes"). Runs tests/ui/fc_big_mesh_test under Xvfb once per size.
 #   scripts/measure-big-mesh.sh [--build-dir DIR] [--full] SIZE...
-# SIZE: a vertex count (5000000: the first 5M vertices of a 7-level Loop subdivision of the
-# default avatar and the faces among them) or Ln for n levels (L6 ≈ 1.8M, L7 ≈ 7.2M vertices).
+# SIZE: a vertex count (5000000: the top 5M vertices, by height, of a 7-level Loop subdivision
+# of the default avatar, and the faces among them) or Ln for n levels (L6 ≈ 1.8M, L7 ≈ 7.2M vertices).
 # --full draws the whole mesh (no preview): the figure before the display proxy.
 # Meshes are generated once into /tmp/fc_big_mesh_*/ (about 100 s for L7).
 set -euo pipefail

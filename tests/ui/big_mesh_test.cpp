@@ -7,8 +7,8 @@
 //
 // Mesh: the default avatar after FC_BIG_MESH_LEVELS rounds of Loop subdivision (default 5:
 // ≈ 450k vertices, 900k faces: above the preview threshold, a few seconds). 6 ≈ 1.8M, 7 ≈ 7.2M;
-// FC_BIG_MESH_VERTICES=n keeps the first n vertices of the next level up (e.g. 5000000 from
-// level 7) and the faces among them; FC_BIG_MESH=/path loads a file. FC_PREVIEW_ABOVE=n
+// FC_BIG_MESH_VERTICES=n cuts the top n vertices (by height) out of the next level up (5000000:
+// from level 7, the face above the mouth, one piece); FC_BIG_MESH=/path loads a file. FC_PREVIEW_ABOVE=n
 // changes the threshold (a huge n draws the full mesh: the figure before the preview).
 // Figures: docs/reliability.md.
 #include "core/mesh/builtin_avatars.h"
@@ -31,6 +31,7 @@
 
 #include <vtkPolyData.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 
@@ -39,20 +40,39 @@ using namespace fc::ui;
 
 namespace {
 
-// Keep the first `keep` vertices of `m` and the faces whose corners are all among them. Loop
-// subdivision puts the original vertices (and so the landmarks) first, so the rig still seeds.
+// A `keep`-vertex piece of `m`: the vertices above a height chosen so that `keep` of them are
+// (a horizontal cut through the face: one contiguous surface), the faces among them, and the
+// vertices in their original order.
 AvatarMesh firstVertices(const AvatarMesh& m, int keep) {
+  std::vector<float> y(size_t(m.vertexCount()));
+  for (auto v : m.mesh.vertices()) y[size_t(v.idx())] = m.mesh.point(v)[1];
+  std::vector<float> sorted = y;
+  std::nth_element(sorted.begin(), sorted.end() - keep, sorted.end());
+  const float cut = *(sorted.end() - keep);
+  std::vector<int> slot(size_t(m.vertexCount()), -1);
+  for (size_t v = 0; v < y.size(); ++v)
+    if (y[v] >= cut) slot[v] = 0;
+  std::vector<TriMesh::FaceHandle> faces;
+  for (auto f : m.mesh.faces()) {
+    bool inside = true;
+    for (auto v : m.mesh.fv_range(f)) inside = inside && slot[size_t(v.idx())] >= 0;
+    if (inside) faces.push_back(f);
+  }
+  int next = 0;  // renumber in the original order
+  for (int& s : slot)
+    if (s >= 0) s = next++;
   AvatarMesh out;
   out.hasTexCoords = m.hasTexCoords;
   out.texturePath = m.texturePath;
-  for (int v = 0; v < keep; ++v) {
-    const auto h = out.mesh.add_vertex(m.mesh.point(TriMesh::VertexHandle(v)));
-    if (m.hasTexCoords) out.mesh.set_texcoord2D(h, m.mesh.texcoord2D(TriMesh::VertexHandle(v)));
-  }
-  for (auto f : m.mesh.faces()) {
+  for (int v = 0; v < m.vertexCount(); ++v)
+    if (slot[size_t(v)] >= 0) {
+      const auto h = out.mesh.add_vertex(m.mesh.point(TriMesh::VertexHandle(v)));
+      if (m.hasTexCoords) out.mesh.set_texcoord2D(h, m.mesh.texcoord2D(TriMesh::VertexHandle(v)));
+    }
+  for (auto f : faces) {
     std::vector<TriMesh::VertexHandle> c;
-    for (auto v : m.mesh.fv_range(f)) c.push_back(v);
-    if (c.size() == 3 && c[0].idx() < keep && c[1].idx() < keep && c[2].idx() < keep) out.mesh.add_face(c);
+    for (auto v : m.mesh.fv_range(f)) c.push_back(TriMesh::VertexHandle(slot[size_t(v.idx())]));
+    out.mesh.add_face(c);
   }
   out.mesh.update_normals();
   return out;
@@ -64,7 +84,7 @@ QString bigMesh() {
   const int keep = qEnvironmentVariableIntValue("FC_BIG_MESH_VERTICES");
   int levels = qEnvironmentVariableIsSet("FC_BIG_MESH_LEVELS") ? qEnvironmentVariableIntValue("FC_BIG_MESH_LEVELS") : 5;
   if (keep > 0) levels = int(std::ceil(std::log(std::max(1.0, keep / 468.0)) / std::log(4.0)));
-  const std::string name = "fc_big_mesh_" + std::to_string(levels) + (keep > 0 ? "_" + std::to_string(keep) : "");
+  const std::string name = "fc_big_mesh_" + std::to_string(levels) + (keep > 0 ? "_patch" + std::to_string(keep) : "");
   const auto dir = std::filesystem::temp_directory_path() / name;
   const auto file = dir / "face.ply";
   if (!std::filesystem::exists(file)) {
