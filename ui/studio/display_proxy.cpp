@@ -79,6 +79,19 @@ DisplayProxy makeDisplayProxy(const AvatarMesh& mesh, vtkPolyData* full, int tar
       slot[v] = int(out.fullVertex.size());
       out.fullVertex.push_back(int(v));
     }
+  // Collapsing a bin onto one of its points can turn a triangle over; VTK lights back faces
+  // with the normal reversed, so such a triangle would show as a dark speck. Its winding is put
+  // back to agree with the (smooth) vertex normals of its corners.
+  for (size_t t = 0; t + 2 < corners.size(); t += 3) {
+    const auto& a = mesh.mesh.point(TriMesh::VertexHandle(corners[t]));
+    const auto& b = mesh.mesh.point(TriMesh::VertexHandle(corners[t + 1]));
+    const auto& c = mesh.mesh.point(TriMesh::VertexHandle(corners[t + 2]));
+    const auto facing = (b - a) % (c - a);  // OpenMesh: % is the cross product
+    const auto smooth = mesh.mesh.normal(TriMesh::VertexHandle(corners[t])) +
+                        mesh.mesh.normal(TriMesh::VertexHandle(corners[t + 1])) +
+                        mesh.mesh.normal(TriMesh::VertexHandle(corners[t + 2]));
+    if ((facing | smooth) < 0) std::swap(corners[t + 1], corners[t + 2]);  // | is the dot product
+  }
   out.triangles.resize(corners.size());
   for (size_t i = 0; i < corners.size(); ++i) out.triangles[i] = slot[size_t(corners[i])];
   const vtkIdType m = vtkIdType(out.fullVertex.size());
