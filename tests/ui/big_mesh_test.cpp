@@ -226,6 +226,28 @@ class BigMeshTest : public QObject {
     const qint64 boundMs = qEnvironmentVariableIsSet("FC_STALL_BOUND_MS") ? qEnvironmentVariableIntValue("FC_STALL_BOUND_MS") : 1250;
     QVERIFY2(meter.longestMs() < boundMs, qPrintable(QStringLiteral("the GUI thread froze for %1 ms").arg(meter.longestMs())));
   }
+
+  // After an edit of a big mesh's rig the weights are rebuilt on a worker: the window keeps
+  // turning, the test pose waits for them, and they arrive for the edited rig.
+  void editRebuildsTheWeightsOffTheGuiThread() {
+    RigWorkspace* ws = w_->rigWorkspace();
+    RigDocument* doc = ws->document();
+    if (doc->mesh().vertexCount() <= RigWorkspace::kBackgroundDeformerVertices) QSKIP("mesh too small for the background path");
+    QSignalSpy ready(ws, &RigWorkspace::deformerReady);
+    StallMeter meter;
+    meter.start();
+    doc->setWidthOverride(0, 7.5);
+    QVERIFY2(ws->isPreparingDeformer(), "the weights are being rebuilt");
+    QVERIFY2(ws->deformer() == nullptr, "no stale weights meanwhile");
+    QVERIFY(ready.wait(600000));
+    QTest::qWait(300);
+    meter.stop();
+    QVERIFY(ws->deformer() != nullptr);
+    QCOMPARE(ws->deformer()->vertexCount(), doc->mesh().vertexCount());
+    qInfo("weights of %d vertices rebuilt after an edit; longest GUI stall meanwhile %lld ms (%s)", doc->mesh().vertexCount(),
+          static_cast<long long>(meter.longestMs()), qPrintable(meter.gaps()));
+    QVERIFY2(meter.longestMs() < 1250, "the edit does not freeze the window");
+  }
 };
 
 int main(int argc, char** argv) {
