@@ -6,6 +6,7 @@
 #include "core/synth/poses_csv.h"
 #include "core/track/cylinder_head_tracker.h"
 #include "core/track/feature_head_tracker.h"
+#include "core/track/initial_cylinder.h"
 #include "core/track/pose_accuracy.h"
 
 #include <opencv2/videoio.hpp>
@@ -22,7 +23,7 @@ namespace {
 const char* kUsage =
     "usage: facecloner track <video|image-pattern> --out poses.csv [--method chm|features]\n"
     "                        [--focal PX] [--box x,y,w,h] [--face-width MM] [--truth poses.csv]\n"
-    "                        [--scene scene.csv]\n\n"
+    "                        [--scene scene.csv] [--detector blazeface|cascade|skin-pca]\n\n"
     "Track the head through a video file or an image sequence (a printf pattern such as\n"
     "frames/frame_%05d.png) and write one row per frame:\n"
     "  frame,qw,qx,qy,qz,tx,ty,tz,yaw_deg,pitch_deg,roll_deg,status\n"
@@ -35,6 +36,8 @@ const char* kUsage =
     "                the image centre\n"
     "  --box         face box in the first frame; default: the face detector's best face\n"
     "                (it also re-detects after a loss), else a centred box\n"
+    "  --detector    the face detector (default: core/detect's default); the cylinder is placed\n"
+    "                from its keypoints when it has them (BlazeFace), else from its box\n"
     "  --face-width  the face's width in mm, which sets the metric scale (default 150)\n"
     "  --truth       ground-truth poses.csv (e.g. from `facecloner synth`): print the errors\n"
     "  --scene       with --truth: the sequence's scene.csv (`facecloner synth`); also print the\n"
@@ -67,7 +70,7 @@ std::vector<bool> readOccludedFrames(const std::string& file, size_t frames) {
 }
 
 int runTrack(const std::vector<std::string>& argv) {
-  Args args(argv, {"--out", "-o", "--method", "--focal", "--box", "--face-width", "--truth", "--scene"});
+  Args args(argv, {"--out", "-o", "--method", "--focal", "--box", "--face-width", "--truth", "--scene", "--detector"});
   if (args.positional().size() != 1) throw UsageError("expected one video file or image pattern");
   const auto out = args.value("--out") ? args.value("--out") : args.value("-o");
   if (!out) throw UsageError("--out is required");
@@ -76,6 +79,14 @@ int runTrack(const std::vector<std::string>& argv) {
   const double focal = args.number("--focal", 0);
   const double faceWidth = args.number("--face-width", 150);
   if (focal < 0 || faceWidth <= 0) throw UsageError("--focal and --face-width must be positive");
+  DetectorKind detectorKind = defaultDetectorKind();
+  if (const auto d = args.value("--detector")) {
+    try {
+      detectorKind = detectorKindFromString(*d);
+    } catch (const std::invalid_argument&) {
+      throw UsageError("--detector must be blazeface, cascade or skin-pca");
+    }
+  }
   const std::optional<cv::Rect> givenBox =
       args.value("--box") ? std::optional<cv::Rect>(parseBox(*args.value("--box"))) : std::nullopt;
 
@@ -96,30 +107,31 @@ int runTrack(const std::vector<std::string>& argv) {
     tracker = std::make_unique<FeatureHeadTracker>(cam, o);
   }
 
-  // The face box: given, else detected (the detector also serves re-detection), else centred.
-  // The Haar cascade, not the default BlazeFace: the cylinder's share of the box
-  // (kDetectorBoxCylinderShare) was measured on the cascade's framing; BlazeFace frames the
-  // rendered astronaut 14 % wider and then leaks 2.7° of yaw into pitch (docs/head-pose.md).
+  // The start: a given box (fitted with the tracker's box share), else the detector's best
+  // face, placed by initialCylinder: from BlazeFace's keypoints, or the cascade's box share,
+  // so either detector gives the same cylinder (docs/head-pose.md); else a centred box.
+  // The detector also serves re-detection after a loss.
   std::unique_ptr<FaceDetector> detector;
   try {
-    detector = makeFaceDetector(DetectorKind::Cascade);
+    detector = makeFaceDetector(detectorKind);
   } catch (const std::exception& e) {
     std::cerr << "track: no face detector (" << e.what() << ")\n";
   }
+  std::optional<CylinderFit> start;
   cv::Rect box;
   if (givenBox) {
     box = *givenBox;
   } else if (detector) {
     const auto faces = detector->detect(frame);
-    if (!faces.empty()) box = cv::Rect(faces[0].box);
+    if (!faces.empty()) start = initialCylinder(faces[0], cam, faceWidth);
     else std::cerr << "track: the detector found no face in the first frame\n";
   }
-  if (box.area() <= 0) {
+  if (!start && box.area() <= 0) {
     box = cv::Rect(frame.cols * 3 / 8, frame.rows / 4, frame.cols / 4, frame.rows / 2);
     std::cerr << "track: using a centred face box " << box.x << "," << box.y << "," << box.width << ","
               << box.height << " (give --box x,y,w,h for a better start)\n";
   }
-  if ((box & cv::Rect(0, 0, frame.cols, frame.rows)) != box) throw UsageError("--box lies outside the image");
+  if (!start && (box & cv::Rect(0, 0, frame.cols, frame.rows)) != box) throw UsageError("--box lies outside the image");
   if (detector) {
     FaceDetector* d = detector.get();
     tracker->setRedetector([d](const cv::Mat& f) -> std::optional<cv::Rect> {
@@ -135,7 +147,8 @@ int runTrack(const std::vector<std::string>& argv) {
   double trackSeconds = 0;
   do {
     const auto t0 = std::chrono::steady_clock::now();
-    const TrackResult r = poses.empty() ? tracker->initialise(frame, box) : tracker->track(frame);
+    const TrackResult r = !poses.empty() ? tracker->track(frame)
+                          : start ? tracker->initialise(frame, *start) : tracker->initialise(frame, box);
     trackSeconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     poses.push_back(r.pose);
     status.push_back(toString(r.status));

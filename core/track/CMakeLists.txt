@@ -11,9 +11,11 @@ fc_core_module(track
   cylinder_head_tracker.cpp
   feature_head_tracker.cpp
   make_head_tracker.cpp
+  initial_cylinder.cpp
   synthetic_face_sequence.cpp
   pose_accuracy.cpp
   synthetic_evaluation.cpp
   frontal_face_warp.cpp)
-target_link_libraries(fc_track PUBLIC fc_pose fc_mesh Eigen3::Eigen
+# fc_detect for FaceCandidate (initial_cylinder.h: the start from any detector's face).
+target_link_libraries(fc_track PUBLIC fc_pose fc_mesh fc_detect Eigen3::Eigen
   opencv_core opencv_imgproc opencv_imgcodecs opencv_video opencv_calib3d)

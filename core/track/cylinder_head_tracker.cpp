@@ -26,7 +26,12 @@ void CylinderHeadTracker::adoptTemplate(const TrackingPyramid& pyr, const HeadPo
 
 TrackResult CylinderHeadTracker::initialise(const cv::Mat& frame, const cv::Rect& faceBox) {
   if (frame.empty() || faceBox.area() <= 0) throw std::invalid_argument("CHM: empty frame or face box");
-  const CylinderFit fit = fitCylinderToFaceBox(faceBox, camera_, opt_.faceWidthMm, opt_.verticalCurvature, opt_.boxWidthShare);
+  return initialise(frame, fitCylinderToFaceBox(faceBox, camera_, opt_.faceWidthMm, opt_.verticalCurvature, opt_.boxWidthShare));
+}
+
+TrackResult CylinderHeadTracker::initialise(const cv::Mat& frame, const CylinderFit& fit) {
+  if (frame.empty() || fit.cylinder.radius <= 0 || fit.pose.translation.z() <= fit.cylinder.radius)
+    throw std::invalid_argument("CHM: empty frame or a cylinder not in front of the camera");
   cylinder_ = fit.cylinder;
   pose_ = fit.pose;
   const TrackingPyramid pyr =

@@ -55,6 +55,7 @@ class CylinderHeadTracker : public HeadTracker {
   explicit CylinderHeadTracker(const PinholeCamera& camera, ChmOptions options = {});
 
   TrackResult initialise(const cv::Mat& frame, const cv::Rect& faceBox) override;
+  TrackResult initialise(const cv::Mat& frame, const CylinderFit& start) override;
   TrackResult track(const cv::Mat& frame) override;
   void setRedetector(FaceRedetector redetect) override { redetect_ = std::move(redetect); }
   const CylinderModel& cylinder() const override { return cylinder_; }

@@ -57,7 +57,12 @@ void FeatureHeadTracker::seed(const cv::Mat& gray, int wanted) {
 
 TrackResult FeatureHeadTracker::initialise(const cv::Mat& frame, const cv::Rect& faceBox) {
   if (frame.empty() || faceBox.area() <= 0) throw std::invalid_argument("features: empty frame or face box");
-  const CylinderFit fit = fitCylinderToFaceBox(faceBox, camera_, opt_.faceWidthMm, 0, opt_.boxWidthShare);
+  return initialise(frame, fitCylinderToFaceBox(faceBox, camera_, opt_.faceWidthMm, 0, opt_.boxWidthShare));
+}
+
+TrackResult FeatureHeadTracker::initialise(const cv::Mat& frame, const CylinderFit& fit) {
+  if (frame.empty() || fit.cylinder.radius <= 0 || fit.pose.translation.z() <= fit.cylinder.radius)
+    throw std::invalid_argument("features: empty frame or a cylinder not in front of the camera");
   cylinder_ = fit.cylinder;
   pose_ = fit.pose;
   prevGray_ = toGray8(frame).clone();

@@ -29,6 +29,7 @@ class FeatureHeadTracker : public HeadTracker {
   explicit FeatureHeadTracker(const PinholeCamera& camera, FeatureOptions options = {});
 
   TrackResult initialise(const cv::Mat& frame, const cv::Rect& faceBox) override;
+  TrackResult initialise(const cv::Mat& frame, const CylinderFit& start) override;
   TrackResult track(const cv::Mat& frame) override;
   void setRedetector(FaceRedetector redetect) override { redetect_ = std::move(redetect); }
   const CylinderModel& cylinder() const override { return cylinder_; }

@@ -39,7 +39,13 @@ class HeadTracker {
   virtual ~HeadTracker() = default;
   // Fits the head model to faceBox in the first frame; the pose there is frontal (R = I).
   // Returns that first frame's result (status tracked), so a pose list can start at frame 0.
+  // The box is turned into the cylinder by fitCylinderToFaceBox with the tracker's own
+  // options (its boxWidthShare and faceWidthMm).
   virtual TrackResult initialise(const cv::Mat& frame, const cv::Rect& faceBox) = 0;
+  // The same from a given starting cylinder and frontal pose, e.g. initialCylinder() of the
+  // detector's FaceCandidate (core/track/initial_cylinder.h), which places it from the
+  // face's keypoints when the detector has them, so every detector gives the same start.
+  virtual TrackResult initialise(const cv::Mat& frame, const CylinderFit& start) = 0;
   // Estimates the pose in the next frame (BGR or grey, same size as the first frame).
   virtual TrackResult track(const cv::Mat& frame) = 0;
   virtual void setRedetector(FaceRedetector redetect) = 0;

@@ -5,6 +5,7 @@ fc_add_gtest(fc_track_tests
     template_registration_test.cpp
     chm_tracker_test.cpp
     pose_accuracy_test.cpp
+    initial_cylinder_test.cpp
   LIBS fc_track)
 
 # The command line end to end (runs the built facecloner).

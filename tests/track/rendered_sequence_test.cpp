@@ -2,12 +2,14 @@
 // ui/render's VTK renderer: shading, its own texture sampling and occluder). Runs under Xvfb
 // (`xvfb-run -a ctest`). Short sequences at 320×240 so the suite stays fast; bounds are the
 // measured figures with a margin (docs/head-pose.md).
+#include "core/detect/blazeface_decoding.h"
 #include "core/detect/face_detector.h"
 #include "core/mesh/builtin_avatars.h"
 #include "core/mesh/load_avatar_mesh.h"
 #include "core/synth/scripted_scene.h"
 #include "core/track/cylinder_head_tracker.h"
 #include "core/track/feature_head_tracker.h"
+#include "core/track/initial_cylinder.h"
 #include "core/track/pose_accuracy.h"
 #include "ui/render/vtk_synthetic_renderer.h"
 
@@ -32,7 +34,18 @@ class RenderedSequence : public ::testing::Test {
     std::vector<double> occluded;  // true occluded fraction per frame
   };
 
-  static Run track(const std::string& motion, int frames, const std::string& method) {
+  // The face the detector finds on a sequence's first frame (the start of every run).
+  static FaceCandidate firstFace(const SynthFrame& f, DetectorKind kind, const PinholeCamera& cam) {
+    const auto faces = makeFaceDetector(kind)->detect(f.image);
+    EXPECT_FALSE(faces.empty()) << "the detector finds the rendered face";
+    if (!faces.empty()) return faces[0];
+    FaceCandidate c;
+    c.box = cv::boundingRect(renderer->head().silhouette(nullptr, f.pose, cam));
+    return c;
+  }
+
+  static Run track(const std::string& motion, int frames, const std::string& method,
+                   DetectorKind detector = DetectorKind::Cascade) {
     SceneOptions base;
     base.camera = PinholeCamera::forImage(320, 240);
     const ScriptedScene scene(*renderer, MotionScript::builtin(motion).resampled(frames), base, 1);
@@ -54,12 +67,10 @@ class RenderedSequence : public ::testing::Test {
       const SynthFrame f = scene.frame(k);
       TrackResult r;
       if (k == 0) {
-        // The cascade, as `facecloner track` starts (the cylinder share is measured on its box).
-        const auto faces = makeFaceDetector(DetectorKind::Cascade)->detect(f.image);
-        EXPECT_FALSE(faces.empty()) << "the detector finds the rendered face";
-        const cv::Rect box = faces.empty() ? cv::boundingRect(renderer->head().silhouette(nullptr, f.pose, base.camera))
-                                           : cv::Rect(faces[0].box);
-        r = t->initialise(f.image, box);
+        // As `facecloner track` starts: the detector's face through initialCylinder (the
+        // cascade's box share, or BlazeFace's keypoints).
+        const double faceWidthMm = kSilhouetteBoxCylinderShare * widthMm;
+        r = t->initialise(f.image, initialCylinder(firstFace(f, detector, base.camera), base.camera, faceWidthMm));
       } else {
         r = t->track(f.image);
       }
@@ -115,6 +126,40 @@ TEST_F(RenderedSequence, ChmRecoversWithinFiveFramesAfterTheOccluder) {
   // Measured: max rotation error 1.65° over the whole sequence.
   EXPECT_LT(chm.rotationError[last + 5], 2.0);
   EXPECT_LT(chm.stats.maxRotation, 3.5);
+}
+
+TEST_F(RenderedSequence, BothDetectorsGiveTheSameStartingCylinder) {
+  // The cascade's box and BlazeFace's differ (BlazeFace's, mapped to the cascade's
+  // convention, is wider and higher on this face); the cylinders placed from the cascade's box
+  // share and from BlazeFace's keypoints agree. Measured (320×240): boxes 98 vs 112.5 px wide
+  // (+15 %), centres 1.6 px apart horizontally and 6 px vertically; spans 73.5 × 98 vs
+  // 76.2 × 103.3 px (+3.7 %, +5.4 %), centres 0.4 and 1.2 px apart.
+  SceneOptions base;
+  base.camera = PinholeCamera::forImage(320, 240);
+  const ScriptedScene scene(*renderer, MotionScript::builtin("yaw").resampled(30), base, 1);
+  const SynthFrame f = scene.frame(0);
+  const FaceCandidate cascade = firstFace(f, DetectorKind::Cascade, base.camera);
+  const FaceCandidate blaze = firstFace(f, DetectorKind::BlazeFace, base.camera);
+  ASSERT_EQ(blaze.keypoints.size(), size_t(kBfKeypointCount));
+  const cv::Rect2d a = cylinderSpanFromFace(cascade), b = cylinderSpanFromFace(blaze);
+  EXPECT_NEAR(b.width / a.width, 1.0, 0.06);
+  EXPECT_NEAR(b.height / a.height, 1.0, 0.08);
+  EXPECT_LT(std::abs((b.x + b.width / 2) - (a.x + a.width / 2)), 0.05 * a.width);
+  EXPECT_LT(std::abs((b.y + b.height / 2) - (a.y + a.height / 2)), 0.05 * a.height);
+}
+
+TEST_F(RenderedSequence, ChmStartedFromBlazeFaceKeypointsFollowsYawAndPitch) {
+  // Measured (320×240): yaw case mean yaw 0.89°, pitch 1.07°, final 0.00°; pitch case mean
+  // pitch 2.51°, max rotation 5.12° (from the cascade: 1.92° / 3.24°, ChmFollowsPitch).
+  const Run yaw = track("yaw", 40, "chm", DetectorKind::BlazeFace);
+  EXPECT_EQ(yaw.stats.lostFrames, 0);
+  EXPECT_LT(yaw.stats.meanYaw, 1.5);
+  EXPECT_LT(yaw.stats.meanPitch, 1.5);
+  EXPECT_LT(yaw.stats.finalRotation, 1.0);
+  const Run pitch = track("pitch", 40, "chm", DetectorKind::BlazeFace);
+  EXPECT_EQ(pitch.stats.lostFrames, 0);
+  EXPECT_LT(pitch.stats.meanPitch, 3.0);
+  EXPECT_LT(pitch.stats.maxRotation, 6.0);
 }
 
 }  // namespace
