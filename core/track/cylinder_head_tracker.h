@@ -45,7 +45,10 @@ struct ChmOptions {
   double keyFrameMaxQualityDrop = 0.15;
   // More key frames (Xiao et al.): a frame whose pose was just confirmed against a key frame,
   // at least this far in rotation from every key frame, becomes one (0 = only the first).
-  double keyFrameSpacingDeg = 0;
+  // 10°: the frontal key frame alone stops matching (quality < 0.7) well inside its 30°
+  // on combined rotations, and the dynamic template then drifted up to 16° on the way
+  // (VTK `drift` case, max error 16.1° → 2.1°); at 15° the chain breaks as before.
+  double keyFrameSpacingDeg = 10;
   int maxKeyFrames = 16;
   int searchMarginPx = 40;          // level-0 pixels the head may move between frames
 };

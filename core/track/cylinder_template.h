@@ -27,14 +27,15 @@ struct CylinderTemplate {
 struct TemplateOptions {
   int maxPointsPerLevel = 2000;  // pixel stride chosen per level to stay under this
   double minFacing = 0.35;       // skip grazing surface (cos of normal vs view ray)
-  // The face is an oval on the cylinder: |theta|/thetaMax and |y|/halfHeight inside the
-  // unit circle. It keeps the box corners (background, hair) out of the template.
-  double thetaMaxDeg = 75;
-  // The oval's vertical half-axis as a share of the half height: the forehead top and the
-  // chin recede from any vertical cylinder; leaving them out cut the yaw→pitch coupling on
-  // the astronaut yaw case from 3.7° to 3.0° mean (320×240). 0.6 cut it further in that
-  // one case but was not measured on the others, so the milder 0.8.
-  double heightFraction = 0.8;
+  // The face is an oval on the cylinder: |theta|/thetaMax and |y|/(heightFraction ·
+  // halfHeight) inside the unit circle. It keeps the box corners (background, hair) out of
+  // the template, and the parts a vertical cylinder fits worst: the sides that fall away
+  // steeply at large yaw, the forehead top and the chin (which recede). 70° and 0.75 (were
+  // 75° and 0.8) measured on the VTK yaw, pitch, roll and combined cases together, with
+  // their neighbours (65–70°, 0.7–0.8) to check it is not one lucky setting:
+  // docs/head-pose.md, "What moved the error".
+  double thetaMaxDeg = 70;
+  double heightFraction = 0.75;
 };
 
 // exclude: optional level-0 CV_8U mask, non-zero where pixels must not enter the template
