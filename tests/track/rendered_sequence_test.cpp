@@ -85,29 +85,31 @@ class RenderedSequence : public ::testing::Test {
 VtkSyntheticRenderer* RenderedSequence::renderer = nullptr;
 
 TEST_F(RenderedSequence, ChmFollowsYawAndIsSteadierThanTheFeatureBaseline) {
-  // Measured: mean yaw 1.54°, pitch 0.61° (3.5° leaked into pitch while the cylinder was as
-  // wide as the box), rotation 1.88°, final 0.00°.
+  // Measured: mean yaw 0.92°, pitch 0.72°, rotation 1.52°, final 0.00° (before the 70° × 0.75
+  // template oval and the 10° key frames: 1.54 / 0.61 / 1.88; 3.5° leaked into pitch while the
+  // cylinder was as wide as the box).
   const Run chm = track("yaw", 40, "chm");
   EXPECT_EQ(chm.stats.lostFrames, 0);
-  EXPECT_LT(chm.stats.meanYaw, 2.5);
-  EXPECT_LT(chm.stats.meanPitch, 1.5);
-  EXPECT_LT(chm.stats.meanRotation, 3.0);
+  EXPECT_LT(chm.stats.meanYaw, 1.5);
+  EXPECT_LT(chm.stats.meanPitch, 1.2);
+  EXPECT_LT(chm.stats.meanRotation, 2.2);
   EXPECT_LT(chm.stats.finalRotation, 1.0);
   const Run feat = track("yaw", 40, "features");
   EXPECT_LT(chm.stats.meanRotation, feat.stats.meanRotation);
 }
 
 TEST_F(RenderedSequence, ChmFollowsPitch) {
-  // Measured: mean pitch 1.92°, rotation 2.12°, max 3.24°.
+  // Measured: mean pitch 0.69°, rotation 0.92°, max 1.93° (before the 70° × 0.75 oval and the
+  // 10° key frames: 1.92 / 2.12 / 3.24).
   const Run chm = track("pitch", 40, "chm");
   EXPECT_EQ(chm.stats.lostFrames, 0);
-  EXPECT_LT(chm.stats.meanPitch, 3.0);
-  EXPECT_LT(chm.stats.meanRotation, 3.5);
-  EXPECT_LT(chm.stats.maxRotation, 5.0);
+  EXPECT_LT(chm.stats.meanPitch, 1.5);
+  EXPECT_LT(chm.stats.meanRotation, 1.8);
+  EXPECT_LT(chm.stats.maxRotation, 3.5);
 }
 
 TEST_F(RenderedSequence, ChmFollowsRollClosely) {
-  // Measured: mean roll 0.11°, rotation 1.11°, max 2.74°.
+  // Measured: mean roll 0.18°, rotation 1.05°, max 1.83° (before: 0.11 / 1.11 / 2.74).
   const Run chm = track("roll", 30, "chm");
   EXPECT_EQ(chm.stats.lostFrames, 0);
   EXPECT_LT(chm.stats.meanRoll, 0.5);
@@ -123,7 +125,8 @@ TEST_F(RenderedSequence, ChmRecoversWithinFiveFramesAfterTheOccluder) {
     if (chm.occluded[k] > 0.01) last = k;
   ASSERT_GT(last, 0) << "the script has an occluder";
   ASSERT_LT(last + 5, int(chm.occluded.size()));
-  // Measured: max rotation error 1.65° over the whole sequence.
+  // Measured: max rotation error 2.59° over the whole sequence (1.65° before the 70° × 0.75
+  // oval and the 10° key frames).
   EXPECT_LT(chm.rotationError[last + 5], 2.0);
   EXPECT_LT(chm.stats.maxRotation, 3.5);
 }
@@ -149,17 +152,18 @@ TEST_F(RenderedSequence, BothDetectorsGiveTheSameStartingCylinder) {
 }
 
 TEST_F(RenderedSequence, ChmStartedFromBlazeFaceKeypointsFollowsYawAndPitch) {
-  // Measured (320×240): yaw case mean yaw 0.89°, pitch 1.07°, final 0.00°; pitch case mean
-  // pitch 2.51°, max rotation 5.12° (from the cascade: 1.92° / 3.24°, ChmFollowsPitch).
+  // Measured (320×240): yaw case mean yaw 1.02°, pitch 0.75°, final 0.00°; pitch case mean
+  // pitch 1.05°, max rotation 1.88° (before the 70° × 0.75 oval and the 10° key frames:
+  // 0.89 / 1.07 / 0.00 and 2.51 / 5.12).
   const Run yaw = track("yaw", 40, "chm", DetectorKind::BlazeFace);
   EXPECT_EQ(yaw.stats.lostFrames, 0);
   EXPECT_LT(yaw.stats.meanYaw, 1.5);
-  EXPECT_LT(yaw.stats.meanPitch, 1.5);
+  EXPECT_LT(yaw.stats.meanPitch, 1.2);
   EXPECT_LT(yaw.stats.finalRotation, 1.0);
   const Run pitch = track("pitch", 40, "chm", DetectorKind::BlazeFace);
   EXPECT_EQ(pitch.stats.lostFrames, 0);
-  EXPECT_LT(pitch.stats.meanPitch, 3.0);
-  EXPECT_LT(pitch.stats.maxRotation, 6.0);
+  EXPECT_LT(pitch.stats.meanPitch, 1.5);
+  EXPECT_LT(pitch.stats.maxRotation, 3.0);
 }
 
 }  // namespace
