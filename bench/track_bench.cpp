@@ -10,6 +10,7 @@
 #include "core/mesh/load_avatar_mesh.h"
 #include "core/track/cylinder_head_tracker.h"
 #include "core/track/feature_head_tracker.h"
+#include "core/track/initial_cylinder.h"
 #include "core/track/synthetic_evaluation.h"
 
 #include <benchmark/benchmark.h>
@@ -24,6 +25,8 @@
 namespace {
 
 constexpr double kAstronautWidthMm = 135;  // the mesh's width: the scale both trackers assume
+// The width of the part of it the started cylinder spans (the trackers' faceWidthMm).
+constexpr double kStartWidthMm = fc::kSilhouetteBoxCylinderShare * kAstronautWidthMm;
 
 struct Scene {
   fc::PinholeCamera cam = fc::PinholeCamera::forImage(640, 480);
@@ -37,8 +40,8 @@ const Scene& scene() {
 
 std::unique_ptr<fc::HeadTracker> makeTracker(const std::string& method) {
   if (method == "chm") {
-    // The accuracy runs start from the face detector's box, as `facecloner track` does; the
-    // cylinder spans the default share of it, about 0.88 of the mesh's 135 mm width.
+    // The runs start from the face detector through initialCylinder, as `facecloner track`
+    // does; the cylinder spans about 0.88 of the mesh's 135 mm width.
     fc::ChmOptions o;
     o.faceWidthMm = fc::kSilhouetteBoxCylinderShare * kAstronautWidthMm;
     return std::make_unique<fc::CylinderHeadTracker>(scene().cam, o);
@@ -55,8 +58,9 @@ void trackFps(benchmark::State& state, const std::string& method) {
   std::vector<cv::Mat> frames;
   for (int k = 0; k < 60; ++k) frames.push_back(fc::renderSyntheticFrame(c, k, s.face, s.cam, s.background));
   auto tracker = makeTracker(method);
-  const auto faces = fc::makeFaceDetector(fc::DetectorKind::Cascade)->detect(frames[0]);  // as `facecloner track` starts
-  tracker->initialise(frames[0], faces.empty() ? fc::faceBoxAt(s.face, c.truth[0], s.cam) : cv::Rect(faces[0].box));
+  const auto faces = fc::makeFaceDetector()->detect(frames[0]);  // as `facecloner track` starts
+  if (faces.empty()) tracker->initialise(frames[0], fc::faceBoxAt(s.face, c.truth[0], s.cam));
+  else tracker->initialise(frames[0], fc::initialCylinder(faces[0], s.cam, kStartWidthMm));
   int k = 1, lost = 0;
   for (auto _ : state) {
     const fc::TrackResult r = tracker->track(frames[k]);
@@ -140,7 +144,8 @@ void writeReport() {
 void accuracy(benchmark::State& state, const std::string& name, const std::string& method) {
   const Scene& s = scene();
   const fc::SyntheticCase c = fc::makeSyntheticCase(name, s.face, s.cam);
-  const auto faces = fc::makeFaceDetector(fc::DetectorKind::Cascade)->detect(fc::renderSyntheticFrame(c, 0, s.face, s.cam, s.background));
+  // The default detector through initialCylinder, as `facecloner track` starts.
+  const auto faces = fc::makeFaceDetector()->detect(fc::renderSyntheticFrame(c, 0, s.face, s.cam, s.background));
   if (faces.empty()) {
     state.SkipWithError("the face detector finds no face in frame 0");
     return;
@@ -148,7 +153,7 @@ void accuracy(benchmark::State& state, const std::string& name, const std::strin
   fc::CaseRun run;
   for (auto _ : state) {
     auto tracker = makeTracker(method);
-    run = fc::runSyntheticCase(*tracker, c, s.face, s.cam, s.background, cv::Rect(faces[0].box));
+    run = fc::runSyntheticCase(*tracker, c, s.face, s.cam, s.background, fc::initialCylinder(faces[0], s.cam, kStartWidthMm));
   }
   const auto& st = run.stats;
   state.counters["yaw_mean"] = st.meanYaw;

@@ -4,16 +4,18 @@
 
 namespace fc {
 
-CaseRun runSyntheticCase(HeadTracker& tracker, const SyntheticCase& c, const ProjectedFace& face,
-                         const PinholeCamera& cam, const cv::Mat& background,
-                         const std::optional<cv::Rect>& firstBox) {
+namespace {
+
+// One loop for both starts: `initialise` is called on frame 0.
+CaseRun runFrom(HeadTracker& tracker, const SyntheticCase& c, const ProjectedFace& face, const PinholeCamera& cam,
+                const cv::Mat& background, const std::function<TrackResult(const cv::Mat&)>& initialise) {
   CaseRun run;
   PoseErrorAccumulator acc;
   const int n = int(c.truth.size());
   int lastOccluded = -1;
   for (int k = 0; k < n; ++k) {
     const cv::Mat frame = renderSyntheticFrame(c, k, face, cam, background);
-    const TrackResult r = k == 0 ? tracker.initialise(frame, firstBox ? *firstBox : faceBoxAt(face, c.truth[0], cam)) : tracker.track(frame);
+    const TrackResult r = k == 0 ? initialise(frame) : tracker.track(frame);
     acc.add(c.truth[k], r);
     run.results.push_back(r);
     run.rotationError.push_back(acc.lastRotationError());
@@ -34,6 +36,20 @@ CaseRun runSyntheticCase(HeadTracker& tracker, const SyntheticCase& c, const Pro
   if (lastOccluded >= 0 && lastOccluded + 1 < n) run.occluderLeavesAt = lastOccluded + 1;
   run.framesToRecover = framesToRecover(run.rotationError, lost, occluded);
   return run;
+}
+
+}  // namespace
+
+CaseRun runSyntheticCase(HeadTracker& tracker, const SyntheticCase& c, const ProjectedFace& face,
+                         const PinholeCamera& cam, const cv::Mat& background,
+                         const std::optional<cv::Rect>& firstBox) {
+  const cv::Rect box = firstBox ? *firstBox : faceBoxAt(face, c.truth[0], cam);
+  return runFrom(tracker, c, face, cam, background, [&](const cv::Mat& f) { return tracker.initialise(f, box); });
+}
+
+CaseRun runSyntheticCase(HeadTracker& tracker, const SyntheticCase& c, const ProjectedFace& face,
+                         const PinholeCamera& cam, const cv::Mat& background, const CylinderFit& start) {
+  return runFrom(tracker, c, face, cam, background, [&](const cv::Mat& f) { return tracker.initialise(f, start); });
 }
 
 }  // namespace fc

@@ -7,6 +7,7 @@
 #include "core/track/pose_accuracy.h"
 #include "core/track/synthetic_face_sequence.h"
 
+#include <functional>
 #include <optional>
 #include <vector>
 
@@ -27,5 +28,9 @@ struct CaseRun {
 CaseRun runSyntheticCase(HeadTracker& tracker, const SyntheticCase& c, const ProjectedFace& face,
                          const PinholeCamera& cam, const cv::Mat& background,
                          const std::optional<cv::Rect>& firstBox = std::nullopt);
+// The same from a given starting cylinder (e.g. initialCylinder of a detector's face on
+// frame 0, as `facecloner track` starts).
+CaseRun runSyntheticCase(HeadTracker& tracker, const SyntheticCase& c, const ProjectedFace& face,
+                         const PinholeCamera& cam, const cv::Mat& background, const CylinderFit& start);
 
 }  // namespace fc

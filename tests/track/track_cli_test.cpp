@@ -78,6 +78,7 @@ TEST(TrackCli, BadUsageExitsWithTwo) {
   EXPECT_EQ(run("track"), 2);
   EXPECT_EQ(run("track some.avi --out x.csv --method kalman"), 2);
   EXPECT_EQ(run("track some.avi --out x.csv --box 1,2,3"), 2);
+  EXPECT_EQ(run("track some.avi --out x.csv --detector haar"), 2);
   EXPECT_EQ(run("track /nonexistent/video.avi --out x.csv"), 1);
 }
 
