@@ -56,8 +56,8 @@ CylinderFit fitCylinderToFaceBox(const cv::Rect2d& faceBox, const PinholeCamera&
                                  double boxWidthShare = 1);
 
 // Shares measured on the VTK-rendered astronaut (docs/head-pose.md): of the face
-// detector's box (core/detect's default, about 1.17 × the face's silhouette width), and of
-// the face silhouette's own bounding box (the synthetic harnesses' box).
+// detector's box (the Haar cascade's, about 1.17 × the face's silhouette width; initialCylinder
+// uses it for every detector without keypoints), and of the face silhouette's own bounding box.
 inline constexpr double kDetectorBoxCylinderShare = 0.75;
 inline constexpr double kSilhouetteBoxCylinderShare = 0.88;
 
