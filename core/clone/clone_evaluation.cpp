@@ -113,7 +113,20 @@ EvaluationResult evaluateCloning(SyntheticRenderer& renderer, const Rig& rig, co
       return std::make_unique<CylinderHeadTracker>(cam, o);
     };
   }
-  FaceAnalyser analyser(trackers, truthInitialiser(head, rig, pose0, scene.camera), ao,
+  FaceInitialiser init = truthInitialiser(head, rig, pose0, scene.camera);
+  if (!opt.poseFromTruth && opt.startFromDetector) {
+    trackers = namedTracker(opt.tracker);
+    std::shared_ptr<FaceDetector> detector = makeFaceDetector();
+    init = [truth = init, detector](const cv::Mat& bgr) -> std::optional<FaceInit> {
+      auto i = truth(bgr);
+      const auto faces = detector->detect(bgr);
+      if (!i || faces.empty()) return std::nullopt;
+      i->box = cv::Rect(faces.front().box) & cv::Rect(0, 0, bgr.cols, bgr.rows);
+      i->candidate = faces.front();
+      return i;
+    };
+  }
+  FaceAnalyser analyser(trackers, init, ao,
                         std::make_shared<FaceShapePrior>(defaultFaceShapePrior()));
 
   // Truth in head-frame IODs: the rig's feature vertices, rest vs deformed.

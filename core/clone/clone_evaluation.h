@@ -29,6 +29,11 @@ std::vector<EvaluationCase> standardEvaluationCases();
 struct EvaluationOptions {
   bool poseFromTruth = true;        // false: the head tracker below estimates the pose
   std::string tracker = "chm";
+  // With the tracker: start it from the default face detector on the first rendered frame
+  // (its box and keypoints, through initialCylinder), as `facecloner clone` does; off, from
+  // the face's silhouette box at the silhouette share. The feature points start from the truth
+  // either way (the feature stage is measured apart from core/detect).
+  bool startFromDetector = true;
   bool smoothing = false;           // measure the raw parameters unless asked
   double sensorNoiseGrey = 0;       // Gaussian noise (σ, grey levels) added to every frame, as a camera would
   AnalyserOptions analyser;

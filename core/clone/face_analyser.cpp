@@ -3,6 +3,7 @@
 #include "core/detect/face_detector.h"
 #include "core/detect/feature_point_init.h"
 #include "core/features/feature_points.h"
+#include "core/track/initial_cylinder.h"
 
 #include <opencv2/imgproc.hpp>
 
@@ -28,7 +29,8 @@ FaceInitialiser detectorInitialiser() {
     const cv::Rect2f box = faces.front().box;
     FaceInit init;
     init.box = cv::Rect(box) & cv::Rect(0, 0, bgr.cols, bgr.rows);
-    init.points = initFeaturePoints(bgr, faces.front()).points;  // keypoints, when the detector has them
+    init.points = initFeaturePoints(bgr, faces.front()).points;  // the landmark network's, else the geometric stages'
+    init.candidate = faces.front();
     return init;
   };
 }
@@ -82,7 +84,8 @@ bool FaceAnalyser::start(const SourceFrame& frame, Analysis& a) {
         return i->box;
       });
     }
-    const TrackResult r = tracker_->initialise(frame.image, init->box);
+    const TrackResult r = init->candidate ? tracker_->initialise(frame.image, initialCylinder(*init->candidate, cam))
+                                          : tracker_->initialise(frame.image, init->box);
     neutralPose_ = r.pose;
     cylinder = tracker_->cylinder();
   }

@@ -11,6 +11,7 @@
 #include "core/clone/frame_source.h"
 #include "core/clone/one_euro_filter.h"
 #include "core/clone/stabilised_face.h"
+#include "core/detect/face_detector.h"
 #include "core/track/head_tracker.h"
 
 #include <functional>
@@ -20,10 +21,14 @@
 namespace fc {
 
 // The face found in a first frame: its box (the detector's convention) and the feature points
-// (extendedFeaturePoints() order, 12 or 16 of them; NaN = absent).
+// (extendedFeaturePoints() order, 12 or 16 of them; NaN = absent). With `candidate` (the
+// detector's face, keypoints included) the head tracker starts from core/track's
+// initialCylinder, which places the cylinder from the face's keypoints, so its start does not
+// depend on the detector's framing habits; without, from the box.
 struct FaceInit {
   cv::Rect box;
   std::vector<cv::Point2f> points;
+  std::optional<FaceCandidate> candidate;
 };
 using FaceInitialiser = std::function<std::optional<FaceInit>(const cv::Mat& bgr)>;
 using TrackerFactory = std::function<std::unique_ptr<HeadTracker>(const PinholeCamera&)>;
