@@ -5,9 +5,7 @@
 
 #include <opencv2/imgproc.hpp>
 
-#include "core/detect/feature_point_init.h"
 #include "core/detect/image_utils.h"
-#include "core/detect/landmark_net.h"
 
 namespace fc {
 
@@ -40,10 +38,11 @@ void fillInput(const cv::Mat& bgr, const cv::Rect& window, cv::Mat& rgb32) {
 }  // namespace
 
 BlazeFaceDetector::BlazeFaceDetector(const std::filesystem::path& onnxFile) {
-  // The re-framing pass only refines the keypoints, which the landmark network does not use
-  // (it crops from the box and re-crops on its own points): with the network in place it is
-  // a wasted forward pass (on dlib's training faces: the same 5.1 % with or without).
-  refineKeypoints = defaultLandmarkMethod() == LandmarkMethod::Geometric || !LandmarkNet68::available();
+  // refineKeypoints stays on (its default) although the landmark network does not need the
+  // keypoints (on dlib's training faces: the same 5.1 % with or without): the head tracker's
+  // starting cylinder is placed from them (core/track/initial_cylinder.h), and its proportions
+  // and every pose figure in docs/head-pose.md were measured on re-framed keypoints (without,
+  // the rendered face's cylinder came out 8 % wider: RenderedSequence.BothDetectors…).
   const auto path = onnxFile.empty() ? detectResourceDir() / "blazeface_front_128.onnx" : onnxFile;
   if (!std::filesystem::is_regular_file(path)) throw DetectError("BlazeFace model not found: " + path.string());
   try {

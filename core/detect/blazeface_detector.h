@@ -33,9 +33,8 @@ class BlazeFaceDetector : public FaceDetector {
   float minScore = 0.6f;   // sigmoid score an anchor needs
   float nmsOverlap = 0.3f; // IoU above which the weaker of two boxes is dropped
   // Re-run the model once per face found, on a window framing that face at the model's best
-  // scale, for its keypoints (one more forward pass per face). Only the geometric feature
-  // points use the keypoints, so the default is on only when they are the default
-  // (LandmarkMethod::Geometric, or the landmark network's file is missing).
+  // scale, for its keypoints (one more forward pass per face). The geometric feature points
+  // and the head tracker's starting cylinder use the keypoints.
   bool refineKeypoints = true;
 
   // The square windows (image pixels, may reach past the border) the model runs on.
