@@ -4,6 +4,7 @@
 #include "core/mesh/save_avatar_mesh.h"
 
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <fstream>
 #include <sstream>
@@ -35,14 +36,18 @@ TEST(SaveAvatarMesh, FailedWriteKeepsPreviousFile) {
   const AvatarMesh src = loadAvatarMesh(builtinAvatarPath());
   const auto out = fs::path("/nonexistent-dir/face.obj");
   EXPECT_THROW(saveAvatarMesh(src, out), MeshError);
-  // And a successful save replaces the old content completely.
-  const auto ok = fs::temp_directory_path() / "fc_save_replace.off";
+  // And a successful save replaces the old content completely. In a folder of its own: other
+  // tests running at the same time (ctest -j) leave their own temporaries in the shared /tmp.
+  const auto dir = fs::temp_directory_path() / ("fc_save_replace_" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  const auto ok = dir / "face.off";
   std::ofstream(ok) << "old content";
   saveAvatarMesh(src, ok);
   EXPECT_EQ(loadAvatarMesh(ok).faceCount(), src.faceCount());
   // No temporary file is left beside it.
-  for (const auto& e : fs::directory_iterator(ok.parent_path()))
+  for (const auto& e : fs::directory_iterator(dir))
     EXPECT_EQ(e.path().filename().string().find(".tmp-"), std::string::npos) << e.path();
+  fs::remove_all(dir);
 }
 
 }  // namespace
