@@ -97,6 +97,9 @@ FeaturePoints2D initFeaturePoints(const cv::Mat& image, const FaceCandidate& fac
   FeaturePoints2D fp;
   for (const auto& p : shape.points) fp.points.push_back(toImage(p));
   fp.confidence.assign(fp.points.size(), 0.3f);
+  // An empty box puts every point at one spot: there is no face frame to refine in, so the
+  // proportions are all there is (low confidence says so).
+  if (!(box.width >= 1 && box.height >= 1)) return fp;
   const cv::Mat grey = detail::toGrey(image);
 
   const KeypointShape* kshape = KeypointShape::current();

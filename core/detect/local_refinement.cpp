@@ -28,7 +28,14 @@ Search searchFor(const std::string& name) {
 std::vector<PartMatch> refineFeaturePointsLocally(const cv::Mat& grey, std::vector<cv::Point2f>& p,
                                                   const PartTemplates& templates,
                                                   const LocalRefinementOptions& opt) {
+  // Degenerate points (an empty face box places them all at one spot, so the face frame has no
+  // scale): nothing to refine, and the search windows below would come from NaN.
+  if (p.empty()) return {};
+  for (const auto& q : p)
+    if (!std::isfinite(q.x) || !std::isfinite(q.y)) return {};
   const FaceFrame f = FaceFrame::fromFeaturePoints(p);
+  const cv::Point2d probe = f.toUnits(p.front());
+  if (!std::isfinite(probe.x) || !std::isfinite(probe.y)) return {};
   cv::Mat crop = canonicalCrop(grey, f);
   // Small faces come out of the resampling soft while the templates are sharp; blurring both
   // compares them at the same (coarse) scale.
@@ -43,6 +50,7 @@ std::vector<PartMatch> refineFeaturePointsLocally(const cv::Mat& grey, std::vect
     cv::Point2d now(0, 0);
     for (int i : part.points) now += f.toUnits(p[i]);
     now /= double(part.points.size());
+    if (!std::isfinite(now.x) || !std::isfinite(now.y)) continue;
     const Search s = searchFor(part.name);
     cv::Mat tpl;
     cv::GaussianBlur(part.patch, tpl, cv::Size(0, 0), 1.5);
