@@ -3,6 +3,7 @@
 #include "app/cli/args.h"
 #include "app/cli/command.h"
 
+#include <algorithm>
 #include <iostream>
 
 namespace fc::cli {
@@ -47,7 +48,10 @@ int main(int argc, char** argv) {
   }
   std::vector<std::string> rest(args.begin() + 1, args.end());
   try {
-    if (!rest.empty() && (rest[0] == "--help" || rest[0] == "-h")) {
+    // Anywhere on the line, not only first: `facecloner detect train --help` used to run the
+    // training (and overwrite the shipped model files) instead of explaining it.
+    if (std::find_if(rest.begin(), rest.end(), [](const std::string& a) { return a == "--help" || a == "-h"; }) !=
+        rest.end()) {
       std::cout << it->second.usage;
       return fc::cli::kExitOk;
     }

@@ -7,6 +7,7 @@
 #include "core/detect/cnn_landmarks.h"
 #include "core/detect/face_frame.h"
 #include "core/detect/landmark_evaluation.h"
+#include "core/detect/mean_shape.h"
 
 namespace fc {
 
@@ -76,14 +77,7 @@ CnnPointOffsets calibrateCnnPointOffsets(const std::vector<AnnotatedImage>& imag
   }
   if (c.faces == 0) throw DetectError("calibration: the detector found none of the annotated faces");
   for (auto& p : c.offsets) p /= float(c.faces);
-  // Symmetrise (in face units the mirror is x → −x), as the mean shapes are.
-  const auto& defs = extendedFeaturePoints();
-  std::vector<cv::Point2f> sym(c.offsets.size());
-  for (size_t i = 0; i < defs.size(); ++i) {
-    const cv::Point2f& q = c.offsets[defs[i].mirror];
-    sym[i] = (c.offsets[i] + cv::Point2f(-q.x, q.y)) * 0.5f;
-  }
-  c.offsets = sym;
+  c.offsets = symmetrisedLeftRight(c.offsets, 0.f);  // in face units the mirror is x → −x
   return c;
 }
 

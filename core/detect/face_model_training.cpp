@@ -177,16 +177,7 @@ MeanShape calibrateMeanShape(const std::vector<AnnotatedImage>& images, FaceDete
   }
   if (m.faces == 0) throw DetectError("calibration: the detector found none of the annotated faces");
   for (auto& p : m.points) p /= float(m.faces);
-  // Faces are left-right symmetric on average: average each point with its mirror partner's
-  // reflection (x → 1 − x). This halves the calibration noise of a few faces, and makes a
-  // mirrored photo give mirrored points.
-  const auto& defs = extendedFeaturePoints();
-  std::vector<cv::Point2f> sym(m.points.size());
-  for (size_t i = 0; i < defs.size(); ++i) {
-    const cv::Point2f& q = m.points[defs[i].mirror];
-    sym[i] = (m.points[i] + cv::Point2f(1.f - q.x, q.y)) * 0.5f;
-  }
-  m.points = sym;
+  m.points = symmetrisedLeftRight(m.points, 1.f);  // box units: x → 1 − x
   if (eyeFaces > 0) {
     eyeR /= float(eyeFaces), eyeL /= float(eyeFaces);
     m.eyeRight = (eyeR + cv::Point2f(1.f - eyeL.x, eyeL.y)) * 0.5f;
@@ -224,14 +215,7 @@ KeypointShape calibrateKeypointShape(const std::vector<AnnotatedImage>& images, 
   if (k.faces == 0) throw DetectError("calibration: the detector found none of the annotated faces with keypoints");
   for (auto& p : k.points) p /= float(k.faces);
   for (auto& p : k.keypoints) p /= float(k.faces);
-  // Symmetrise as calibrateMeanShape does; in keypoint units the mirror is x → −x.
-  const auto& defs = extendedFeaturePoints();
-  std::vector<cv::Point2f> sym(k.points.size());
-  for (size_t i = 0; i < defs.size(); ++i) {
-    const cv::Point2f& q = k.points[defs[i].mirror];
-    sym[i] = (k.points[i] + cv::Point2f(-q.x, q.y)) * 0.5f;
-  }
-  k.points = sym;
+  k.points = symmetrisedLeftRight(k.points, 0.f);  // keypoint units: x → −x
   const std::array<int, 4> mirror{1, 0, 2, 3};  // eyes swap; nose and mouth are their own mirrors
   std::array<cv::Point2f, 4> symK{};
   for (int i = 0; i < 4; ++i) {

@@ -47,4 +47,14 @@ MeanShape MeanShape::load(const std::filesystem::path& file) {
   return m;
 }
 
+std::vector<cv::Point2f> symmetrisedLeftRight(const std::vector<cv::Point2f>& points, float mirrorX) {
+  const auto& defs = extendedFeaturePoints();
+  std::vector<cv::Point2f> sym(points.size());
+  for (size_t i = 0; i < points.size() && i < defs.size(); ++i) {
+    const cv::Point2f& q = points[size_t(defs[i].mirror)];
+    sym[i] = (points[i] + cv::Point2f(mirrorX - q.x, q.y)) * 0.5f;
+  }
+  return sym;
+}
+
 }  // namespace fc

@@ -28,4 +28,10 @@ struct MeanShape {
   static MeanShape load(const std::filesystem::path& file);  // throws DetectError
 };
 
+// Faces are left-right symmetric on average: each point averaged with its mirror partner's
+// reflection x → mirrorX − x (extendedFeaturePoints() order and mirror pairs). Halves the
+// calibration noise of a few faces and makes a mirrored photo give mirrored points.
+// mirrorX: twice the symmetry axis' x (1 in box units, 0 in units centred on the face).
+std::vector<cv::Point2f> symmetrisedLeftRight(const std::vector<cv::Point2f>& points, float mirrorX);
+
 }  // namespace fc

@@ -7,6 +7,7 @@
 #include "tests/support/run_cli.h"
 
 #include <gtest/gtest.h>
+#include <unistd.h>
 #include <opencv2/imgcodecs.hpp>
 
 #include <cstdio>
@@ -72,6 +73,15 @@ TEST(TrackCli, WritesOnePoseRowPerFrameAndReportsAccuracy) {
   EXPECT_NE(out.find("error (mean/max)"), std::string::npos) << out;
   EXPECT_NE(out.find("frames to recover after the occluder: 0"), std::string::npos) << out;
   fs::remove_all(dir);
+}
+
+// --help anywhere explains the command and does nothing else (it used to count only first).
+TEST(TrackCli, HelpAfterOtherArgumentsPrintsUsageAndWritesNothing) {
+  const auto out = std::filesystem::temp_directory_path() / ("fc_help_" + std::to_string(::getpid()) + ".csv");
+  const test::CliRun r = test::runCli(FC_FACECLONER_EXE, "track missing.avi --out '" + out.string() + "' --help");
+  EXPECT_EQ(r.code, 0) << r.output;
+  EXPECT_NE(r.output.find("usage: facecloner track"), std::string::npos) << r.output;
+  EXPECT_FALSE(std::filesystem::exists(out));
 }
 
 TEST(TrackCli, BadUsageExitsWithTwo) {
