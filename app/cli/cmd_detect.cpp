@@ -223,14 +223,9 @@ int runEval(const Args& args) {
           std::cout << "worst: " << extendedFeaturePoints()[k].name << " " << 100 * f.pointError[k] << "% in face at "
                     << f.truthBox.x << " " << f.truthBox.y << (f.frontal ? " (frontal)" : " (turned)") << "\n";
   // Does confidence mean something? The 12 points' error above and below confidence 0.5.
-  double hi = 0, lo = 0;
-  int nHi = 0, nLo = 0;
-  for (const auto& f : ev.faces)
-    if (f.detected)
-      for (int k = 0; k < kMajorFeatureCount; ++k)
-        (f.confidence[k] >= 0.5f ? (hi += f.pointError[k], ++nHi) : (lo += f.pointError[k], ++nLo));
-  std::cout << "confidence >= 0.5: " << nHi << " points, mean " << 100 * hi / std::max(1, nHi) << "%; below: " << nLo
-            << " points, mean " << 100 * lo / std::max(1, nLo) << "%\n";
+  const auto split = ev.errorByConfidence(0.5f);
+  std::cout << "confidence >= 0.5: " << split.above << " points, mean " << 100 * split.meanAbove << "%; below: "
+            << split.below << " points, mean " << 100 * split.meanBelow << "%\n";
   std::cout << "time " << ms / std::max(1, ev.images) << " ms/image (incl. decoding)\n";
   return kExitOk;
 }

@@ -56,25 +56,15 @@ CnnPointOffsets calibrateCnnPointOffsets(const std::vector<AnnotatedImage>& imag
   c.offsets.assign(extendedFeaturePoints().size(), cv::Point2f(0, 0));
   CnnLandmarkOptions o;
   o.applyOffsets = false;  // what the offsets correct
-  for (const auto& img : images) {
-    const cv::Mat bgr = cv::imread(img.file.string(), cv::IMREAD_COLOR);
-    if (bgr.empty()) throw DetectError("cannot read image: " + img.file.string());
-    const auto dets = detector.detect(bgr);
-    for (const auto& f : img.faces) {
-      if (f.ignore || f.ibug.size() != 68) continue;
-      for (const auto& d : dets) {
-        if (!matchesTruth(d.box, f.box)) continue;
-        const auto fp = cnnFeaturePoints(bgr, d, o);
-        if (!fp) throw DetectError("calibration: the landmark network's model file is missing");
-        const FaceFrame frame = FaceFrame::fromFeaturePoints(fp->points);
-        const auto truth = featurePointsFromIbug68(f.ibug);
-        for (size_t i = 0; i < truth.size(); ++i)
-          c.offsets[i] += cv::Point2f(frame.toUnits(truth[i]) - frame.toUnits(fp->points[i]));
-        ++c.faces;
-        break;
-      }
-    }
-  }
+  forEachMatchedFace(images, detector, [&](const cv::Mat& bgr, const AnnotatedFace& f, const FaceCandidate& d) {
+    const auto fp = cnnFeaturePoints(bgr, d, o);
+    if (!fp) throw DetectError("calibration: the landmark network's model file is missing");
+    const FaceFrame frame = FaceFrame::fromFeaturePoints(fp->points);
+    const auto truth = featurePointsFromIbug68(f.ibug);
+    for (size_t i = 0; i < truth.size(); ++i)
+      c.offsets[i] += cv::Point2f(frame.toUnits(truth[i]) - frame.toUnits(fp->points[i]));
+    ++c.faces;
+  });
   if (c.faces == 0) throw DetectError("calibration: the detector found none of the annotated faces");
   for (auto& p : c.offsets) p /= float(c.faces);
   c.offsets = symmetrisedLeftRight(c.offsets, 0.f);  // in face units the mirror is x → −x

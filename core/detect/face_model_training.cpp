@@ -151,30 +151,19 @@ MeanShape calibrateMeanShape(const std::vector<AnnotatedImage>& images, FaceDete
   m.points.assign(extendedFeaturePoints().size(), cv::Point2f(0, 0));
   cv::Point2f eyeR(0, 0), eyeL(0, 0);
   int eyeFaces = 0;
-  for (const auto& img : images) {
-    const cv::Mat bgr = cv::imread(img.file.string(), cv::IMREAD_COLOR);
-    if (bgr.empty()) throw DetectError("cannot read image: " + img.file.string());
-    const cv::Mat grey = detail::toGrey(bgr);
-    const auto dets = detector.detect(bgr);
-    for (const auto& f : img.faces) {
-      if (f.ignore || f.ibug.size() != 68) continue;
-      for (const auto& d : dets) {
-        if (!matchesTruth(d.box, f.box)) continue;
-        auto unit = [&](const cv::Point2f& p) {
-          return cv::Point2f((p.x - d.box.x) / d.box.width, (p.y - d.box.y) / d.box.height);
-        };
-        const auto truth = featurePointsFromIbug68(f.ibug);
-        for (size_t k = 0; k < truth.size(); ++k) m.points[k] += unit(truth[k]);
-        ++m.faces;
-        if (const auto eyes = findEyeCentres(grey, d.box)) {
-          eyeR += unit(eyes->first);
-          eyeL += unit(eyes->second);
-          ++eyeFaces;
-        }
-        break;
-      }
+  forEachMatchedFace(images, detector, [&](const cv::Mat& bgr, const AnnotatedFace& f, const FaceCandidate& d) {
+    auto unit = [&](const cv::Point2f& p) {
+      return cv::Point2f((p.x - d.box.x) / d.box.width, (p.y - d.box.y) / d.box.height);
+    };
+    const auto truth = featurePointsFromIbug68(f.ibug);
+    for (size_t k = 0; k < truth.size(); ++k) m.points[k] += unit(truth[k]);
+    ++m.faces;
+    if (const auto eyes = findEyeCentres(detail::toGrey(bgr), d.box)) {
+      eyeR += unit(eyes->first);
+      eyeL += unit(eyes->second);
+      ++eyeFaces;
     }
-  }
+  });
   if (m.faces == 0) throw DetectError("calibration: the detector found none of the annotated faces");
   for (auto& p : m.points) p /= float(m.faces);
   m.points = symmetrisedLeftRight(m.points, 1.f);  // box units: x → 1 − x
@@ -193,14 +182,9 @@ MeanShape calibrateMeanShape(const std::vector<AnnotatedImage>& images, FaceDete
 KeypointShape calibrateKeypointShape(const std::vector<AnnotatedImage>& images, FaceDetector& detector) {
   KeypointShape k;
   k.points.assign(extendedFeaturePoints().size(), cv::Point2f(0, 0));
-  for (const auto& img : images) {
-    const cv::Mat bgr = cv::imread(img.file.string(), cv::IMREAD_COLOR);
-    if (bgr.empty()) throw DetectError("cannot read image: " + img.file.string());
-    const auto dets = detector.detect(bgr);
-    for (const auto& f : img.faces) {
-      if (f.ignore || f.ibug.size() != 68) continue;
-      for (const auto& d : dets) {
-        if (d.keypoints.size() < k.keypoints.size() || !matchesTruth(d.box, f.box)) continue;
+  forEachMatchedFace(
+      images, detector,
+      [&](const cv::Mat&, const AnnotatedFace& f, const FaceCandidate& d) {
         // The frame of this detection's eye keypoints (FaceFrame's convention).
         const std::complex<double> r(d.keypoints[0].x, d.keypoints[0].y), l(d.keypoints[1].x, d.keypoints[1].y);
         const FaceFrame frame{l - r, (l + r) / 2.0};
@@ -208,10 +192,8 @@ KeypointShape calibrateKeypointShape(const std::vector<AnnotatedImage>& images, 
         for (size_t i = 0; i < truth.size(); ++i) k.points[i] += cv::Point2f(frame.toUnits(truth[i]));
         for (size_t i = 0; i < k.keypoints.size(); ++i) k.keypoints[i] += cv::Point2f(frame.toUnits(d.keypoints[i]));
         ++k.faces;
-        break;
-      }
-    }
-  }
+      },
+      [&](const FaceCandidate& d) { return d.keypoints.size() >= k.keypoints.size(); });
   if (k.faces == 0) throw DetectError("calibration: the detector found none of the annotated faces with keypoints");
   for (auto& p : k.points) p /= float(k.faces);
   for (auto& p : k.keypoints) p /= float(k.faces);

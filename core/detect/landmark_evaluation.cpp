@@ -13,6 +13,41 @@ bool matchesTruth(const cv::Rect2f& d, const cv::Rect& t) {
   return cv::Rect2f(t).contains(c) && ratio > 0.5f && ratio < 2.f;
 }
 
+void forEachMatchedFace(const std::vector<AnnotatedImage>& images, FaceDetector& detector, const MatchedFaceUse& use,
+                        const std::function<bool(const FaceCandidate&)>& accept) {
+  for (const auto& img : images) {
+    const cv::Mat bgr = cv::imread(img.file.string(), cv::IMREAD_COLOR);
+    if (bgr.empty()) throw DetectError("cannot read image: " + img.file.string());
+    const auto dets = detector.detect(bgr);
+    for (const auto& f : img.faces) {
+      if (f.ignore || f.ibug.size() != 68) continue;
+      for (const auto& d : dets)
+        if ((!accept || accept(d)) && matchesTruth(d.box, f.box)) {
+          use(bgr, f, d);
+          break;
+        }
+    }
+  }
+}
+
+LandmarkEvaluation::ConfidenceSplit LandmarkEvaluation::errorByConfidence(float threshold) const {
+  ConfidenceSplit c;
+  for (const auto& f : faces)
+    if (f.detected)
+      for (int k = 0; k < kMajorFeatureCount; ++k) {
+        if (f.confidence[size_t(k)] >= threshold) {
+          c.meanAbove += f.pointError[size_t(k)];
+          ++c.above;
+        } else {
+          c.meanBelow += f.pointError[size_t(k)];
+          ++c.below;
+        }
+      }
+  if (c.above) c.meanAbove /= c.above;
+  if (c.below) c.meanBelow /= c.below;
+  return c;
+}
+
 LandmarkEvaluation evaluateLandmarks(const std::vector<AnnotatedImage>& images, FaceDetector& detector,
                                      const FeatureInitOptions& options) {
   LandmarkEvaluation ev;

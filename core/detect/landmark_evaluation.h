@@ -4,6 +4,7 @@
 // ground-truth inter-ocular (outer eye corner) distance. Used by tests/detect, the
 // `facecloner detect eval` command and docs/detection.md, so all three report the same thing.
 
+#include <functional>
 #include <vector>
 
 #include "core/detect/dlib_landmarks_xml.h"
@@ -33,11 +34,25 @@ struct LandmarkEvaluation {
   double meanError(bool frontalOnly = false) const;
   std::vector<double> meanErrorPerPoint(bool frontalOnly = false) const;
   double worstError(bool frontalOnly = false) const;
+  // Does confidence mean something? The 12 major points' mean error at or above
+  // `threshold` and below it, and how many points each side has.
+  struct ConfidenceSplit {
+    double meanAbove = 0, meanBelow = 0;
+    int above = 0, below = 0;
+  };
+  ConfidenceSplit errorByConfidence(float threshold) const;
 };
 
 // A detection matches a truth box when its centre lies inside the truth box and the sizes
 // are within a factor of two (the detectors' box conventions differ from dlib's).
 bool matchesTruth(const cv::Rect2f& detection, const cv::Rect& truth);
+
+// The calibrations' walk over annotated photos: each image read (DetectError if unreadable)
+// and detected once, then `use` is called for every usable face (68 points, not ignored)
+// with the first detection that matches it and that `accept` (if given) takes.
+using MatchedFaceUse = std::function<void(const cv::Mat& bgr, const AnnotatedFace& truth, const FaceCandidate& detection)>;
+void forEachMatchedFace(const std::vector<AnnotatedImage>& images, FaceDetector& detector, const MatchedFaceUse& use,
+                        const std::function<bool(const FaceCandidate&)>& accept = {});
 
 LandmarkEvaluation evaluateLandmarks(const std::vector<AnnotatedImage>& images, FaceDetector& detector,
                                      const FeatureInitOptions& options = {});

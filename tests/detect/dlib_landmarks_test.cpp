@@ -113,17 +113,12 @@ TEST(DlibFaces, BlazeFaceDetectsAllAndItsKeypointsAlignThePoints) {
   EXPECT_LT(ev.meanError(), keypointsOnly.meanError());
   // Confidence must mean something: the 12 points given high confidence err less than those
   // given low confidence.
-  double hi = 0, lo = 0;
-  int nHi = 0, nLo = 0;
-  for (const auto& f : ev.faces)
-    if (f.detected)
-      for (int k = 0; k < kMajorFeatureCount; ++k)
-        (f.confidence[k] >= 0.75f ? (hi += f.pointError[k], ++nHi) : (lo += f.pointError[k], ++nLo));
-  ASSERT_GT(nHi, 0);
-  ASSERT_GT(nLo, 0);
-  std::cout << "error of high-confidence points " << hi / nHi << " (" << nHi << "), low " << lo / nLo << " (" << nLo
+  const auto c = ev.errorByConfidence(0.75f);
+  ASSERT_GT(c.above, 0);
+  ASSERT_GT(c.below, 0);
+  std::cout << "error of high-confidence points " << c.meanAbove << " (" << c.above << "), low " << c.meanBelow << " (" << c.below
             << ")\n";
-  EXPECT_LT(hi / nHi, lo / nLo);
+  EXPECT_LT(c.meanAbove, c.meanBelow);
   // Re-framing each face for its keypoints must pay for its extra pass (measured 7.7 → 6.6 %).
   det.refineKeypoints = false;
   const auto noReframe = evaluateLandmarks(testingSet(), det, geometric());
@@ -156,17 +151,12 @@ TEST(DlibFaces, LandmarkNetworkMeetsTheAccuracyGoalsOnFrontalFaces) {
   // The mirrored second opinion must pay for its cost (measured 3.6 → 3.4 %).
   EXPECT_LT(ev.meanError(), single.meanError());
   // Confidence (mirror agreement) must mean something: confident points err less.
-  double hi = 0, lo = 0;
-  int nHi = 0, nLo = 0;
-  for (const auto& f : ev.faces)
-    if (f.detected)
-      for (int k = 0; k < kMajorFeatureCount; ++k)
-        (f.confidence[k] >= 0.5f ? (hi += f.pointError[k], ++nHi) : (lo += f.pointError[k], ++nLo));
-  ASSERT_GT(nHi, 0);
-  ASSERT_GT(nLo, 0);
-  std::cout << "landmark network: error of points with confidence >= 0.5 " << hi / nHi << " (" << nHi << "), below "
-            << lo / nLo << " (" << nLo << ")\n";
-  EXPECT_LT(hi / nHi, lo / nLo);
+  const auto c = ev.errorByConfidence(0.5f);
+  ASSERT_GT(c.above, 0);
+  ASSERT_GT(c.below, 0);
+  std::cout << "landmark network: error of points with confidence >= 0.5 " << c.meanAbove << " (" << c.above << "), below "
+            << c.meanBelow << " (" << c.below << ")\n";
+  EXPECT_LT(c.meanAbove, c.meanBelow);
 }
 
 TEST(DlibFaces, SkinPcaDetectorIsMeasuredToo) {
