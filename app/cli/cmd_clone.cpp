@@ -75,13 +75,16 @@ const char* kCloneUsage =
     "the frames before it are written and anim.json's summary names the error.\n";
 
 const char* kBenchUsage =
-    "usage: facecloner bench [--frames N] [--big-rig-levels L] [--accuracy] [--tracker chm|features]\n\n"
+    "usage: facecloner bench [--frames N] [--repeats R] [--big-rig-levels L] [--accuracy]\n"
+    "                        [--tracker chm|features]\n\n"
     "Render a 640x480 synthetic sequence of the default avatar (head motion + expressions),\n"
     "then run the whole cloning pipeline on it (pose + features + parameters + deformation) and\n"
     "print JSON figures: fps, per-stage ms, capture-to-output latency; deformation time of a\n"
     "Loop-subdivided rig (L levels, default 4: ~113k vertices). --accuracy adds the ground-\n"
-    "truth measurements (dv error in % IOD, cross-talk during pure rotation). Needs the VTK\n"
-    "renderer and an X display (xvfb-run -a facecloner bench).\n";
+    "truth measurements (dv error in % IOD, cross-talk during pure rotation). --repeats R runs\n"
+    "each pipeline R times (default 1) and adds the least CPU time per frame of the R runs\n"
+    "(best_cpu_ms_per_frame): on a shared machine the neighbours only ever add time. Needs the\n"
+    "VTK renderer and an X display (xvfb-run -a facecloner bench).\n";
 
 // The built-in avatar rigged with the constant width rule: the default (Mahalanobis-length)
 // widths overshoot on this 16-point face (a 7 mm brow raise moved vertices by metres in our
@@ -356,7 +359,7 @@ nlohmann::json evaluationJson(const EvaluationResult& r) {
 #endif
 
 int runBench(const std::vector<std::string>& argv) {
-  Args a(argv, {"--frames", "--big-rig-levels", "--tracker"}, {"--accuracy"});
+  Args a(argv, {"--frames", "--repeats", "--big-rig-levels", "--tracker"}, {"--accuracy"});
 #ifndef FC_HAVE_RENDER
   (void)a;
   std::cerr << "facecloner bench: built without the VTK renderer (fc_render)\n";
@@ -364,6 +367,7 @@ int runBench(const std::vector<std::string>& argv) {
 #else
   const int frames = int(a.number("--frames", 300));
   const int levels = int(a.number("--big-rig-levels", 4));
+  const int repeats = std::max(1, int(a.number("--repeats", 1)));
   const std::string tracker = a.valueOr("--tracker", "chm");
   auto [rig, mesh] = defaultRig();
   VtkSyntheticRenderer renderer(mesh);
@@ -418,7 +422,23 @@ int runBench(const std::vector<std::string>& argv) {
     j["vertices"] = r->vertexCount();
     return j;
   };
-  out["pipeline_default_rig"] = runPipeline(std::make_shared<Retargeter>(rig, mesh));
+  // Each run on its own; the least CPU time per frame is the figure least disturbed by
+  // whatever else the machine runs (other processes only ever add to it).
+  auto runRepeated = [&](std::shared_ptr<const Retargeter> r) {
+    nlohmann::json j = runPipeline(r);
+    if (repeats == 1) return j;
+    nlohmann::json runs = nlohmann::json::array({j});
+    double best = j["cpu_ms_per_frame"].get<double>();
+    for (int k = 1; k < repeats; ++k) {
+      runs.push_back(runPipeline(r));
+      best = std::min(best, runs.back()["cpu_ms_per_frame"].get<double>());
+    }
+    j["runs"] = runs;
+    j["best_cpu_ms_per_frame"] = best;
+    j["best_fps_per_cpu_core"] = best > 0 ? 1000.0 / best : 0;
+    return j;
+  };
+  out["pipeline_default_rig"] = runRepeated(std::make_shared<Retargeter>(rig, mesh));
 
   // Deformation of a large rig: the default avatar Loop-subdivided (original vertices keep
   // their indices, so the correspondences carry over).
@@ -435,7 +455,7 @@ int runBench(const std::vector<std::string>& argv) {
         {"vertices", big.vertexCount()},
         {"ms_per_frame", std::chrono::duration<double, std::milli>(Clock::now() - t0).count() / reps}};
   }
-  out["pipeline_big_rig"] = runPipeline(bigR);
+  out["pipeline_big_rig"] = runRepeated(bigR);
 
   if (a.has("--accuracy")) {
     nlohmann::json acc = nlohmann::json::array();

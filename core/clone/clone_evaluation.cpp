@@ -79,7 +79,7 @@ FaceInitialiser truthInitialiser(const SyntheticHead& head, const Rig& rig, cons
   for (const auto& c : rig.correspondences)
     pts[size_t(c.feature)] = cv::Point2f(float(p(c.vertex, 0)), float(p(c.vertex, 1)));
   const Eigen::Vector2d lo = p.colwise().minCoeff(), hi = p.colwise().maxCoeff();
-  FaceInit init{cv::Rect(cv::Point(int(lo.x()), int(lo.y())), cv::Point(int(hi.x()), int(hi.y()))), pts};
+  FaceInit init{cv::Rect(cv::Point(int(lo.x()), int(lo.y())), cv::Point(int(hi.x()), int(hi.y()))), pts, std::nullopt};
   return [init](const cv::Mat&) { return std::optional<FaceInit>(init); };
 }
 

@@ -111,8 +111,11 @@ bool FaceAnalyser::start(const SourceFrame& frame, Analysis& a) {
 
 Analysis FaceAnalyser::analyse(const SourceFrame& frame, bool smoothing, const OneEuroSettings& filterSettings) {
   Analysis a;
+  // One grey image per frame, shared by the warp and the head tracker.
   if (frame.image.channels() == 3)
     cv::cvtColor(frame.image, grey_, cv::COLOR_BGR2GRAY);
+  else if (frame.image.channels() == 4)
+    cv::cvtColor(frame.image, grey_, cv::COLOR_BGRA2GRAY);
   else
     grey_ = frame.image;
 
@@ -133,7 +136,7 @@ Analysis FaceAnalyser::analyse(const SourceFrame& frame, bool smoothing, const O
     a.trackStatus = frame.truePose ? TrackStatus::Tracked : TrackStatus::Lost;
     a.quality = frame.truePose ? 1 : 0;
   } else {
-    const TrackResult r = tracker_->track(frame.image);
+    const TrackResult r = tracker_->track(frame.image, grey_);
     a.pose = r.pose;
     a.trackStatus = r.status;
     a.quality = r.quality;

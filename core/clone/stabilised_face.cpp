@@ -129,8 +129,12 @@ cv::Point2f StabilisedFace::imagePoint(const Eigen::Vector3d& X, const HeadPose&
 void StabilisedFace::warp(const cv::Mat& grey, const HeadPose& pose, cv::Mat& out, const cv::Mat* fill) const {
   mapX_.create(size_, CV_32F);
   mapY_.create(size_, CV_32F);
-  mapX_.setTo(-1);
-  mapY_.setTo(-1);
+  // Pixels off the face map to −2, not −1: OpenCV's bilinear remap writes the border value
+  // at once only for a source pixel whose whole 2×2 cell is outside; at −1 the cell touches
+  // column 0 and each such pixel goes through borderInterpolate (3.6 % of the pipeline's CPU
+  // in a profile). The value written is 0 either way.
+  mapX_.setTo(-2);
+  mapY_.setTo(-2);
   const Eigen::Matrix3f R = pose.R().cast<float>();
   const Eigen::Vector3f t = pose.translation.cast<float>();
   const float fx = float(cam_.fx), fy = float(cam_.fy), cx = float(cam_.cx), cy = float(cam_.cy);

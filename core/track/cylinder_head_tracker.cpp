@@ -49,12 +49,14 @@ TrackResult CylinderHeadTracker::initialise(const cv::Mat& frame, const Cylinder
   return first;
 }
 
-TrackResult CylinderHeadTracker::track(const cv::Mat& frame) {
+TrackResult CylinderHeadTracker::track(const cv::Mat& frame) { return track(frame, toGray8(frame)); }
+
+TrackResult CylinderHeadTracker::track(const cv::Mat& frame, const cv::Mat& grey) {
   if (!initialised_) throw std::logic_error("CHM: track() before initialise()");
-  if (lost_) return tryRecover(frame);
+  if (lost_) return tryRecover(frame, grey);
 
   const TrackingPyramid pyr = buildTrackingPyramid(
-      frame, camera_, opt_.pyramidLevels, projectedFaceRect(cylinder_, pose_, camera_, opt_.searchMarginPx));
+      grey, camera_, opt_.pyramidLevels, projectedFaceRect(cylinder_, pose_, camera_, opt_.searchMarginPx));
   RegistrationResult reg = registerTemplate(current_, pyr, pose_, opt_.registration);
 
   if (reg.quality < opt_.occludedBelow) {
@@ -115,7 +117,7 @@ TrackResult CylinderHeadTracker::track(const cv::Mat& frame) {
   return out;
 }
 
-TrackResult CylinderHeadTracker::tryRecover(const cv::Mat& frame) {
+TrackResult CylinderHeadTracker::tryRecover(const cv::Mat& frame, const cv::Mat& grey) {
   // Seeds: the last good pose, and when a re-detector finds the face, its box's position
   // with the last good rotation and with the frontal one.
   std::vector<HeadPose> seeds{pose_};
@@ -131,7 +133,7 @@ TrackResult CylinderHeadTracker::tryRecover(const cv::Mat& frame) {
       searchBox = cv::Rect(0, 0, camera_.width, camera_.height);
     }
   }
-  const TrackingPyramid pyr = buildTrackingPyramid(frame, camera_, opt_.pyramidLevels, searchBox);
+  const TrackingPyramid pyr = buildTrackingPyramid(grey, camera_, opt_.pyramidLevels, searchBox);
   RegistrationResult best;
   for (const HeadPose& s : seeds) {
     for (const CylinderTemplate* t : {&keyFrames_.front(), &lastGood_}) {

@@ -60,6 +60,7 @@ class CylinderHeadTracker : public HeadTracker {
   TrackResult initialise(const cv::Mat& frame, const cv::Rect& faceBox) override;
   TrackResult initialise(const cv::Mat& frame, const CylinderFit& start) override;
   TrackResult track(const cv::Mat& frame) override;
+  TrackResult track(const cv::Mat& frame, const cv::Mat& grey) override;
   void setRedetector(FaceRedetector redetect) override { redetect_ = std::move(redetect); }
   const CylinderModel& cylinder() const override { return cylinder_; }
   const PinholeCamera& camera() const override { return camera_; }
@@ -74,7 +75,7 @@ class CylinderHeadTracker : public HeadTracker {
   int rollbacks() const { return rollbacks_; }
 
  private:
-  TrackResult tryRecover(const cv::Mat& frame);
+  TrackResult tryRecover(const cv::Mat& frame, const cv::Mat& grey);
   void adoptTemplate(const TrackingPyramid& pyr, const HeadPose& pose,
                      const std::vector<cv::Point2f>& outliers = {});
 

@@ -17,13 +17,24 @@ Eigen::Vector3d CylinderModel::normalAt(const Eigen::Vector3d& p) const {
   return Eigen::Vector3d(p.x(), ny, p.z()).normalized();
 }
 
+CylinderModel::HeadFrameCamera CylinderModel::headFrameCamera(const HeadPose& pose) {
+  HeadFrameCamera hc;
+  hc.rt = pose.R().transpose();
+  hc.centre = -(hc.rt * pose.translation);
+  return hc;
+}
+
 std::optional<Eigen::Vector3d> CylinderModel::rayHit(const HeadPose& pose, const PinholeCamera& cam,
                                                      double u, double v) const {
+  return rayHit(headFrameCamera(pose), cam, u, v);
+}
+
+std::optional<Eigen::Vector3d> CylinderModel::rayHit(const HeadFrameCamera& hc, const PinholeCamera& cam, double u,
+                                                     double v) const {
   // Work in the head frame, where the cylinder is x² + z² = r²: the camera centre and the
   // pixel's ray are moved there by the inverse pose.
-  const Eigen::Matrix3d rt = pose.R().transpose();
-  const Eigen::Vector3d o = -(rt * pose.translation);
-  const Eigen::Vector3d d = rt * Eigen::Vector3d((u - cam.cx) / cam.fx, (v - cam.cy) / cam.fy, 1.0);
+  const Eigen::Vector3d& o = hc.centre;
+  const Eigen::Vector3d d = hc.rt * Eigen::Vector3d((u - cam.cx) / cam.fx, (v - cam.cy) / cam.fy, 1.0);
   // Ellipsoid: squash y by radius/b and it is the sphere of the radius; cylinder: drop y.
   const double ky = verticalSemiAxis > 0 ? radius / verticalSemiAxis : 0.0;
   const double a = d.x() * d.x() + ky * ky * d.y() * d.y() + d.z() * d.z();
@@ -39,8 +50,11 @@ std::optional<Eigen::Vector3d> CylinderModel::rayHit(const HeadPose& pose, const
 }
 
 double CylinderModel::facing(const HeadPose& pose, const Eigen::Vector3d& p) const {
-  const Eigen::Vector3d cameraInHead = -(pose.R().transpose() * pose.translation);
-  return normalAt(p).dot((cameraInHead - p).normalized());
+  return facing(headFrameCamera(pose), p);
+}
+
+double CylinderModel::facing(const HeadFrameCamera& hc, const Eigen::Vector3d& p) const {
+  return normalAt(p).dot((hc.centre - p).normalized());
 }
 
 CylinderFit fitCylinderToFaceBox(const cv::Rect2d& detectedBox, const PinholeCamera& cam, double faceWidthMm,

@@ -33,6 +33,16 @@ struct CylinderModel {
   // cos of the angle between the outward normal and the direction to the camera (1 = faces
   // the camera, <= 0 = seen edge-on or from behind).
   double facing(const HeadPose& pose, const Eigen::Vector3d& headPoint) const;
+
+  // The camera seen from the head frame at one pose: what rayHit and facing derive from the
+  // pose on every call, derived once for the thousands of rays of a template.
+  struct HeadFrameCamera {
+    Eigen::Matrix3d rt;      // camera → head rotation (Rᵀ)
+    Eigen::Vector3d centre;  // the camera centre in the head frame
+  };
+  static HeadFrameCamera headFrameCamera(const HeadPose& pose);
+  std::optional<Eigen::Vector3d> rayHit(const HeadFrameCamera& hc, const PinholeCamera& cam, double u, double v) const;
+  double facing(const HeadFrameCamera& hc, const Eigen::Vector3d& headPoint) const;
 };
 
 struct CylinderFit {

@@ -33,6 +33,7 @@ CylinderTemplate sampleCylinderTemplate(const TrackingPyramid& pyr, const Cylind
   tpl.pose = pose;
   tpl.levels.resize(pyr.levels.size());
   const double thetaMax = opt.thetaMaxDeg * M_PI / 180;
+  const CylinderModel::HeadFrameCamera hc = CylinderModel::headFrameCamera(pose);
   for (size_t l = 0; l < pyr.levels.size(); ++l) {
     const PyramidLevel& lv = pyr.levels[l];
     const cv::Rect box = projectedFaceRect(cyl, pose, lv.camera, 0) & cv::Rect(1, 1, lv.gray.cols - 2, lv.gray.rows - 2);
@@ -41,15 +42,18 @@ CylinderTemplate sampleCylinderTemplate(const TrackingPyramid& pyr, const Cylind
     const double expected = 0.8 * box.area();
     const int stride = std::max(1, int(std::ceil(std::sqrt(expected / opt.maxPointsPerLevel))));
     TemplateLevel& tl = tpl.levels[l];
+    tl.points.reserve(size_t(opt.maxPointsPerLevel));
+    tl.normals.reserve(size_t(opt.maxPointsPerLevel));
+    tl.intensity.reserve(size_t(opt.maxPointsPerLevel));
     for (int v = box.y; v < box.y + box.height; v += stride) {
       const float* row = lv.gray.ptr<float>(v);
       for (int u = box.x; u < box.x + box.width; u += stride) {
-        const auto hit = cyl.rayHit(pose, lv.camera, u, v);
+        const auto hit = cyl.rayHit(hc, lv.camera, u, v);
         if (!hit) continue;
         const double theta = std::atan2(hit->x(), -hit->z());
         const double a = theta / thetaMax, b = hit->y() / (opt.heightFraction * cyl.halfHeight);
         if (a * a + b * b > 1) continue;
-        if (cyl.facing(pose, *hit) < opt.minFacing) continue;
+        if (cyl.facing(hc, *hit) < opt.minFacing) continue;
         if (!exclude.empty()) {
           const int x0 = std::min(exclude.cols - 1, u << l), y0 = std::min(exclude.rows - 1, v << l);
           if (exclude.at<uchar>(y0, x0)) continue;

@@ -48,6 +48,12 @@ class HeadTracker {
   virtual TrackResult initialise(const cv::Mat& frame, const CylinderFit& start) = 0;
   // Estimates the pose in the next frame (BGR or grey, same size as the first frame).
   virtual TrackResult track(const cv::Mat& frame) = 0;
+  // The same when the caller already has the frame's grey image (the cloning pipeline makes
+  // one per frame for its own warp); `frame` stays the original for a colour re-detector.
+  virtual TrackResult track(const cv::Mat& frame, const cv::Mat& grey) {
+    (void)grey;
+    return track(frame);
+  }
   virtual void setRedetector(FaceRedetector redetect) = 0;
   // The head geometry the pose refers to (the cloning pipeline warps faces with it).
   virtual const CylinderModel& cylinder() const = 0;

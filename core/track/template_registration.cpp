@@ -18,40 +18,60 @@ struct Samples {
   std::vector<float> I, gx, gy, T, facing;
   std::vector<cv::Point2f> pixel;  // in the level's pixels
   std::vector<int> index;          // template point index
-  void clear() {
-    X.clear(), I.clear(), gx.clear(), gy.clear(), T.clear(), facing.clear(), pixel.clear(), index.clear();
+  size_t size() const { return X.size(); }
+  // Room for every template point; collect() writes by index and trims once at the end
+  // (push_back on eight arrays per point showed in the pipeline's profile).
+  void reserveAll(size_t n) {
+    X.resize(n), I.resize(n), gx.resize(n), gy.resize(n), T.resize(n), facing.resize(n), pixel.resize(n), index.resize(n);
+  }
+  void trim(size_t n) { reserveAll(n); }
+};
+
+// Bilinear weights shared by the three images sampled at one point: the gradient images are
+// the grey level's ROI, offset by whole pixels, so the fractional parts are the same.
+struct BilinearTap {
+  int x0, y0;
+  float ax, ay;
+  float at(const cv::Mat& img, int dx, int dy) const {
+    const float* r0 = img.ptr<float>(y0 - dy) + (x0 - dx);
+    const float* r1 = img.ptr<float>(y0 - dy + 1) + (x0 - dx);
+    return (1 - ay) * ((1 - ax) * r0[0] + ax * r0[1]) + ay * ((1 - ax) * r1[0] + ax * r1[1]);
   }
 };
 
 void collect(const TemplateLevel& tl, const PyramidLevel& lv, const HeadPose& pose, double minFacing,
              Samples& s) {
-  s.clear();
   const Eigen::Matrix3d R = pose.R();
   const Eigen::Vector3d& t = pose.translation;
   const PinholeCamera& c = lv.camera;
   const cv::Rect& g = lv.gradRoi;
   const float umin = std::max(0, g.x), vmin = std::max(0, g.y);
   const float umax = g.x + g.width - 1.001f, vmax = g.y + g.height - 1.001f;
+  s.reserveAll(tl.points.size());
+  size_t n = 0;
   for (size_t i = 0; i < tl.points.size(); ++i) {
     const Eigen::Vector3d& p = tl.points[i];
     const Eigen::Vector3d X = R * p + t;
     if (X.z() <= 1) continue;
     // The surface normal turned into the camera frame; the point faces the camera when the
     // normal points back along the viewing ray.
-    const Eigen::Vector3d n = R * tl.normals[i];
-    const double facing = -n.dot(X) / X.norm();
+    const Eigen::Vector3d nc = R * tl.normals[i];
+    const double facing = -nc.dot(X) / X.norm();
     if (facing < minFacing) continue;
     const float u = float(c.fx * X.x() / X.z() + c.cx), v = float(c.fy * X.y() / X.z() + c.cy);
     if (!(u >= umin && v >= vmin && u < umax && v < vmax)) continue;
-    s.X.push_back(X);
-    s.I.push_back(sampleBilinear(lv.gray, u, v));
-    s.gx.push_back(sampleBilinear(lv.gx, u - g.x, v - g.y));
-    s.gy.push_back(sampleBilinear(lv.gy, u - g.x, v - g.y));
-    s.T.push_back(tl.intensity[i]);
-    s.facing.push_back(float(facing));
-    s.pixel.emplace_back(u, v);
-    s.index.push_back(int(i));
+    const BilinearTap tap{int(u), int(v), u - int(u), v - int(v)};
+    s.X[n] = X;
+    s.I[n] = tap.at(lv.gray, 0, 0);
+    s.gx[n] = tap.at(lv.gx, g.x, g.y);
+    s.gy[n] = tap.at(lv.gy, g.x, g.y);
+    s.T[n] = tl.intensity[i];
+    s.facing[n] = float(facing);
+    s.pixel[n] = cv::Point2f(u, v);
+    s.index[n] = int(i);
+    ++n;
   }
+  s.trim(n);
 }
 
 // Residuals I − T after matching the frame samples' mean and spread to the template's
