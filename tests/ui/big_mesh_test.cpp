@@ -17,6 +17,8 @@
 #include "core/rig/subdivide_mesh.h"
 #include "gui_test_util.h"
 #include "ui/studio/avatar_loader.h"
+#include "ui/studio/live_session.h"
+#include "ui/studio/live_workspace.h"
 #include "ui/studio/main_window.h"
 #include "ui/studio/rig_document.h"
 #include "ui/studio/rig_view.h"
@@ -247,6 +249,61 @@ class BigMeshTest : public QObject {
     qInfo("weights of %d vertices rebuilt after an edit; longest GUI stall meanwhile %lld ms (%s)", doc->mesh().vertexCount(),
           static_cast<long long>(meter.longestMs()), qPrintable(meter.gaps()));
     QVERIFY2(meter.longestMs() < 1250, "the edit does not freeze the window");
+  }
+
+  // The same edit while the live view drives the big avatar: the live session's rig (its own
+  // RBF solve) is also made on a worker, the old rig keeps driving meanwhile, and the frames
+  // after rigApplied() carry the edited rig.
+  void liveEditSolvesTheRigOffTheGuiThread() {
+    RigWorkspace* ws = w_->rigWorkspace();
+    RigDocument* doc = ws->document();
+    if (doc->mesh().vertexCount() <= LiveSession::kBackgroundRigVertices) QSKIP("mesh too small for the background path");
+    LiveWorkspace* live = w_->liveWorkspace();
+    LiveSession* session = live->session();
+    QStringList errors;
+    connect(live, &LiveWorkspace::errorOccurred, this, [&](const QString& m) { errors << m; });
+    std::shared_ptr<const ClonedFrame> last;
+    connect(session, &LiveSession::frameReady, this, [&](std::shared_ptr<const ClonedFrame> f) { last = std::move(f); });
+    QVERIFY(live->start());
+    QElapsedTimer t;
+    t.start();
+    while (t.elapsed() < 120000 && errors.isEmpty() && !last) QTest::qWait(20);
+    QVERIFY2(errors.isEmpty(), qPrintable(errors.join("; ")));
+    QVERIFY2(last, "the live view delivers frames of the big avatar");
+
+    {
+      StallMeter idle;
+      idle.start();
+      QTest::qWait(3000);
+      idle.stop();
+      qInfo("live, no edit: longest GUI stall %lld ms (%s)", static_cast<long long>(idle.longestMs()), qPrintable(idle.gaps()));
+    }
+    QSignalSpy applied(session, &LiveSession::rigApplied);
+    StallMeter meter;
+    meter.start();
+    QElapsedTimer editClock;
+    editClock.start();
+    doc->setWidthOverride(1, 6.5);
+    const qint64 editMs = editClock.elapsed();
+    // The behaviour under test: the edit returns before the live rig is solved (synchronously
+    // it returned only after the solve, ≈ 0.5 s of RBF weights at 450k vertices).
+    QVERIFY2(session->preparingRig(), "the live rig is being solved on a worker");
+    doc->setWidthOverride(1, 6.0);  // a second edit meanwhile (a dragged slider): waits, then wins
+    QVERIFY(applied.wait(600000));
+    while (session->preparingRig() && t.elapsed() < 600000) QTest::qWait(20);
+    QTest::qWait(500);
+    meter.stop();
+    QVERIFY2(errors.isEmpty(), qPrintable(errors.join("; ")));
+    QVERIFY(last);
+    QVERIFY2(last->retargeter && last->retargeter->rig() == doc->rig(), "the frames follow the last edit");
+    // Not bounded: with the live pipeline, the demo's software rendering and two solves (the
+    // editor's weights and the live rig) on 2 shared cores, the GUI thread waits for a core
+    // even when it has nothing to do (measured 1.3–1.9 s here, against 1.7 s with the solve on the
+    // GUI thread; the profile of the GUI thread showed only drawing).
+    qInfo("live rig of %d vertices solved after two edits (%d hand-overs); the edit call took %lld ms; longest GUI stall %lld ms (%s)",
+          doc->mesh().vertexCount(), int(applied.count()), static_cast<long long>(editMs),
+          static_cast<long long>(meter.longestMs()), qPrintable(meter.gaps()));
+    live->stop();
   }
 };
 

@@ -13,7 +13,9 @@
 #include "ui/render/vtk_synthetic_renderer.h"
 
 #include <QFileInfo>
+#include <QFutureWatcher>
 #include <QMetaObject>
+#include <QtConcurrent/QtConcurrentRun>
 
 #include <condition_variable>
 #include <deque>
@@ -183,12 +185,19 @@ bool LiveSession::start(const LiveSourceChoice& choice, const Rig& rig, std::sha
   stop();
   stopPlayback();
   choice_ = choice;
+  ++rigGeneration_;  // a solve still running for an earlier rig must not replace this one
+  queuedRig_.reset();
+  // A restart with the rig already solved (Re-detect, a new source) reuses it: the solve is
+  // the slow part of a start on a big mesh.
+  const bool solved = retargeter_ && mesh_ == mesh && retargeter_->rig() == rig;
   mesh_ = std::move(mesh);
-  try {
-    retargeter_ = std::make_shared<Retargeter>(rig, *mesh_);
-  } catch (const std::exception& e) {
-    emit failed(tr("This rig cannot drive the avatar: %1").arg(QString::fromStdString(e.what())));
-    return false;
+  if (!solved) {
+    try {
+      retargeter_ = std::make_shared<Retargeter>(rig, *mesh_);
+    } catch (const std::exception& e) {
+      emit failed(tr("This rig cannot drive the avatar: %1").arg(QString::fromStdString(e.what())));
+      return false;
+    }
   }
   std::unique_ptr<FrameSource> source;
   FaceInitialiser init;
@@ -223,14 +232,63 @@ void LiveSession::stop() {
 }
 
 void LiveSession::setRig(const Rig& rig, std::shared_ptr<const AvatarMesh> mesh) {
+  ++rigGeneration_;
+  if (!mesh) return;
+  if (mesh->vertexCount() > kBackgroundRigVertices) {
+    if (building_)
+      queuedRig_.emplace(rig, std::move(mesh));  // replaces an older waiting request
+    else
+      prepareRig(rig, std::move(mesh));
+    return;
+  }
+  queuedRig_.reset();
   try {
-    auto r = std::make_shared<Retargeter>(rig, *mesh);
-    mesh_ = std::move(mesh);
-    retargeter_ = r;
-    if (pipeline_) pipeline_->setRetargeter(r);
+    auto r = std::make_shared<Retargeter>(rig, *mesh);  // before `mesh` is moved from
+    adoptRig(std::move(r), std::move(mesh));
   } catch (const std::exception& e) {
     emit failed(tr("The edited rig cannot drive the avatar: %1").arg(QString::fromStdString(e.what())));
   }
+}
+
+void LiveSession::adoptRig(std::shared_ptr<const Retargeter> r, std::shared_ptr<const AvatarMesh> mesh) {
+  mesh_ = std::move(mesh);
+  retargeter_ = r;
+  if (pipeline_) pipeline_->setRetargeter(std::move(r));
+  emit rigApplied();
+}
+
+void LiveSession::prepareRig(Rig rig, std::shared_ptr<const AvatarMesh> mesh) {
+  struct Built {
+    std::shared_ptr<const Retargeter> retargeter;
+    QString error;
+  };
+  building_ = true;
+  const quint64 generation = rigGeneration_;
+  auto* watcher = new QFutureWatcher<Built>(this);
+  connect(watcher, &QFutureWatcher<Built>::finished, this, [this, watcher, generation, mesh] {
+    const Built b = watcher->result();
+    watcher->deleteLater();
+    building_ = false;
+    if (queuedRig_) {
+      auto [rig, m] = std::move(*queuedRig_);
+      queuedRig_.reset();
+      prepareRig(std::move(rig), std::move(m));
+    }
+    if (generation != rigGeneration_) return;  // superseded (a later edit, a restart)
+    if (!b.error.isEmpty())
+      emit failed(tr("The edited rig cannot drive the avatar: %1").arg(b.error));
+    else
+      adoptRig(b.retargeter, mesh);
+  });
+  watcher->setFuture(QtConcurrent::run([rig = std::move(rig), mesh]() {
+    Built b;
+    try {
+      b.retargeter = std::make_shared<Retargeter>(rig, *mesh);
+    } catch (const std::exception& e) {
+      b.error = QString::fromStdString(e.what());
+    }
+    return b;
+  }));
 }
 
 void LiveSession::setSettings(const CloneSettings& s) {

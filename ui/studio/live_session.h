@@ -15,6 +15,8 @@
 #include <atomic>
 #include <memory>
 #include <mutex>
+#include <optional>
+#include <utility>
 
 namespace fc {
 class SyntheticRenderer;
@@ -45,7 +47,13 @@ class LiveSession : public QObject {
   void stop();
   bool running() const { return pipeline_ != nullptr; }
 
-  void setRig(const Rig& rig, std::shared_ptr<const AvatarMesh> mesh);  // takes effect at the next frame
+  // Takes effect at the next frame; for a mesh above kBackgroundRigVertices the rig's RBF
+  // system is solved on a worker first (seconds at millions of vertices) while the pipeline
+  // keeps driving the avatar with the previous rig; rigApplied() says when it took over.
+  void setRig(const Rig& rig, std::shared_ptr<const AvatarMesh> mesh);
+  bool preparingRig() const { return building_; }
+  // The same bound as RigWorkspace's: under it the solve takes milliseconds.
+  static constexpr int kBackgroundRigVertices = 100000;
   void setSettings(const CloneSettings& s);
   CloneSettings settings() const { return settings_; }
   void calibrate();   // "hold still": the next frames become the neutral face
@@ -72,12 +80,15 @@ class LiveSession : public QObject {
   void failed(const QString& message);
   void finished();            // a non-looping source reached its end
   void statsChanged();
+  void rigApplied();          // the live avatar now follows the rig of the last setRig()
 
  private:
   void onFrameFromPipeline(ClonedFrame&& f);  // deformation thread
   void deliverPending();                      // GUI thread
   std::unique_ptr<FrameSource> makeSource(const LiveSourceChoice& c);
   void playbackStep();
+  void prepareRig(Rig rig, std::shared_ptr<const AvatarMesh> mesh);  // on a worker
+  void adoptRig(std::shared_ptr<const Retargeter> r, std::shared_ptr<const AvatarMesh> mesh);
 
   std::unique_ptr<ClonePipeline> pipeline_;
   DemoProducer* demo_ = nullptr;  // renders the synthetic demo on the GUI thread
@@ -85,6 +96,11 @@ class LiveSession : public QObject {
   std::shared_ptr<const AvatarMesh> mesh_;
   CloneSettings settings_;
   LiveSourceChoice choice_;
+  // Rig hand-over from workers: only the newest request counts (generation), and while one
+  // solve runs the latest later request waits instead of piling up solves on the pool.
+  quint64 rigGeneration_ = 0;
+  bool building_ = false;
+  std::optional<std::pair<Rig, std::shared_ptr<const AvatarMesh>>> queuedRig_;
 
   std::mutex pendingMutex_;
   std::shared_ptr<const ClonedFrame> pending_;

@@ -3,6 +3,8 @@
 #include <QPainter>
 #include <QPainterPath>
 
+#include <cmath>
+
 #include <opencv2/imgproc.hpp>
 
 namespace fc::ui {
@@ -65,6 +67,8 @@ void LiveSourceView::paintEvent(QPaintEvent*) {
       }
     }
     for (size_t i = 0; i < frame_->imagePoints.size(); ++i) {
+      // Points the tracker has not placed (yet) are NaN: nothing to draw.
+      if (!std::isfinite(frame_->imagePoints[i].x) || !std::isfinite(frame_->imagePoints[i].y)) continue;
       const double conf = i < frame_->confidence.size() ? frame_->confidence[i] : 1.0;
       const QColor c = QColor::fromHsvF(0.33 * std::clamp(conf, 0.0, 1.0), 0.9, 1.0);
       p.setPen(QPen(Qt::black, 1));
