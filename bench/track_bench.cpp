@@ -77,6 +77,20 @@ void BM_Fps_Features(benchmark::State& st) { trackFps(st, "features"); }
 BENCHMARK(BM_Fps_Chm)->Unit(benchmark::kMillisecond)->MinTime(2.0);
 BENCHMARK(BM_Fps_Features)->Unit(benchmark::kMillisecond)->MinTime(2.0);
 
+// --- the CHM's per-frame pyramid: only the face's region is converted and reduced.
+// Args: frame width (height 3/4 of it), 1 = the whole frame as the region (what every frame
+// cost before the region), 0 = a 300×360 face region plus the tracker's 40 px search margin.
+void BM_TrackingPyramid(benchmark::State& state) {
+  const int w = int(state.range(0)), h = w * 3 / 4;
+  cv::Mat frame(h, w, CV_8UC3);
+  cv::randu(frame, cv::Scalar::all(0), cv::Scalar::all(255));
+  const fc::PinholeCamera cam = fc::PinholeCamera::forImage(w, h);
+  const cv::Rect face(w / 2 - 150 - 40, h / 2 - 180 - 40, 300 + 80, 360 + 80);
+  const cv::Rect roi = state.range(1) ? cv::Rect(0, 0, w, h) : face;
+  for (auto _ : state) benchmark::DoNotOptimize(fc::buildTrackingPyramid(frame, cam, 3, roi));
+}
+BENCHMARK(BM_TrackingPyramid)->Args({640, 1})->Args({640, 0})->Args({1280, 1})->Args({1280, 0})->Args({1920, 1})->Args({1920, 0})->Unit(benchmark::kMicrosecond);
+
 // --- accuracy
 std::map<std::string, fc::CaseRun>& runs() {
   static std::map<std::string, fc::CaseRun> r;

@@ -36,7 +36,9 @@ CylinderTemplate sampleCylinderTemplate(const TrackingPyramid& pyr, const Cylind
   const CylinderModel::HeadFrameCamera hc = CylinderModel::headFrameCamera(pose);
   for (size_t l = 0; l < pyr.levels.size(); ++l) {
     const PyramidLevel& lv = pyr.levels[l];
-    const cv::Rect box = projectedFaceRect(cyl, pose, lv.camera, 0) & cv::Rect(1, 1, lv.gray.cols - 2, lv.gray.rows - 2);
+    // Inside the frame's level by a pixel (as ever) and inside what the pyramid holds of it.
+    const cv::Rect held = lv.region() & cv::Rect(1, 1, lv.camera.width - 2, lv.camera.height - 2);
+    const cv::Rect box = projectedFaceRect(cyl, pose, lv.camera, 0) & held;
     if (box.area() <= 0) continue;
     // The face oval covers about π/4 of its box; pick the stride that keeps the count bounded.
     const double expected = 0.8 * box.area();
@@ -46,7 +48,7 @@ CylinderTemplate sampleCylinderTemplate(const TrackingPyramid& pyr, const Cylind
     tl.normals.reserve(size_t(opt.maxPointsPerLevel));
     tl.intensity.reserve(size_t(opt.maxPointsPerLevel));
     for (int v = box.y; v < box.y + box.height; v += stride) {
-      const float* row = lv.gray.ptr<float>(v);
+      const float* row = lv.gray.ptr<float>(v - lv.origin.y);
       for (int u = box.x; u < box.x + box.width; u += stride) {
         const auto hit = cyl.rayHit(hc, lv.camera, u, v);
         if (!hit) continue;
@@ -60,7 +62,7 @@ CylinderTemplate sampleCylinderTemplate(const TrackingPyramid& pyr, const Cylind
         }
         tl.points.push_back(*hit);
         tl.normals.push_back(cyl.normalAt(*hit));
-        tl.intensity.push_back(row[u]);
+        tl.intensity.push_back(row[u - lv.origin.x]);
       }
     }
   }

@@ -27,8 +27,9 @@ struct Samples {
   void trim(size_t n) { reserveAll(n); }
 };
 
-// Bilinear weights shared by the three images sampled at one point: the gradient images are
-// the grey level's ROI, offset by whole pixels, so the fractional parts are the same.
+// Bilinear weights shared by the three images sampled at one point: the grey level and its
+// gradient images are windows of the level offset by whole pixels, so the fractional parts
+// are the same. at(img, dx, dy): img's pixel (0, 0) is the level's (dx, dy).
 struct BilinearTap {
   int x0, y0;
   float ax, ay;
@@ -62,7 +63,7 @@ void collect(const TemplateLevel& tl, const PyramidLevel& lv, const HeadPose& po
     if (!(u >= umin && v >= vmin && u < umax && v < vmax)) continue;
     const BilinearTap tap{int(u), int(v), u - int(u), v - int(v)};
     s.X[n] = X;
-    s.I[n] = tap.at(lv.gray, 0, 0);
+    s.I[n] = tap.at(lv.gray, lv.origin.x, lv.origin.y);
     s.gx[n] = tap.at(lv.gx, g.x, g.y);
     s.gy[n] = tap.at(lv.gy, g.x, g.y);
     s.T[n] = tl.intensity[i];

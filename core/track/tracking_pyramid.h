@@ -13,10 +13,15 @@
 namespace fc {
 
 struct PyramidLevel {
-  cv::Mat gray;          // CV_32F, 0..255
+  // CV_32F, 0..255, the level's pixels of the tracked region only: level pixel (u, v) is
+  // gray(v − origin.y, u − origin.x). Reducing the whole frame cost more than the region
+  // (and grows with the camera's resolution, the face does not).
+  cv::Mat gray;
+  cv::Point origin;
   cv::Mat gx, gy;        // CV_32F Sobel gradients (per pixel) of `gray` inside gradRoi only
   cv::Rect gradRoi;      // where gx/gy are defined, in this level's pixels
-  PinholeCamera camera;  // intrinsics scaled to this level
+  PinholeCamera camera;  // intrinsics scaled to this level (the whole frame's)
+  cv::Rect region() const { return {origin, gray.size()}; }  // level pixels held in gray
 };
 
 struct TrackingPyramid {
@@ -24,6 +29,9 @@ struct TrackingPyramid {
 };
 
 // frame: BGR/BGRA/grey 8-bit. roi: level-0 pixels where gradients are wanted (clipped).
+// Only roi plus a margin is converted and reduced; inside gradRoi (and one pixel around it)
+// every level equals the whole frame's pyramid exactly (the margin covers how far pyrDown's
+// 5-tap kernel carries the region's border inward, 2 px at the third level).
 TrackingPyramid buildTrackingPyramid(const cv::Mat& frame, const PinholeCamera& cam, int levels,
                                      const cv::Rect& roi);
 
