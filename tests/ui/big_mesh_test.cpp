@@ -251,9 +251,9 @@ class BigMeshTest : public QObject {
     QVERIFY2(meter.longestMs() < 1250, "the edit does not freeze the window");
   }
 
-  // The same edit while the live view drives the big avatar: the live session's rig (its own
-  // RBF solve) is also made on a worker, the old rig keeps driving meanwhile, and the frames
-  // after rigApplied() carry the edited rig.
+  // The live view on the big avatar: its rig (the live session's own RBF solve) is made on a
+  // worker at the start and after an edit; meanwhile the start has returned, or the old rig
+  // keeps driving, and the frames after rigApplied() carry the edited rig.
   void liveEditSolvesTheRigOffTheGuiThread() {
     RigWorkspace* ws = w_->rigWorkspace();
     RigDocument* doc = ws->document();
@@ -264,10 +264,21 @@ class BigMeshTest : public QObject {
     connect(live, &LiveWorkspace::errorOccurred, this, [&](const QString& m) { errors << m; });
     std::shared_ptr<const ClonedFrame> last;
     connect(session, &LiveSession::frameReady, this, [&](std::shared_ptr<const ClonedFrame> f) { last = std::move(f); });
+    StallMeter starting;
+    starting.start();
+    QElapsedTimer startClock;
+    startClock.start();
     QVERIFY(live->start());
+    const qint64 startMs = startClock.elapsed();
+    QVERIFY2(session->preparingRig(), "the start returns before the rig is solved");
+    QVERIFY(session->running());
     QElapsedTimer t;
     t.start();
     while (t.elapsed() < 120000 && errors.isEmpty() && !last) QTest::qWait(20);
+    starting.stop();
+    qInfo("live start on %d vertices: the call took %lld ms, first frame after %lld ms; longest GUI stall %lld ms (%s)",
+          doc->mesh().vertexCount(), static_cast<long long>(startMs), static_cast<long long>(t.elapsed()),
+          static_cast<long long>(starting.longestMs()), qPrintable(starting.gaps()));
     QVERIFY2(errors.isEmpty(), qPrintable(errors.join("; ")));
     QVERIFY2(last, "the live view delivers frames of the big avatar");
 

@@ -185,20 +185,8 @@ bool LiveSession::start(const LiveSourceChoice& choice, const Rig& rig, std::sha
   stop();
   stopPlayback();
   choice_ = choice;
-  ++rigGeneration_;  // a solve still running for an earlier rig must not replace this one
-  queuedRig_.reset();
-  // A restart with the rig already solved (Re-detect, a new source) reuses it: the solve is
-  // the slow part of a start on a big mesh.
-  const bool solved = retargeter_ && mesh_ == mesh && retargeter_->rig() == rig;
-  mesh_ = std::move(mesh);
-  if (!solved) {
-    try {
-      retargeter_ = std::make_shared<Retargeter>(rig, *mesh_);
-    } catch (const std::exception& e) {
-      emit failed(tr("This rig cannot drive the avatar: %1").arg(QString::fromStdString(e.what())));
-      return false;
-    }
-  }
+  // The source first: a missing camera or an unreadable file is said at once, not after
+  // the rig's solve.
   std::unique_ptr<FrameSource> source;
   FaceInitialiser init;
   try {
@@ -208,18 +196,47 @@ bool LiveSession::start(const LiveSourceChoice& choice, const Rig& rig, std::sha
     emit failed(QString::fromStdString(e.what()));
     return false;
   }
-  pipeline_ = std::make_unique<ClonePipeline>(std::move(source), retargeter_, namedTracker("chm"), init);
+  // A restart with the rig already solved (Re-detect, a new source) reuses it: the solve is
+  // the slow part of a start on a big mesh.
+  const bool solved = retargeter_ && mesh_ == mesh && retargeter_->rig() == rig;
+  if (!solved && mesh && mesh->vertexCount() > kBackgroundRigVertices) {
+    // Solved on a worker; adoptRig() starts the pipeline with it.
+    pendingSource_ = std::move(source);
+    pendingInit_ = std::move(init);
+    prepareRig(rig, std::move(mesh));
+    return true;
+  }
+  mesh_ = std::move(mesh);
+  if (!solved) {
+    try {
+      retargeter_ = std::make_shared<Retargeter>(rig, *mesh_);
+    } catch (const std::exception& e) {
+      stop();
+      emit failed(tr("This rig cannot drive the avatar: %1").arg(QString::fromStdString(e.what())));
+      return false;
+    }
+  }
+  launchPipeline(std::move(source), std::move(init));
+  return true;
+}
+
+void LiveSession::launchPipeline(std::unique_ptr<FrameSource> source, FaceInitialiser init) {
+  pipeline_ = std::make_unique<ClonePipeline>(std::move(source), retargeter_, namedTracker("chm"), std::move(init));
   pipeline_->setCallback([this](ClonedFrame&& f) { onFrameFromPipeline(std::move(f)); });
   pipeline_->setSettings(settings_);
   fpsClock_.start();
   fpsFrames_ = 0;
   pipeline_->start();
   restartTimer_.start();
-  return true;
 }
 
 void LiveSession::stop() {
   restartTimer_.stop();
+  // A start waiting for its rig's solve is called off; so is any solve still running.
+  ++rigGeneration_;
+  queuedRig_.reset();
+  pendingSource_.reset();
+  pendingInit_ = nullptr;
   if (demo_) demo_->close();  // releases the capture thread if it waits for a frame
   if (pipeline_) {
     pipeline_->stop();
@@ -254,6 +271,7 @@ void LiveSession::adoptRig(std::shared_ptr<const Retargeter> r, std::shared_ptr<
   mesh_ = std::move(mesh);
   retargeter_ = r;
   if (pipeline_) pipeline_->setRetargeter(std::move(r));
+  if (pendingSource_) launchPipeline(std::move(pendingSource_), std::move(pendingInit_));
   emit rigApplied();
 }
 
@@ -275,10 +293,14 @@ void LiveSession::prepareRig(Rig rig, std::shared_ptr<const AvatarMesh> mesh) {
       prepareRig(std::move(rig), std::move(m));
     }
     if (generation != rigGeneration_) return;  // superseded (a later edit, a restart)
-    if (!b.error.isEmpty())
-      emit failed(tr("The edited rig cannot drive the avatar: %1").arg(b.error));
-    else
+    if (b.error.isEmpty()) {
       adoptRig(b.retargeter, mesh);
+    } else if (pendingSource_) {
+      stop();
+      emit failed(tr("This rig cannot drive the avatar: %1").arg(b.error));
+    } else {
+      emit failed(tr("The edited rig cannot drive the avatar: %1").arg(b.error));
+    }
   });
   watcher->setFuture(QtConcurrent::run([rig = std::move(rig), mesh]() {
     Built b;

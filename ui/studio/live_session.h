@@ -42,10 +42,13 @@ class LiveSession : public QObject {
   ~LiveSession() override;
 
   // Starts (restarts) with this source and rig. Returns false and emits failed() with a
-  // message for people when the source cannot be opened (no camera, unreadable file).
+  // message for people when the source cannot be opened (no camera, unreadable file). On a
+  // mesh above kBackgroundRigVertices whose rig is not solved yet it returns at once and the
+  // pipeline starts when the worker's solve arrives (rigApplied()).
   bool start(const LiveSourceChoice& source, const Rig& rig, std::shared_ptr<const AvatarMesh> mesh);
   void stop();
-  bool running() const { return pipeline_ != nullptr; }
+  // Also while a start waits for its rig's solve (big meshes).
+  bool running() const { return pipeline_ != nullptr || pendingSource_ != nullptr; }
 
   // Takes effect at the next frame; for a mesh above kBackgroundRigVertices the rig's RBF
   // system is solved on a worker first (seconds at millions of vertices) while the pipeline
@@ -89,6 +92,7 @@ class LiveSession : public QObject {
   void playbackStep();
   void prepareRig(Rig rig, std::shared_ptr<const AvatarMesh> mesh);  // on a worker
   void adoptRig(std::shared_ptr<const Retargeter> r, std::shared_ptr<const AvatarMesh> mesh);
+  void launchPipeline(std::unique_ptr<FrameSource> source, FaceInitialiser init);
 
   std::unique_ptr<ClonePipeline> pipeline_;
   DemoProducer* demo_ = nullptr;  // renders the synthetic demo on the GUI thread
@@ -101,6 +105,8 @@ class LiveSession : public QObject {
   quint64 rigGeneration_ = 0;
   bool building_ = false;
   std::optional<std::pair<Rig, std::shared_ptr<const AvatarMesh>>> queuedRig_;
+  std::unique_ptr<FrameSource> pendingSource_;  // a start waiting for its rig's solve
+  FaceInitialiser pendingInit_;
 
   std::mutex pendingMutex_;
   std::shared_ptr<const ClonedFrame> pending_;
