@@ -302,7 +302,10 @@ class BigMeshTest : public QObject {
     doc->setWidthOverride(1, 6.0);  // a second edit meanwhile (a dragged slider): waits, then wins
     QVERIFY(applied.wait(600000));
     while (session->preparingRig() && t.elapsed() < 600000) QTest::qWait(20);
-    QTest::qWait(500);
+    // Frames already past the deformation stage carry the old rig; the next ones the new.
+    QElapsedTimer handOver;
+    handOver.start();
+    while (handOver.elapsed() < 60000 && !(last->retargeter && last->retargeter->rig() == doc->rig())) QTest::qWait(20);
     meter.stop();
     QVERIFY2(errors.isEmpty(), qPrintable(errors.join("; ")));
     QVERIFY(last);
