@@ -55,7 +55,7 @@ void BM_SkinPcaDetect(benchmark::State& state) {
 BENCHMARK(BM_SkinPcaDetect)->Unit(benchmark::kMillisecond);
 
 // Arguments: smallest face (% of the image height; 13 = the default, two windows on
-// 640×480), 1 = re-frame each face for its keypoints (the default).
+// 640×480; 18 = one letterboxed window), 1 = re-frame each face for its keypoints (the default).
 void BM_BlazeFaceDetect(benchmark::State& state) {
   fc::BlazeFaceDetector det;
   det.minFaceFraction = state.range(0) / 100.0;
@@ -68,6 +68,8 @@ void BM_BlazeFaceDetect(benchmark::State& state) {
 BENCHMARK(BM_BlazeFaceDetect)
     ->Args({13, 1})
     ->Args({13, 0})
+    ->Args({18, 1})
+    ->Args({18, 0})
     ->Args({10, 1})
     ->Args({6, 1})
     ->Unit(benchmark::kMillisecond);
@@ -102,7 +104,9 @@ void BM_InitFeaturePoints(benchmark::State& state) {
 }
 BENCHMARK(BM_InitFeaturePoints)->Arg(0)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond);
 
-// One forward pass of the 68-point landmark network on the BlazeFace face's crop.
+// One forward pass of the 68-point landmark network on the BlazeFace face's crop. Arguments:
+// the layout (landmark_net.h): pad_mode SAME instead of Padding layers, running 2-input sums
+// (1, 1 = the default; 0, 0 = the first layout).
 void BM_LandmarkNetForward(benchmark::State& state) {
   fc::BlazeFaceDetector det;
   const auto faces = det.detect(frame640x480());
@@ -110,11 +114,14 @@ void BM_LandmarkNetForward(benchmark::State& state) {
     state.SkipWithError("no face");
     return;
   }
-  fc::LandmarkNet68 net;
+  fc::LandmarkNetLayout layout;
+  layout.samePadMode = state.range(0) != 0;
+  layout.runningSums = state.range(1) != 0;
+  fc::LandmarkNet68 net({}, layout);
   const cv::Rect2f crop = fc::landmarkCropFromBox(faces.front().box);
   for (auto _ : state) benchmark::DoNotOptimize(net.run(frame640x480(), crop));
 }
-BENCHMARK(BM_LandmarkNetForward)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_LandmarkNetForward)->Args({1, 1})->Args({0, 0})->Args({1, 0})->Args({0, 1})->Unit(benchmark::kMillisecond);
 
 // Feature points from the landmark network. Arguments: mirrored second opinion, second pass
 // (1, 0 = the default: one batch of two crops; 1, 1 = four forward passes).
@@ -137,14 +144,17 @@ BENCHMARK(BM_InitFeaturePointsCnn)->Args({1, 1})->Args({0, 1})->Args({1, 0})->Ar
 // Argument: 0 = the library defaults (makeFaceDetector(), initFeaturePoints' defaults);
 // 1 = the Haar cascade + geometric stages, for comparison; 2 = BlazeFace without re-framing
 // + geometric; 3 = BlazeFace with re-framing + geometric (the previous default);
-// 4 = BlazeFace without re-framing + the network, one pass, no mirror (the fastest network setting).
+// 4 = BlazeFace without re-framing + the network, one pass, no mirror (the fastest network setting);
+// 5 = one letterboxed BlazeFace window (smallest face 18 %) without re-framing + the network (mirror);
+// 6 = the same without the mirror; 7 = one letterboxed window with re-framing + the network (mirror).
 void BM_DetectAndInitFeaturePoints(benchmark::State& state) {
   const int setting = int(state.range(0));
   auto det = fc::makeFaceDetector(setting == 1 ? fc::DetectorKind::Cascade : fc::defaultDetectorKind());
   fc::FeatureInitOptions o;
   if (setting >= 1 && setting <= 3) o.landmarks = fc::LandmarkMethod::Geometric;
-  if (setting >= 2) dynamic_cast<fc::BlazeFaceDetector&>(*det).refineKeypoints = setting == 3;
-  if (setting == 4) o.landmarks = fc::LandmarkMethod::Cnn, o.cnnMirror = o.cnnSecondPass = false;
+  if (setting >= 2) dynamic_cast<fc::BlazeFaceDetector&>(*det).refineKeypoints = setting == 3 || setting == 7;
+  if (setting == 4 || setting == 6) o.landmarks = fc::LandmarkMethod::Cnn, o.cnnMirror = o.cnnSecondPass = false;
+  if (setting >= 5) dynamic_cast<fc::BlazeFaceDetector&>(*det).minFaceFraction = 0.18;
   size_t faces = 0;
   for (auto _ : state) {
     const auto found = det->detect(frame640x480());
@@ -153,7 +163,28 @@ void BM_DetectAndInitFeaturePoints(benchmark::State& state) {
   }
   state.counters["faces"] = double(faces);
 }
-BENCHMARK(BM_DetectAndInitFeaturePoints)->Arg(0)->Arg(1)->Arg(2)->Arg(3)->Arg(4)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_DetectAndInitFeaturePoints)->DenseRange(0, 7)->Unit(benchmark::kMillisecond);
+
+// Re-detection near the last box (BlazeFaceDetector::detectNear: one window, re-framed
+// keypoints) + feature points. Argument: 1 = the network with its mirror (the default), 0 = without.
+void BM_RedetectNearAndInitFeaturePoints(benchmark::State& state) {
+  fc::BlazeFaceDetector det;
+  const auto first = det.detect(frame640x480());
+  if (first.empty()) {
+    state.SkipWithError("no face");
+    return;
+  }
+  fc::FeatureInitOptions o;
+  o.cnnMirror = state.range(0) != 0;
+  size_t faces = 0;
+  for (auto _ : state) {
+    const auto found = det.detectNear(frame640x480(), first.front().box);
+    faces = found.size();
+    if (!found.empty()) benchmark::DoNotOptimize(fc::initFeaturePoints(frame640x480(), found.front(), o));
+  }
+  state.counters["faces"] = double(faces);
+}
+BENCHMARK(BM_RedetectNearAndInitFeaturePoints)->Arg(1)->Arg(0)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 

@@ -64,8 +64,13 @@ std::vector<cv::Rect> BlazeFaceDetector::windows(cv::Size image) const {
   // halves the window until a face of minFaceFraction fills kSmallestFaceInWindow of it,
   // again with half-window overlaps so every face of a level's size lies wholly in a window.
   std::vector<cv::Rect> out;
-  const int shortSide = std::min(image.width, image.height);
+  const int shortSide = std::min(image.width, image.height), longSide = std::max(image.width, image.height);
   const double minFace = minFaceFraction * shortSide;
+  // When the smallest face searched fills kSmallestFaceInWindow of the whole frame letterboxed
+  // into one square (as MediaPipe runs it), that one window finds every face the level-0
+  // windows would: one forward pass instead of two for a 4:3 frame.
+  if (minFace >= kSmallestFaceInWindow * longSide)
+    return {cv::Rect((image.width - longSide) / 2, (image.height - longSide) / 2, longSide, longSide)};
   const int smallest = std::max(kInput / 2, int(std::ceil(minFace / kSmallestFaceInWindow)));
   auto starts = [](int length, int side) {
     std::vector<int> s;
@@ -165,31 +170,42 @@ std::vector<FaceCandidate> BlazeFaceDetector::detect(const cv::Mat& image) {
   return out;
 }
 
-void BlazeFaceDetector::reFrame(const cv::Mat& image, FaceCandidate& face) {
-  // One more pass on a window centred on the face and sized so the face fills kReFrame of
-  // it: the keypoints of a face found small in a large window are a few input pixels off,
-  // which is a tenth of its eye distance.
-  // 0.4: on dlib's training faces 0.25 / 0.35 / 0.4 / 0.45 / 0.5 gave 13.6 / 11.1 / 10.0 /
-  // 10.7 / 10.7 % mean error (12.5 % without re-framing).
-  constexpr double kReFrame = 0.4;
-  const cv::Point2f c(face.box.x + face.box.width / 2, face.box.y + face.box.height / 2);
-  const int side = int(std::lround(face.box.width / kReFrame));
-  const cv::Rect win(int(std::lround(c.x - side / 2.0)), int(std::lround(c.y - side / 2.0)), side, side);
+namespace {
+
+// One more pass on a window centred on a face and sized so the face fills kReFrame of it:
+// the keypoints of a face found small in a large window are a few input pixels off, which
+// is a tenth of its eye distance.
+// 0.4: on dlib's training faces 0.25 / 0.35 / 0.4 / 0.45 / 0.5 gave 13.6 / 11.1 / 10.0 /
+// 10.7 / 10.7 % mean error (12.5 % without re-framing).
+constexpr double kReFrame = 0.4;
+
+cv::Rect reFrameWindow(const cv::Rect2f& box) {
+  const cv::Point2f c(box.x + box.width / 2, box.y + box.height / 2);
+  const int side = int(std::lround(box.width / kReFrame));
+  return {int(std::lround(c.x - side / 2.0)), int(std::lround(c.y - side / 2.0)), side, side};
+}
+
+}  // namespace
+
+std::optional<FaceCandidate> BlazeFaceDetector::faceAt(const cv::Mat& image, const cv::Rect2f& box) {
+  const cv::Rect win = reFrameWindow(box);
   const auto raw = run(image, {win}).front();
-  const float k = float(side) / kInput;
+  const float k = float(win.width) / kInput;
+  const cv::Point2f origin(float(win.x), float(win.y));
   const BlazeFaceRaw* best = nullptr;
   for (const auto& d : raw) {
-    const cv::Point2f centre = cv::Point2f(float(win.x), float(win.y)) + d.centre * k;
-    if (!face.box.contains(centre)) continue;
+    if (!box.contains(origin + d.centre * k)) continue;
     // The same face at the same size, not a neighbour or a part of it.
-    const float ratio = blazeBoxToCascadeBox({0, 0, d.size.width * k, d.size.height * k}).width / face.box.width;
+    const float ratio = blazeBoxToCascadeBox({0, 0, d.size.width * k, d.size.height * k}).width / box.width;
     if (ratio < 0.7f || ratio > 1.4f) continue;
     if (!best || d.score > best->score) best = &d;
   }
-  if (!best) return;
-  // Blend the re-framed anchors the same way as in detect(): score-weighted mean of those
-  // overlapping the best one.
+  if (!best) return std::nullopt;
+  // Blend the anchors the same way as in detect(): score-weighted mean of those overlapping
+  // the best one.
   std::vector<cv::Point2f> kp(kBfKeypointCount, cv::Point2f(0, 0));
+  cv::Point2f centre(0, 0);
+  cv::Size2f size(0, 0);
   float wsum = 0;
   const cv::Rect2f bestBox(best->centre.x - best->size.width / 2, best->centre.y - best->size.height / 2,
                            best->size.width, best->size.height);
@@ -197,9 +213,28 @@ void BlazeFaceDetector::reFrame(const cv::Mat& image, FaceCandidate& face) {
     const cv::Rect2f b(d.centre.x - d.size.width / 2, d.centre.y - d.size.height / 2, d.size.width, d.size.height);
     if (detail::intersectionOverUnion(b, bestBox) <= nmsOverlap) continue;
     for (int i = 0; i < kBfKeypointCount; ++i) kp[i] += d.score * d.keypoints[i];
+    centre += d.score * d.centre;
+    size += d.size * d.score;
     wsum += d.score;
   }
-  for (int i = 0; i < kBfKeypointCount; ++i) face.keypoints[i] = cv::Point2f(float(win.x), float(win.y)) + kp[i] / wsum * k;
+  FaceCandidate face;
+  centre = origin + centre / wsum * k;
+  size = size * (k / wsum);
+  face.box = blazeBoxToCascadeBox({centre.x - size.width / 2, centre.y - size.height / 2, size.width, size.height});
+  face.score = best->score;
+  for (int i = 0; i < kBfKeypointCount; ++i) face.keypoints.push_back(origin + kp[i] / wsum * k);
+  return face;
+}
+
+void BlazeFaceDetector::reFrame(const cv::Mat& image, FaceCandidate& face) {
+  if (const auto f = faceAt(image, face.box)) face.keypoints = f->keypoints;
+}
+
+std::vector<FaceCandidate> BlazeFaceDetector::detectNear(const cv::Mat& image, const cv::Rect2f& previousBox) {
+  if (image.empty() || image.depth() != CV_8U) throw std::invalid_argument("BlazeFace needs an 8-bit image");
+  if (!(previousBox.width >= 1 && previousBox.height >= 1)) return {};
+  const auto f = faceAt(image, previousBox);
+  return f ? std::vector<FaceCandidate>{*f} : std::vector<FaceCandidate>{};
 }
 
 cv::Rect2f blazeBoxToCascadeBox(const cv::Rect2f& b) {

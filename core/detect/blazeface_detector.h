@@ -9,6 +9,7 @@
 // Model file: resources/detect/blazeface_front_128.onnx (Apache-2.0, see SOURCE.md there).
 
 #include <filesystem>
+#include <optional>
 #include <vector>
 
 #include <opencv2/dnn.hpp>
@@ -28,7 +29,8 @@ class BlazeFaceDetector : public FaceDetector {
 
   // Smallest face searched for, as a fraction of the image's shorter side (as for the
   // cascade). 0.13 is what windows as large as the shorter side find: two windows for a
-  // 4:3 frame; smaller values add levels of smaller windows (0.06: 24 windows on 500×375).
+  // 4:3 frame; smaller values add levels of smaller windows (0.06: 24 windows on 500×375);
+  // from 0.13 × longer / shorter side up (0.18 for 4:3) one letterboxed window does.
   double minFaceFraction = 0.13;
   float minScore = 0.6f;   // sigmoid score an anchor needs
   float nmsOverlap = 0.3f; // IoU above which the weaker of two boxes is dropped
@@ -36,6 +38,13 @@ class BlazeFaceDetector : public FaceDetector {
   // scale, for its keypoints (one more forward pass per face). The geometric feature points
   // and the head tracker's starting cylinder use the keypoints.
   bool refineKeypoints = true;
+
+  // Re-detection near a face known from the previous frames (the tracker's last box, in
+  // FaceCandidate::box's convention): one pass on the window re-framing would use for that
+  // box, so the face comes with re-framed keypoints at the cost of one window. Finds the
+  // face if it is still there with its centre inside `previousBox` and 0.7–1.4× its width;
+  // otherwise empty (the caller then runs detect()).
+  std::vector<FaceCandidate> detectNear(const cv::Mat& bgr, const cv::Rect2f& previousBox);
 
   // The square windows (image pixels, may reach past the border) the model runs on.
   std::vector<cv::Rect> windows(cv::Size image) const;
@@ -45,6 +54,9 @@ class BlazeFaceDetector : public FaceDetector {
 
  private:
   void reFrame(const cv::Mat& bgr, FaceCandidate& face);
+  // The face in the re-framing window of `box` (its centre inside `box`, its width 0.7–1.4×),
+  // from the score-weighted blend of its anchors; nullopt if none.
+  std::optional<FaceCandidate> faceAt(const cv::Mat& bgr, const cv::Rect2f& box);
   std::vector<std::vector<BlazeFaceRaw>> run(const cv::Mat& bgr, const std::vector<cv::Rect>& windows);
   cv::dnn::Net net_;
   std::vector<cv::String> outNames_;

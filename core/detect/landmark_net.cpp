@@ -51,16 +51,20 @@ cv::Mat row(const TfjsTensor& t) { return cv::Mat(1, int(t.size()), CV_32F, cons
 
 class Builder {
  public:
-  Builder(cv::dnn::Net& net, const Weights& w) : net_(net), w_(w) {}
+  Builder(cv::dnn::Net& net, const Weights& w, const LandmarkNetLayout& layout)
+      : net_(net), w_(w), samePadMode_(layout.samePadMode), runningSums_(layout.runningSums) {}
 
   // A convolution with TensorFlow's "same" padding. With stride 2 on an even size TF pads
   // only the bottom/right (one pixel); OpenCV's symmetric pad would shift the sampling grid
-  // by a pixel and its convolution refuses asymmetric pads, so an explicit zero Padding
-  // layer does it.
+  // by a pixel and its convolution refuses asymmetric pads. Two ways to get TF's grid:
+  // pad_mode "SAME" (OpenCV's own TF convention: the odd pixel at the end, computed inside
+  // the convolution) or an explicit zero Padding layer (a copy of the feature map per
+  // stride-2 convolution). Both give the same points (tests/detect); SAME is the default.
   int conv(const std::string& name, int input, const cv::Mat& filter, const cv::Mat* bias, int stride, int group) {
     const int k = filter.size[2];
     int pad = (k - 1) / 2;
-    if (stride == 2 && k > 1) {
+    const bool tfSame = stride == 2 && k > 1;
+    if (tfSame && !samePadMode_) {
       cv::dnn::LayerParams pp;
       pp.name = name + "/pad", pp.type = "Padding";
       const int pads[] = {0, 0, 0, 0, 0, k - 2, 0, k - 2};  // N, C, H (before, after), W
@@ -73,7 +77,8 @@ class Builder {
     p.type = "Convolution";
     p.set("kernel_h", k), p.set("kernel_w", k);
     p.set("stride_h", stride), p.set("stride_w", stride);
-    p.set("pad_h", pad), p.set("pad_w", pad);
+    if (tfSame && samePadMode_) p.set("pad_mode", "SAME");
+    else p.set("pad_h", pad), p.set("pad_w", pad);
     p.set("num_output", filter.size[0]);
     p.set("group", group);
     p.set("bias_term", bias != nullptr);
@@ -116,11 +121,20 @@ class Builder {
     }
     const int out1 = relu(prefix + "/relu0", c0);
     const int out2 = separable(prefix + "/conv1", out1, out, out, 1);
-    const int in3 = relu(prefix + "/relu1", sum(prefix + "/sum1", {out1, out2}));
-    const int out3 = separable(prefix + "/conv2", in3, out, out, 1);
-    const int in4 = relu(prefix + "/relu2", sum(prefix + "/sum2", {out1, out2, out3}));
-    const int out4 = separable(prefix + "/conv3", in4, out, out, 1);
-    return relu(prefix + "/relu3", sum(prefix + "/sum3", {out1, out2, out3, out4}));
+    if (!runningSums_) {
+      const int in3 = relu(prefix + "/relu1", sum(prefix + "/sum1", {out1, out2}));
+      const int out3 = separable(prefix + "/conv2", in3, out, out, 1);
+      const int in4 = relu(prefix + "/relu2", sum(prefix + "/sum2", {out1, out2, out3}));
+      const int out4 = separable(prefix + "/conv3", in4, out, out, 1);
+      return relu(prefix + "/relu3", sum(prefix + "/sum3", {out1, out2, out3, out4}));
+    }
+    // The same sums kept as a running total: each adds one map to the previous sum (2
+    // inputs) instead of re-reading all earlier outputs (up to 4).
+    const int s1 = sum(prefix + "/sum1", {out1, out2});
+    const int out3 = separable(prefix + "/conv2", relu(prefix + "/relu1", s1), out, out, 1);
+    const int s2 = sum(prefix + "/sum2", {s1, out3});
+    const int out4 = separable(prefix + "/conv3", relu(prefix + "/relu2", s2), out, out, 1);
+    return relu(prefix + "/relu3", sum(prefix + "/sum3", {s2, out4}));
   }
 
   int link(cv::dnn::LayerParams& p, const std::vector<int>& inputs) {
@@ -132,6 +146,7 @@ class Builder {
  private:
   cv::dnn::Net& net_;
   const Weights& w_;
+  bool samePadMode_, runningSums_;
 };
 
 }  // namespace
@@ -152,13 +167,13 @@ const std::vector<int>& ibug68MirrorIndex() {
   return m;
 }
 
-LandmarkNet68::LandmarkNet68(const std::filesystem::path& manifestFile) {
+LandmarkNet68::LandmarkNet68(const std::filesystem::path& manifestFile, const LandmarkNetLayout& layout) {
   const auto manifest =
       manifestFile.empty() ? detectResourceDir() / "face_landmark_68_model-weights_manifest.json" : manifestFile;
   if (!std::filesystem::is_regular_file(manifest))
     throw DetectError("landmark network not found: " + manifest.string());
   const Weights w = readTfjsWeights(manifest);
-  Builder b(net_, w);
+  Builder b(net_, w, layout);
   net_.setInputsNames({"rgb"});
   int x = 0;  // layer 0 is the network input
   x = b.denseBlock("dense0", x, 3, 32, true);

@@ -20,6 +20,14 @@
 
 namespace fc {
 
+// How the network is assembled in OpenCV: the same arithmetic either way (up to float
+// rounding); the defaults are the faster layout, the old one stays for comparison
+// (tests/detect, bench/detect_bench.cpp).
+struct LandmarkNetLayout {
+  bool samePadMode = true;  // TF "same" stride-2 padding by pad_mode SAME, not a Padding layer
+  bool runningSums = true;  // dense-block sums as a running 2-input total, not 2–4-input sums
+};
+
 class LandmarkNet68 {
  public:
   static constexpr int kInput = 112;
@@ -27,7 +35,7 @@ class LandmarkNet68 {
 
   // Defaults to detectResourceDir() / "face_landmark_68_model-weights_manifest.json".
   // Throws DetectError if the files are missing or do not hold this architecture's tensors.
-  explicit LandmarkNet68(const std::filesystem::path& manifest = {});
+  explicit LandmarkNet68(const std::filesystem::path& manifest = {}, const LandmarkNetLayout& layout = {});
 
   // The 68 iBUG points (index 0 = iBUG 1) in image pixels for the face framed by the square
   // `crop` (image pixels; may reach past the border, which the network sees as black, as

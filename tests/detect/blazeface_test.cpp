@@ -114,6 +114,67 @@ TEST(BlazeFace, WindowsCoverTheImageDownToTheSmallestFace) {
     }
 }
 
+TEST(BlazeFace, OneLetterboxedWindowWhenTheSmallestFaceFillsEnoughOfIt) {
+  BlazeFaceDetector det;
+  det.minFaceFraction = 0.13;  // 62 px of 480: 0.1 of a 640-px letterbox, too small for it
+  EXPECT_EQ(det.windows({640, 480}).size(), 2u);
+  det.minFaceFraction = 0.18;  // 86 px: 0.135 of the letterbox
+  const auto wins = det.windows({640, 480});
+  ASSERT_EQ(wins.size(), 1u);
+  EXPECT_EQ(wins[0], cv::Rect(0, -80, 640, 640));  // centred, grey bands above and below
+  EXPECT_EQ(det.windows({480, 640}).front(), cv::Rect(-80, 0, 640, 640));
+
+  // On a 4:3 frame with the astronaut's face (~90 px box), the one window finds the face the
+  // two square windows find: the same box to a tenth of its width, and after re-framing
+  // (the same pass for both) the same keypoints to a tenth of the eye distance. Without
+  // re-framing the letterbox's keypoints are up to a third of the eye distance off (a face
+  // of 14 % of the window): the landmark network needs only the box.
+  cv::Mat frame(480, 640, CV_8UC3, cv::Scalar(128, 128, 128));
+  cv::Mat scaled;
+  cv::resize(astronaut(), scaled, cv::Size(480, 480), 0, 0, cv::INTER_AREA);
+  scaled.copyTo(frame(cv::Rect(80, 0, 480, 480)));
+  for (const bool reFrame : {false, true}) {
+    det.refineKeypoints = reFrame;
+    det.minFaceFraction = 0.18;
+    const auto one = det.detect(frame);
+    det.minFaceFraction = 0.13;
+    const auto two = det.detect(frame);
+    ASSERT_EQ(one.size(), 1u);
+    ASSERT_EQ(two.size(), 1u);
+    const cv::Point2f c1 = (one[0].box.tl() + one[0].box.br()) * 0.5f, c2 = (two[0].box.tl() + two[0].box.br()) * 0.5f;
+    EXPECT_LT(cv::norm(c1 - c2), 0.1 * two[0].box.width);
+    EXPECT_NEAR(one[0].box.width, two[0].box.width, 0.1 * two[0].box.width);
+    if (!reFrame) continue;
+    const float iod = float(cv::norm(two[0].keypoints[kBfRightEye] - two[0].keypoints[kBfLeftEye]));
+    for (int k = 0; k < kBfKeypointCount; ++k)
+      EXPECT_LT(cv::norm(one[0].keypoints[k] - two[0].keypoints[k]), 0.1 * iod) << "keypoint " << k;
+  }
+}
+
+TEST(BlazeFace, DetectNearFindsTheFaceAgainWithReFramedKeypointsInOnePass) {
+  BlazeFaceDetector det;
+  const cv::Mat img = astronaut();
+  const auto faces = det.detect(img);  // re-framed keypoints
+  ASSERT_EQ(faces.size(), 1u);
+  const FaceCandidate& f = faces[0];
+  const float iod = float(cv::norm(f.keypoints[kBfRightEye] - f.keypoints[kBfLeftEye]));
+  // From its own box: re-framing's window, so re-framing's keypoints.
+  auto again = det.detectNear(img, f.box);
+  ASSERT_EQ(again.size(), 1u);
+  for (int k = 0; k < kBfKeypointCount; ++k) EXPECT_LT(cv::norm(again[0].keypoints[k] - f.keypoints[k]), 0.01 * iod);
+  EXPECT_NEAR(again[0].box.width, f.box.width, 0.1 * f.box.width);
+  // The face moved by a fifth of the box since: still found, where it is now.
+  const cv::Point2f shift(0.2f * f.box.width, -0.1f * f.box.width);
+  cv::Mat moved;
+  cv::warpAffine(img, moved, cv::Matx23d(1, 0, shift.x, 0, 1, shift.y), img.size(), cv::INTER_LINEAR, cv::BORDER_REPLICATE);
+  again = det.detectNear(moved, f.box);
+  ASSERT_EQ(again.size(), 1u);
+  EXPECT_LT(cv::norm(again[0].keypoints[kBfNoseTip] - f.keypoints[kBfNoseTip] - shift), 0.15 * iod);
+  // Nothing there: empty, not the nearest face-like blob.
+  EXPECT_TRUE(det.detectNear(cv::Mat(img.size(), CV_8UC3, cv::Scalar(90, 120, 170)), f.box).empty());
+  EXPECT_TRUE(det.detectNear(img, cv::Rect2f()).empty());
+}
+
 TEST(BlazeFace, FindsNoFaceInUniformNoiseOrSceneryImages) {
   BlazeFaceDetector det;
   EXPECT_TRUE(det.detect(cv::Mat(480, 640, CV_8UC3, cv::Scalar(90, 120, 170))).empty());

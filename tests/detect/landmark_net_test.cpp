@@ -113,6 +113,26 @@ TEST(LandmarkNet, PlacesTheAstronautPointsAndAgreesWithItsMirror) {
   EXPECT_LT(dis, 0.05);
 }
 
+// The faster layouts (pad_mode SAME, running sums) are the first layout's arithmetic: a
+// padding on the wrong side moves points by input pixels (~1 % of the eye distance and up),
+// float re-association by far less.
+TEST(LandmarkNet, EveryLayoutGivesTheSamePoints) {
+  const auto& a = astronaut();
+  const cv::Rect2f crop = landmarkCropFromBox(a.faceBox);
+  LandmarkNetLayout first;
+  first.samePadMode = first.runningSums = false;
+  const auto reference = LandmarkNet68({}, first).run(a.bgr, crop);
+  for (const bool same : {false, true})
+    for (const bool running : {false, true}) {
+      LandmarkNetLayout layout;
+      layout.samePadMode = same, layout.runningSums = running;
+      const auto pts = LandmarkNet68({}, layout).run(a.bgr, crop);
+      double worst = 0;
+      for (int i = 0; i < 68; ++i) worst = std::max(worst, cv::norm(pts[i] - reference[i]));
+      EXPECT_LT(worst / interOcularDistance(a.feature), 1e-3) << "pad_mode SAME " << same << ", running sums " << running;
+    }
+}
+
 TEST(LandmarkNet, InitFeaturePointsUsesItByDefaultAndFollowsTheBox) {
   const auto& a = astronaut();
   const auto fp = initFeaturePoints(a.bgr, a.faceBox);
