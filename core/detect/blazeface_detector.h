@@ -28,10 +28,14 @@ class BlazeFaceDetector : public FaceDetector {
   DetectorKind kind() const override { return DetectorKind::BlazeFace; }
 
   // Smallest face searched for, as a fraction of the image's shorter side (as for the
-  // cascade). 0.13 is what windows as large as the shorter side find: two windows for a
-  // 4:3 frame; smaller values add levels of smaller windows (0.06: 24 windows on 500×375);
-  // from 0.13 × longer / shorter side up (0.18 for 4:3) one letterboxed window does.
-  double minFaceFraction = 0.13;
+  // cascade). From 0.13 × longer / shorter side up (0.173 for 4:3) one letterboxed window
+  // finds them; 0.13 is what windows as large as the shorter side find (two for 4:3);
+  // smaller values add levels of smaller windows (0.06: 24 windows on 500×375).
+  // 0.18 (one window on 4:3, 86 px on 640×480) because detection + feature points should
+  // fit 10 ms and the second window costs 3.5 ms (docs/detection.md, Speed); the faces the
+  // tracker starts on are larger (the webcam video's: half the frame height; the rendered
+  // sequences': a third). Group photos and distant faces: set it lower.
+  double minFaceFraction = 0.18;
   float minScore = 0.6f;   // sigmoid score an anchor needs
   float nmsOverlap = 0.3f; // IoU above which the weaker of two boxes is dropped
   // Re-run the model once per face found, on a window framing that face at the model's best
