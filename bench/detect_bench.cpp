@@ -4,6 +4,8 @@
 // length gives.
 #include <benchmark/benchmark.h>
 
+#include <cstdlib>
+
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
@@ -190,8 +192,10 @@ BENCHMARK(BM_RedetectNearAndInitFeaturePoints)->Arg(1)->Arg(0)->Unit(benchmark::
 
 int main(int argc, char** argv) {
   // One core, like the figures in shared/notes/users.md (and OpenCV's worker threads would
-  // hide their time from the CPU column).
-  cv::setNumThreads(1);
+  // hide their time from the CPU column). FC_BENCH_THREADS=n for the multi-threaded figure
+  // (then compare wall times).
+  const char* threads = std::getenv("FC_BENCH_THREADS");
+  cv::setNumThreads(threads && *threads ? std::atoi(threads) : 1);
   benchmark::Initialize(&argc, argv);
   benchmark::RunSpecifiedBenchmarks();
   benchmark::Shutdown();

@@ -28,14 +28,14 @@ class BlazeFaceDetector : public FaceDetector {
   DetectorKind kind() const override { return DetectorKind::BlazeFace; }
 
   // Smallest face searched for, as a fraction of the image's shorter side (as for the
-  // cascade). From 0.13 × longer / shorter side up (0.173 for 4:3) one letterboxed window
-  // finds them; 0.13 is what windows as large as the shorter side find (two for 4:3);
-  // smaller values add levels of smaller windows (0.06: 24 windows on 500×375).
-  // 0.18 (one window on 4:3, 86 px on 640×480) because detection + feature points should
-  // fit 10 ms and the second window costs 3.5 ms (docs/detection.md, Speed); the faces the
-  // tracker starts on are larger (the webcam video's: half the frame height; the rendered
-  // sequences': a third). Group photos and distant faces: set it lower.
-  double minFaceFraction = 0.18;
+  // cascade). 0.13 is what windows as large as the shorter side find (two for 4:3);
+  // smaller values add levels of smaller windows (0.06: 24 windows on 500×375); from
+  // 0.13 × longer / shorter side up (0.173 for 4:3; 0.18 = 86 px on 640×480) one letterboxed
+  // window does, 3.5 ms less per 640×480 frame (docs/detection.md, Speed). Not the default:
+  // the tracker's start from the letterbox's box (then re-framed) tracked the rendered
+  // sequences measurably worse (RenderedSequence.ChmStartedFromBlazeFaceKeypoints…: mean
+  // pitch 1.34° against 0.75°), and faces of 13–17 % would be missed.
+  double minFaceFraction = 0.13;
   float minScore = 0.6f;   // sigmoid score an anchor needs
   float nmsOverlap = 0.3f; // IoU above which the weaker of two boxes is dropped
   // Re-run the model once per face found, on a window framing that face at the model's best
