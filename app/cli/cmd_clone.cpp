@@ -256,6 +256,7 @@ int runClone(const std::vector<std::string>& argv) {
   const int total = source->frameCount();
   PipelineOptions po;
   po.analyser.calibrationFrames = calibration;
+  po.analyser.redetector = detectorRedetector();  // a lost face is searched by box only
   auto retargeter = std::make_shared<Retargeter>(rig, mesh);
   ClonePipeline pipeline(std::move(source), retargeter, namedTracker(tracker), detectorInitialiser(), po,
                          std::make_shared<FaceShapePrior>(defaultFaceShapePrior()));

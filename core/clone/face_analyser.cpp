@@ -35,6 +35,17 @@ FaceInitialiser detectorInitialiser() {
   };
 }
 
+FaceRedetector detectorRedetector() {
+  std::shared_ptr<FaceDetector> det = makeFaceDetector();
+  return [det](const cv::Mat& bgr) -> std::optional<cv::Rect> {
+    const auto faces = det->detect(bgr);
+    if (faces.empty()) return std::nullopt;
+    const cv::Rect box = cv::Rect(faces.front().box) & cv::Rect(0, 0, bgr.cols, bgr.rows);  // as detectorInitialiser's
+    if (box.area() <= 0) return std::nullopt;
+    return box;
+  };
+}
+
 TrackerFactory namedTracker(const std::string& method) {
   return [method](const PinholeCamera& cam) { return makeHeadTracker(method, cam); };
 }
@@ -77,7 +88,9 @@ bool FaceAnalyser::start(const SourceFrame& frame, Analysis& a) {
     tracker_ = trackers_(cam);
     // When the face is lost (it left the frame, the camera went dark), the tracker searches
     // again with the same face finder that started it, not only around the last pose.
-    if (init_) {
+    if (opt_.redetector) {
+      tracker_->setRedetector(opt_.redetector);
+    } else if (init_) {
       tracker_->setRedetector([find = init_](const cv::Mat& f) -> std::optional<cv::Rect> {
         const auto i = find(f);
         if (!i || i->box.area() <= 0) return std::nullopt;

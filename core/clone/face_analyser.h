@@ -36,6 +36,10 @@ using TrackerFactory = std::function<std::unique_ptr<HeadTracker>(const PinholeC
 // core/detect: the default detector's best face, then initFeaturePoints. Throws DetectError
 // when the detector's model files are missing.
 FaceInitialiser detectorInitialiser();
+// The same detector's best face box only: what the head tracker needs to find a lost face
+// again, every frame until it is found, so without the feature points' landmark network
+// (≈ half of detectorInitialiser's time).
+FaceRedetector detectorRedetector();
 // core/track's makeHeadTracker(method) ("chm" or "features").
 TrackerFactory namedTracker(const std::string& method);
 
@@ -61,6 +65,8 @@ struct AnalyserOptions {
   // with this cylinder (so the feature stage is measured apart from the pose stage).
   bool poseFromTruth = false;
   CylinderModel truthCylinder;
+  // Finds a lost face again (e.g. detectorRedetector()); unset: the initialiser's box.
+  FaceRedetector redetector;
 };
 
 struct Analysis {

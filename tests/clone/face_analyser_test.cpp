@@ -113,6 +113,28 @@ TEST(FaceAnalyser, LostFaceEasesBackToNeutral) {
   EXPECT_LT(last, 0.1 * before) << "one second after the loss the avatar is close to neutral";
 }
 
+// While the face is lost the head tracker searches for it every frame: with a redetector set,
+// that is the box-only search, not the initialiser (whose landmark network is the expensive
+// half of a detection), and the initialiser ran once, at the start.
+TEST(FaceAnalyser, ALostFaceIsSearchedByTheRedetectorNotTheInitialiser) {
+  DrawnFace fx;
+  int inits = 0, searches = 0;
+  const FaceInitialiser init = fx.initialiser();
+  AnalyserOptions o;
+  o.redetector = [&](const cv::Mat&) -> std::optional<cv::Rect> {
+    ++searches;
+    return std::nullopt;
+  };
+  FaceAnalyser a(namedTracker("chm"), [&](const cv::Mat& m) { return ++inits, init(m); }, o);
+  int i = 0, lost = 0;
+  for (; i < 10; ++i) a.analyse(frameOf(i, fx.draw(fx.restFace, fx.start), std::nullopt), false, {});
+  for (int k = 0; k < 10; ++k, ++i)
+    lost += a.analyse(frameOf(i, fx.background, std::nullopt), false, {}).status == CloneStatus::Lost;
+  EXPECT_GT(lost, 0) << "an empty background loses the face";
+  EXPECT_GT(searches, 0) << "the lost face was searched for";
+  EXPECT_EQ(inits, 1) << "only the start ran the initialiser";
+}
+
 TEST(NeutralCalibration, RemovesTheRestFaceOffset) {
   NeutralCalibration c(4);
   FeatureTable raw = zeroFeatureTable();

@@ -189,9 +189,11 @@ bool LiveSession::start(const LiveSourceChoice& choice, const Rig& rig, std::sha
   // the rig's solve.
   std::unique_ptr<FrameSource> source;
   FaceInitialiser init;
+  FaceRedetector redetect;
   try {
     source = makeSource(choice);
     init = detectorInitialiser();
+    redetect = detectorRedetector();
   } catch (const std::exception& e) {
     emit failed(QString::fromStdString(e.what()));
     return false;
@@ -203,6 +205,7 @@ bool LiveSession::start(const LiveSourceChoice& choice, const Rig& rig, std::sha
     // Solved on a worker; adoptRig() starts the pipeline with it.
     pendingSource_ = std::move(source);
     pendingInit_ = std::move(init);
+    pendingRedetect_ = std::move(redetect);
     prepareRig(rig, std::move(mesh));
     return true;
   }
@@ -216,12 +219,14 @@ bool LiveSession::start(const LiveSourceChoice& choice, const Rig& rig, std::sha
       return false;
     }
   }
-  launchPipeline(std::move(source), std::move(init));
+  launchPipeline(std::move(source), std::move(init), std::move(redetect));
   return true;
 }
 
-void LiveSession::launchPipeline(std::unique_ptr<FrameSource> source, FaceInitialiser init) {
-  pipeline_ = std::make_unique<ClonePipeline>(std::move(source), retargeter_, namedTracker("chm"), std::move(init));
+void LiveSession::launchPipeline(std::unique_ptr<FrameSource> source, FaceInitialiser init, FaceRedetector redetect) {
+  PipelineOptions po;
+  po.analyser.redetector = std::move(redetect);
+  pipeline_ = std::make_unique<ClonePipeline>(std::move(source), retargeter_, namedTracker("chm"), std::move(init), po);
   pipeline_->setCallback([this](ClonedFrame&& f) { onFrameFromPipeline(std::move(f)); });
   pipeline_->setSettings(settings_);
   fpsClock_.start();
@@ -237,6 +242,7 @@ void LiveSession::stop() {
   queuedRig_.reset();
   pendingSource_.reset();
   pendingInit_ = nullptr;
+  pendingRedetect_ = nullptr;
   if (demo_) demo_->close();  // releases the capture thread if it waits for a frame
   if (pipeline_) {
     pipeline_->stop();
@@ -271,7 +277,7 @@ void LiveSession::adoptRig(std::shared_ptr<const Retargeter> r, std::shared_ptr<
   mesh_ = std::move(mesh);
   retargeter_ = r;
   if (pipeline_) pipeline_->setRetargeter(std::move(r));
-  if (pendingSource_) launchPipeline(std::move(pendingSource_), std::move(pendingInit_));
+  if (pendingSource_) launchPipeline(std::move(pendingSource_), std::move(pendingInit_), std::move(pendingRedetect_));
   emit rigApplied();
 }
 

@@ -92,7 +92,7 @@ class LiveSession : public QObject {
   void playbackStep();
   void prepareRig(Rig rig, std::shared_ptr<const AvatarMesh> mesh);  // on a worker
   void adoptRig(std::shared_ptr<const Retargeter> r, std::shared_ptr<const AvatarMesh> mesh);
-  void launchPipeline(std::unique_ptr<FrameSource> source, FaceInitialiser init);
+  void launchPipeline(std::unique_ptr<FrameSource> source, FaceInitialiser init, FaceRedetector redetect);
 
   std::unique_ptr<ClonePipeline> pipeline_;
   DemoProducer* demo_ = nullptr;  // renders the synthetic demo on the GUI thread
@@ -107,6 +107,7 @@ class LiveSession : public QObject {
   std::optional<std::pair<Rig, std::shared_ptr<const AvatarMesh>>> queuedRig_;
   std::unique_ptr<FrameSource> pendingSource_;  // a start waiting for its rig's solve
   FaceInitialiser pendingInit_;
+  FaceRedetector pendingRedetect_;
 
   std::mutex pendingMutex_;
   std::shared_ptr<const ClonedFrame> pending_;
