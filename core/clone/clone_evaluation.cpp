@@ -137,6 +137,12 @@ EvaluationResult evaluateCloning(SyntheticRenderer& renderer, const Rig& rig, co
     if (cr.feature == kLeftEyeOuter) vl = cr.vertex;
   }
   const double iod = (restHead.row(vr) - restHead.row(vl)).norm();
+  // The feature points at the neutral frame in the camera frame, for the pose diagnostics.
+  std::vector<Eigen::Vector3d> neutralCam;
+  for (const auto& cr : rig.correspondences) neutralCam.push_back(pose0.apply(restHead.row(cr.vertex).transpose()));
+  const double iodPx = (scene.camera.project(pose0.apply(restHead.row(vr).transpose())) -
+                        scene.camera.project(pose0.apply(restHead.row(vl).transpose())))
+                           .norm();
 
   EvaluationResult r;
   r.caseName = c.name;
@@ -167,6 +173,27 @@ EvaluationResult evaluateCloning(SyntheticRenderer& renderer, const Rig& rig, co
       const HeadPose relEst{a.pose.rotation * a.neutralPose.rotation.conjugate(), Eigen::Vector3d::Zero()};
       poseErr.push_back(rotationErrorDeg(relTrue, relEst));
     }
+    FramePoseDiagnostics d;
+    d.index = f->index;
+    double scale = 1;
+    if (!opt.poseFromTruth) {
+      const HeadPose motionTrue = *f->truePose * pose0.inverse();
+      const HeadPose motionEst = a.facePose * a.neutralPose.inverse();  // what the frame was stabilised with
+      d.rotationError = HeadPose{motionEst.rotation * motionTrue.rotation.conjugate(), Eigen::Vector3d::Zero()}.euler();
+      // One camera cannot see scale: the tracker's world is the true one scaled about the
+      // camera centre (its cylinder's front against the true nose tip, which is where the
+      // face prior is placed), so its motion is applied to the scaled face points.
+      const HeadTracker* tr = analyser.tracker();
+      scale = tr ? a.neutralPose.apply(Eigen::Vector3d(0, 0, -tr->cylinder().radius)).z() /
+                                    pose0.apply(Eigen::Vector3d(0, 0, -ao.truthCylinder.radius)).z()
+                              : 1.0;
+      for (const Eigen::Vector3d& c : neutralCam) {
+        const Eigen::Vector3d pt = motionTrue.apply(c), pe = motionEst.apply(scale * c) / scale;
+        d.faceShiftMm += (pe - pt) / double(neutralCam.size());
+        d.reprojectionPct += 100 * (scene.camera.project(pe) - scene.camera.project(pt)).norm() / iodPx / double(neutralCam.size());
+      }
+    }
+    const size_t crossBefore = cross.size();
     for (const auto& cr : rig.correspondences) {
       const Eigen::Vector2d truth = ((h.row(cr.vertex) - restHead.row(cr.vertex)) / iod).head<2>().transpose();
       const Eigen::Vector2d got = a.dv.row(cr.feature).head<2>().transpose();
@@ -175,6 +202,11 @@ EvaluationResult evaluateCloning(SyntheticRenderer& renderer, const Rig& rig, co
       perFeature[size_t(cr.feature)].push_back(e);
       if (100 * truth.norm() > 1.0) errMoving.push_back(e);
       if (100 * truth.norm() < 0.5) cross.push_back(100 * got.norm());
+    }
+    if (!opt.poseFromTruth) {
+      for (size_t k = crossBefore; k < cross.size(); ++k) d.crossTalkPct += cross[k] / double(cross.size() - crossBefore);
+      r.perFrame.push_back(d);
+      r.trackerScale = scale;
     }
   }
   r.meanErrorPct = mean(err);

@@ -39,6 +39,19 @@ struct EvaluationOptions {
   AnalyserOptions analyser;
 };
 
+// One measured frame of a tracker run, the tracker's pose against the truth as what matters
+// to the stabilised frame: the relative motion since the neutral frame (the two poses have
+// different origins, the CHM's cylinder centre and the head origin, so raw translations are
+// not comparable), applied to the true neutral face points.
+struct FramePoseDiagnostics {
+  int index = 0;
+  EulerDeg rotationError;              // of R_est,rel · R_true,relᵀ (camera axes)
+  Eigen::Vector3d faceShiftMm = Eigen::Vector3d::Zero();  // mean over the feature points of where
+                                       // the tracker's motion puts them minus where they are (camera frame)
+  double reprojectionPct = 0;          // mean image distance of those points, % of the neutral IOD in pixels
+  double crossTalkPct = 0;             // mean |δv_xy| of this frame's unmoved points
+};
+
 struct EvaluationResult {
   std::string caseName, poseSource;
   int frames = 0, measuredFrames = 0, lostFrames = 0;
@@ -51,6 +64,8 @@ struct EvaluationResult {
   std::vector<double> meanErrorPerFeaturePct;  // per extendedFeaturePoints() entry (0 if not in the rig)
   double maxRotationDeg = 0;        // largest true head rotation in the case
   double meanPoseErrorDeg = 0;      // tracker vs truth (0 with poseFromTruth)
+  std::vector<FramePoseDiagnostics> perFrame;  // measured frames, with a tracker only
+  double trackerScale = 1;          // the tracker's depth of the face front / the true one
 };
 
 // Renders the case frame by frame and runs the analysis stage on it (single thread, so the

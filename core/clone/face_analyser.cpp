@@ -157,7 +157,8 @@ Analysis FaceAnalyser::analyse(const SourceFrame& frame, bool smoothing, const O
   }
 
   t0 = std::chrono::steady_clock::now();
-  if (!first) face_->warp(grey_, a.pose, stab_, opt_.occlusionFill ? &neutralImage_ : nullptr);
+  a.facePose = !opt_.poseFromTruth && opt_.transferTrackerMotion ? face_->facePose(a.pose) : a.pose;
+  if (!first) face_->warp(grey_, a.facePose, stab_, opt_.occlusionFill ? &neutralImage_ : nullptr);
   const auto& tracked = first ? features_.points() : features_.track(stab_);
   a.featuresMs = msSince(t0);
 
@@ -190,7 +191,7 @@ Analysis FaceAnalyser::analyse(const SourceFrame& frame, bool smoothing, const O
   for (size_t f = 0; f < tracked.size(); ++f) {
     a.confidence[f] = tracked[f].confidence;
     const auto X = std::isfinite(neutralStab_[f].x) ? face_->headPoint(tracked[f].position) : std::nullopt;
-    a.imagePoints[f] = X ? face_->imagePoint(*X, a.pose) : kAbsent;
+    a.imagePoints[f] = X ? face_->imagePoint(*X, a.facePose) : kAbsent;
   }
   a.parametersMs = msSince(t0);
   a.status = calibrating ? CloneStatus::Calibrating : CloneStatus::Tracking;

@@ -52,6 +52,10 @@ struct AnalyserOptions {
   // moves them), so their mean δv is taken as that residual rigid motion and subtracted
   // from every point. Off: δv is exactly eq. 16 on the tracker's pose.
   bool removeResidualMotion = true;
+  // Warp with the face prior's motion equivalent to the tracker's (StabilisedFace::facePose,
+  // model_motion_transfer.h) rather than the tracker's pose of its cylinder as it is. Not for
+  // true poses, which are the face's own motion already.
+  bool transferTrackerMotion = true;
   // Face-prior pixels hidden at the current pose (behind the nose) show the neutral template
   // instead of whatever covers them (StabilisedFace::warp's fill). Off by default: measured,
   // it helps a little on fc_render frames (yaw ±30° cross-talk 1.87 → 1.74 % IOD) and hurts on
@@ -68,6 +72,7 @@ struct Analysis {
   TrackStatus trackStatus = TrackStatus::Lost;
   double quality = 0;
   HeadPose pose, neutralPose;
+  HeadPose facePose;                        // the pose the frame was stabilised with (see transferTrackerMotion)
   double faceIodMm = 0;
   FeatureTable dv = zeroFeatureTable();     // calibrated (and smoothed if on), head frame, IODs
   FeatureTable dvRaw = zeroFeatureTable();  // eq. 16 before calibration and smoothing

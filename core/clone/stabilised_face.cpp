@@ -97,6 +97,27 @@ StabilisedFace::StabilisedFace(const CylinderModel& cylinder, const HeadPose& ne
         head_.at<cv::Vec3f>(y, x) = cv::Vec3f(kNaN, kNaN, kNaN);
       }
     }
+
+  // Pairs for the motion transfer: prior points inside the face box (where the tracker's
+  // template and the features are) with the cylinder point behind the same neutral pixel,
+  // on a grid of about 20 × 20.
+  if (priorPixels_ > 0) {
+    std::vector<Eigen::Vector3d> model, face;
+    const cv::Rect inner(cv::Point(int(std::ceil(mx * scale_)), int(std::ceil(my * scale_))),
+                         cv::Point(int((mx + box.width) * scale_), int((my + box.height) * scale_)));
+    const int step = std::max(1, inner.width / 20);
+    for (int y = inner.y; y < inner.y + inner.height; y += step)
+      for (int x = inner.x; x < inner.x + inner.width; x += step) {
+        if (x >= size_.width || y >= size_.height || !std::isfinite(camPts.at<cv::Vec3f>(y, x)[0])) continue;
+        const cv::Point2f u = toNeutralImage(cv::Point2f(float(x), float(y)));
+        const auto C = cylinder.rayHit(neutralPose, camera, u.x, u.y);
+        if (!C) continue;
+        const cv::Vec3f h = head_.at<cv::Vec3f>(y, x);
+        model.push_back(*C);
+        face.emplace_back(h[0], h[1], h[2]);
+      }
+    transfer_ = ModelMotionTransfer(std::move(model), std::move(face), camera);
+  }
 }
 
 cv::Point2f StabilisedFace::toStabilised(const cv::Point2f& p) const {

@@ -8,6 +8,7 @@
 // the optical flow: δv = (T·R)⁻¹·v_p − v_f becomes a difference of two head points.
 
 #include "core/clone/face_shape_prior.h"
+#include "core/clone/model_motion_transfer.h"
 #include "core/pose/head_pose.h"
 #include "core/track/cylinder_model.h"
 
@@ -50,6 +51,12 @@ class StabilisedFace {
   // pose by a nearer part of the face take fill's value instead (self-occlusion).
   void warp(const cv::Mat& grey, const HeadPose& pose, cv::Mat& out, const cv::Mat* fill = nullptr) const;
 
+  // The pose at which to warp for a tracker's pose of `cylinder` (the constructor's): the
+  // face prior's motion that moves its texture as the tracker moved the cylinder's
+  // (model_motion_transfer.h). The pose itself without the prior.
+  HeadPose facePose(const HeadPose& trackerPose) const { return transfer_.facePose(trackerPose); }
+  const ModelMotionTransfer& motionTransfer() const { return transfer_; }
+
   bool usesShapePrior() const { return priorPixels_ > 0; }
   double priorFitRmsPx() const { return priorRmsPx_; }
   int priorPixels() const { return priorPixels_; }
@@ -65,6 +72,7 @@ class StabilisedFace {
   std::vector<bool> onPrior_;  // per valid pixel: its point is on the face prior (not the cylinder)
   Positions priorHead_;        // the placed prior's vertices, head frame (for the visibility test)
   Triangles priorTris_;
+  ModelMotionTransfer transfer_;
   mutable cv::Mat mapX_, mapY_, zScratch_, zBuffer_;  // warp scratch (the warp runs on one thread)
   int priorPixels_ = 0;
   double priorRmsPx_ = 0;

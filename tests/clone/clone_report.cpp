@@ -55,16 +55,34 @@ int sideBySide(int argc, char** argv) {
   return 0;
 }
 
+// clone_report [truth|chm] [--case NAME]... [--no-prior] [--frames]: the table's rows (true
+// poses unless "chm"); --case runs only the named cases (evaluation runs are slow under Xvfb),
+// --frames prints the tracker's per-frame pose error against the truth (FramePoseDiagnostics).
 int main(int argc, char** argv) {
   if (argc > 3 && std::string(argv[1]) == "side") return sideBySide(argc, argv);
+  bool truth = true, noPrior = false, frames = false;
+  std::set<std::string> only;
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    if (a == "chm") truth = false;
+    else if (a == "truth") truth = true;
+    else if (a == "--no-prior") noPrior = true;
+    else if (a == "--frames") frames = true;
+    else if (a == "--case" && i + 1 < argc) only.insert(argv[++i]);
+    else {
+      std::cerr << "unknown argument " << a << "\nusage: clone_report [truth|chm] [--case NAME]... [--no-prior] [--frames]\n"
+                   "       clone_report side <video> <out-prefix> <frame>...\n";
+      return 2;
+    }
+  }
   const auto path = builtinAvatarPath();
   AvatarMesh mesh = loadAvatarMesh(path);
   Rig rig = makeRig(mesh, path.string(), seedCorrespondences(mesh.vertexCount(), landmarksPathFor(path)), WidthRule::Constant);
   VtkSyntheticRenderer renderer(mesh);
-  bool truth = argc < 2 || std::string(argv[1]) != "chm";
   for (const auto& c : standardEvaluationCases()) {
+    if (!only.empty() && !only.count(c.name)) continue;
     EvaluationOptions o; o.poseFromTruth = truth;
-    if (argc > 2) o.analyser.stabilised.useShapePrior = false;
+    if (noPrior) o.analyser.stabilised.useShapePrior = false;
     if (const char* e = std::getenv("FC_NOISE")) o.sensorNoiseGrey = std::atof(e);
     if (const char* e = std::getenv("FC_HP")) o.analyser.lk.highPassSigma = std::atof(e);
     if (const char* e = std::getenv("FC_WIN")) o.analyser.lk.window = std::atoi(e);
@@ -78,5 +96,12 @@ int main(int argc, char** argv) {
               << " poseErr=" << r.meanPoseErrorDeg << "\n  per feature:";
     for (double e : r.meanErrorPerFeaturePct) std::cout << " " << e;
     std::cout << "\n";
+    if (frames) {
+      std::cout << "  tracker scale " << r.trackerScale << "\n  frame yawErr pitchErr rollErr shiftX shiftY shiftZ(mm) reproj%IOD cross%IOD\n";
+      for (const auto& d : r.perFrame)
+        std::cout << "  " << d.index << " " << d.rotationError.yaw << " " << d.rotationError.pitch << " "
+                  << d.rotationError.roll << " " << d.faceShiftMm.x() << " " << d.faceShiftMm.y() << " "
+                  << d.faceShiftMm.z() << " " << d.reprojectionPct << " " << d.crossTalkPct << "\n";
+    }
   }
 }
