@@ -9,8 +9,10 @@
 //
 // Pairs: the model's and the face's head-frame points seen through the same pixel of the
 // neutral frame (so at the neutral pose both project alike). For a pose, each model point is
-// projected at that pose and the face point must land there: a PnP problem (cv::solvePnP,
-// iterative, from the tracker's pose).
+// projected at that pose and the face point must land there. Only the translation is solved
+// (linear least squares): a full PnP also re-fitted the rotation to the cylinder's motion
+// field, whose curvature is not the face's, and that cost 5° of yaw and 3° of roll at 30°
+// (yaw ±30° cross-talk 1.91 % instead of 0.71 %).
 
 #include "core/pose/head_pose.h"
 

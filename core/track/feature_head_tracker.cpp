@@ -1,7 +1,6 @@
 #include "core/track/feature_head_tracker.h"
 
 #include "core/track/cylinder_template.h"
-#include "core/track/pose_rodrigues.h"
 #include "core/track/tracking_pyramid.h"
 
 #include <opencv2/calib3d.hpp>
@@ -12,6 +11,27 @@
 #include <stdexcept>
 
 namespace fc {
+namespace {
+
+cv::Matx33d cameraMatrix(const PinholeCamera& c) { return {c.fx, 0, c.cx, 0, c.fy, c.cy, 0, 0, 1}; }
+
+HeadPose poseFromRvecTvec(const cv::Vec3d& rvec, const cv::Vec3d& tvec) {
+  HeadPose p;
+  const Eigen::Vector3d w(rvec[0], rvec[1], rvec[2]);
+  const double a = w.norm();
+  if (a > 1e-15) p.rotation = Eigen::Quaterniond(Eigen::AngleAxisd(a, w / a));
+  p.translation = {tvec[0], tvec[1], tvec[2]};
+  return p;
+}
+
+void rvecTvecFromPose(const HeadPose& p, cv::Vec3d& rvec, cv::Vec3d& tvec) {
+  const Eigen::AngleAxisd aa(p.rotation);
+  const Eigen::Vector3d w = aa.axis() * aa.angle();
+  rvec = {w.x(), w.y(), w.z()};
+  tvec = {p.translation.x(), p.translation.y(), p.translation.z()};
+}
+
+}  // namespace
 
 FeatureHeadTracker::FeatureHeadTracker(const PinholeCamera& camera, FeatureOptions options)
     : camera_(camera), opt_(std::move(options)) {}

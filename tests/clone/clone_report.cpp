@@ -87,6 +87,7 @@ int main(int argc, char** argv) {
     if (const char* e = std::getenv("FC_HP")) o.analyser.lk.highPassSigma = std::atof(e);
     if (const char* e = std::getenv("FC_WIN")) o.analyser.lk.window = std::atoi(e);
     if (const char* e = std::getenv("FC_SEED2")) o.analyser.lk.secondSeedAboveFbPx = std::atof(e);
+    if (const char* e = std::getenv("FC_TRANSFER")) o.analyser.transferTrackerMotion = std::atoi(e) != 0;
     if (const char* e = std::getenv("FC_DETSTART")) o.startFromDetector = std::atoi(e) != 0;
     auto r = evaluateCloning(renderer, rig, c, o);
     std::cout << r.caseName << " pose=" << r.poseSource << " frames=" << r.frames << " measured=" << r.measuredFrames
