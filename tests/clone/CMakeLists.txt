@@ -2,7 +2,7 @@
 # (CI runs `xvfb-run -a ctest`).
 fc_add_gtest(fc_clone_tests
   SOURCES one_euro_filter_test.cpp bounded_queue_test.cpp frame_sources_test.cpp retargeter_test.cpp
-    face_analyser_test.cpp clone_pipeline_test.cpp source_failure_test.cpp soak_test.cpp atomic_write_test.cpp
+    face_analyser_test.cpp model_motion_transfer_test.cpp clone_pipeline_test.cpp source_failure_test.cpp soak_test.cpp atomic_write_test.cpp
   LIBS fc_clone)
 
 if(TARGET fc_render)

@@ -77,5 +77,35 @@ TEST(CloneAccuracy, ChmTrackerOnAStillHeadWithExpressions) {
   EXPECT_LT(e.meanErrorPct, 3.0);
 }
 
+// Pure yaw ±30° with the CHM: its pose is a motion of the cylinder, whose front holds the
+// eyes' texture ≈ 25 mm nearer than the face prior does; warping the prior with it as it is
+// shifted the face by ω × 25 mm (12 mm at 30°). Stabilising with the prior's equivalent
+// motion (AnalyserOptions::transferTrackerMotion) removes that. Measured 0.71 / 3.3 %;
+// before, 3.71 / 11.8 %.
+TEST(CloneAccuracy, ChmTrackerUnderPureYawKeepsCrossTalkUnderTwoPercent) {
+  Rendered r;
+  EvaluationOptions o;
+  o.poseFromTruth = false;
+  const EvaluationResult e = evaluateCloning(r.renderer, r.rig, caseNamed("rotation_yaw30"), o);
+  EXPECT_EQ(e.lostFrames, 0);
+  EXPECT_LT(e.meanPoseErrorDeg, 1.0);
+  EXPECT_LT(e.meanCrossTalkPct, 1.5);      // the goal is 2
+  EXPECT_LT(e.p95CrossTalkPct, 5.0);
+  double worstShiftMm = 0;                 // the face points' shift the pose error causes
+  for (const auto& d : e.perFrame) worstShiftMm = std::max(worstShiftMm, std::hypot(d.faceShiftMm.x(), d.faceShiftMm.y()));
+  EXPECT_LT(worstShiftMm, 3.0);            // measured 1.5 mm; 13 mm before
+}
+
+// The same correction under head motion with expressions; the CHM's pose is still pulled by
+// the expressions (4.5° mean), but δv is well inside the goal. Measured 1.62 %; before, 2.96 %.
+TEST(CloneAccuracy, ChmTrackerUnderHeadMotionWithExpressionsWithinThreePercentOfIod) {
+  Rendered r;
+  EvaluationOptions o;
+  o.poseFromTruth = false;
+  const EvaluationResult e = evaluateCloning(r.renderer, r.rig, caseNamed("expressions_head_motion"), o);
+  EXPECT_EQ(e.lostFrames, 0);
+  EXPECT_LT(e.meanErrorPct, 2.2);          // the goal is 3
+}
+
 }  // namespace
 }  // namespace fc
