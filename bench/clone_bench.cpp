@@ -1,4 +1,5 @@
-// Google Benchmark figures for the cloning stages on one core (issue 6): the stabilising warp,
+// Google Benchmark figures for the cloning stages on one core (issue 6): the stabilising warp
+// (and the tracker-to-prior motion transfer before it),
 // LK feature tracking, δv (eq. 13–16), the One-Euro filter and the RBF deformation of the
 // default rig and of a ~113k-vertex Loop-subdivided one. Frames come from core/track's
 // OpenCV-only projected-face renderer (no X display needed), 640×480, head turned 10°.
@@ -74,6 +75,14 @@ void BM_StabilisingWarp(benchmark::State& st) {
   }
 }
 BENCHMARK(BM_StabilisingWarp)->Unit(benchmark::kMillisecond);
+
+// The tracker's pose turned into the face prior's (StabilisedFace::facePose), once per frame.
+void BM_MotionTransfer(benchmark::State& st) {
+  Scene& s = scene();
+  for (auto _ : st) benchmark::DoNotOptimize(s.stab->facePose(s.turned));
+  st.counters["pairs"] = s.stab->motionTransfer().pairCount();
+}
+BENCHMARK(BM_MotionTransfer)->Unit(benchmark::kMicrosecond);
 
 // Arg: the high-pass sigma (FeatureTrackOptions::highPassSigma; 0 = LK on the raw image).
 void BM_FeatureTrackingLK(benchmark::State& st) {
