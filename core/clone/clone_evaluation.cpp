@@ -184,9 +184,9 @@ EvaluationResult evaluateCloning(SyntheticRenderer& renderer, const Rig& rig, co
       // camera centre (its cylinder's front against the true nose tip, which is where the
       // face prior is placed), so its motion is applied to the scaled face points.
       const HeadTracker* tr = analyser.tracker();
-      scale = tr ? a.neutralPose.apply(Eigen::Vector3d(0, 0, -tr->cylinder().radius)).z() /
-                                    pose0.apply(Eigen::Vector3d(0, 0, -ao.truthCylinder.radius)).z()
-                              : 1.0;
+      if (tr)
+        scale = a.neutralPose.apply(Eigen::Vector3d(0, 0, -tr->cylinder().radius)).z() /
+                pose0.apply(Eigen::Vector3d(0, 0, -ao.truthCylinder.radius)).z();
       for (const Eigen::Vector3d& c : neutralCam) {
         const Eigen::Vector3d pt = motionTrue.apply(c), pe = motionEst.apply(scale * c) / scale;
         d.faceShiftMm += (pe - pt) / double(neutralCam.size());

@@ -100,7 +100,7 @@ StabilisedFace::StabilisedFace(const CylinderModel& cylinder, const HeadPose& ne
 
   // Pairs for the motion transfer: prior points inside the face box (where the tracker's
   // template and the features are) with the cylinder point behind the same neutral pixel,
-  // on a grid of about 20 × 20.
+  // on a grid 20 points across (≈ 400 pairs; 10 or 40 across measured the same).
   if (priorPixels_ > 0) {
     std::vector<Eigen::Vector3d> model, face;
     const cv::Rect inner(cv::Point(int(std::ceil(mx * scale_)), int(std::ceil(my * scale_))),
