@@ -10,6 +10,7 @@ fc_core_module(clone
   known_expressions.cpp
   face_shape_prior.cpp
   stabilised_face.cpp
+  model_motion_transfer.cpp
   feature_tracker.cpp
   animation_parameters.cpp
   retargeter.cpp
