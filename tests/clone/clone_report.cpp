@@ -57,6 +57,7 @@ int sideBySide(int argc, char** argv) {
 
 // clone_report [truth|chm] [--case NAME]... [--no-prior] [--frames]: the table's rows (true
 // poses unless "chm"); --case runs only the named cases (evaluation runs are slow under Xvfb),
+// FC_OCCLUSION_FILL=1 turns AnalyserOptions::occlusionFill on (yaw ±30°: 0.66 / 2.74 % against 0.71 / 3.28 %),
 // --frames prints the tracker's per-frame pose error against the truth (FramePoseDiagnostics).
 int main(int argc, char** argv) {
   if (argc > 3 && std::string(argv[1]) == "side") return sideBySide(argc, argv);
@@ -88,6 +89,7 @@ int main(int argc, char** argv) {
     if (const char* e = std::getenv("FC_WIN")) o.analyser.lk.window = std::atoi(e);
     if (const char* e = std::getenv("FC_SEED2")) o.analyser.lk.secondSeedAboveFbPx = std::atof(e);
     if (const char* e = std::getenv("FC_TRANSFER")) o.analyser.transferTrackerMotion = std::atoi(e) != 0;
+    if (const char* e = std::getenv("FC_OCCLUSION_FILL")) o.analyser.occlusionFill = std::atoi(e) != 0;
     if (const char* e = std::getenv("FC_DETSTART")) o.startFromDetector = std::atoi(e) != 0;
     auto r = evaluateCloning(renderer, rig, c, o);
     std::cout << r.caseName << " pose=" << r.poseSource << " frames=" << r.frames << " measured=" << r.measuredFrames
