@@ -91,9 +91,16 @@ TEST(CloneAccuracy, ChmTrackerUnderPureYawKeepsCrossTalkUnderTwoPercent) {
   EXPECT_LT(e.meanPoseErrorDeg, 1.0);
   EXPECT_LT(e.meanCrossTalkPct, 1.5);      // the goal is 2
   EXPECT_LT(e.p95CrossTalkPct, 5.0);
-  double worstShiftMm = 0;                 // the face points' shift the pose error causes
-  for (const auto& d : e.perFrame) worstShiftMm = std::max(worstShiftMm, std::hypot(d.faceShiftMm.x(), d.faceShiftMm.y()));
+  ASSERT_EQ(int(e.perFrame.size()), e.measuredFrames);
+  double worstShiftMm = 0, worstFramePct = 0;  // the face points' shift the pose error causes
+  for (const auto& d : e.perFrame) {
+    worstShiftMm = std::max(worstShiftMm, std::hypot(d.faceShiftMm.x(), d.faceShiftMm.y()));
+    worstFramePct = std::max(worstFramePct, d.crossTalkPct);
+  }
   EXPECT_LT(worstShiftMm, 3.0);            // measured 1.5 mm; 13 mm before
+  // "δv stays ≤ 2 %": every frame's mean over the points (measured at most 1.61 %, frame 30);
+  // single points go further (the upper lip averages 4.2 %, 3.0 % with true poses too).
+  EXPECT_LT(worstFramePct, 2.0);
 }
 
 // The same correction under head motion with expressions; the CHM's pose is still pulled by
