@@ -90,7 +90,7 @@ TEST(DlibFaces, BlazeFaceDetectsAllAndItsKeypointsAlignThePoints) {
   FC_REQUIRE_FILE(test::dlibDir() / "testing_with_face_landmarks.xml");
   BlazeFaceDetector det;
   det.minFaceFraction = 0.06;  // as for the cascade: these faces are small
-  det.refineKeypoints = true;  // the geometric stages' setting (the default is off with the network)
+  det.refineKeypoints = true;  // the library default (facecloner detect turns it off with the network)
   const auto ev = evaluateLandmarks(testingSet(), det, geometric());
   const auto boxOnly = evaluateLandmarks(testingSet(), det, proportionsOnly(false));
   const auto keypointsOnly = evaluateLandmarks(testingSet(), det, proportionsOnly(true));
