@@ -262,5 +262,35 @@ TEST_F(CloneCli, TruncatedVideoEndsWithAnErrorAndTheFramesBeforeTheCut) {
   EXPECT_NE(p.at("error").get<std::string>().find("truncated"), std::string::npos);
 }
 
+// `facecloner bench --repeats R`: each pipeline is run R times, every run's figures are kept,
+// and the best CPU time per frame is the least of theirs (the figure docs/cloning.md quotes).
+TEST(BenchCli, RepeatsKeepEveryRunAndTheLeastCpuTime) {
+  std::string log;
+  const int code = run("bench --frames 30 --repeats 2 --big-rig-levels 1", &log);
+  if (log.find("built without the VTK renderer") != std::string::npos) GTEST_SKIP() << "no fc_render";
+  ASSERT_EQ(code, 0) << log;
+  // The JSON starts a line, after any warnings of the renderer's libraries (stderr shares the pipe).
+  size_t start = std::string::npos;
+  if (log.rfind('{', 0) == 0)
+    start = 0;
+  else if (const size_t nl = log.find("\n{"); nl != std::string::npos)
+    start = nl + 1;
+  ASSERT_NE(start, std::string::npos) << log;
+  const nlohmann::json j = nlohmann::json::parse(log.substr(start));
+  for (const char* rig : {"pipeline_default_rig", "pipeline_big_rig"}) {
+    const nlohmann::json& p = j.at(rig);
+    ASSERT_EQ(p.at("runs").size(), 2u) << rig;
+    double least = 1e9;
+    for (const auto& r : p.at("runs")) {
+      EXPECT_GE(r.at("frames").get<int>(), 30) << rig;
+      EXPECT_GT(r.at("frames_tracking").get<int>(), 0) << rig;
+      least = std::min(least, r.at("cpu_ms_per_frame").get<double>());
+    }
+    EXPECT_GT(least, 0) << rig;
+    EXPECT_DOUBLE_EQ(p.at("best_cpu_ms_per_frame").get<double>(), least) << rig;
+    EXPECT_NEAR(p.at("best_fps_per_cpu_core").get<double>(), 1000.0 / least, 1e-6) << rig;
+  }
+}
+
 }  // namespace
 }  // namespace fc
