@@ -19,6 +19,10 @@
 
 namespace {
 
+// kWarmUp: a cv::dnn::Net sets itself up on its first forward pass (hundreds of ms), and each
+// benchmark below makes its own detector or net; one call before the timed loop keeps that
+// set-up out of the figures (at --benchmark_min_time=0.5 it added 2–5 ms to each).
+
 const cv::Mat& frame640x480() {
   static const cv::Mat f = [] {
     const cv::Mat photo = cv::imread(std::string(FC_SOURCE_RESOURCE_DIR) + "/avatars/astronaut_face/astronaut.png");
@@ -62,7 +66,7 @@ void BM_BlazeFaceDetect(benchmark::State& state) {
   fc::BlazeFaceDetector det;
   det.minFaceFraction = state.range(0) / 100.0;
   det.refineKeypoints = state.range(1) != 0;
-  size_t faces = 0;
+  size_t faces = det.detect(frame640x480()).size();  // warm-up: see kWarmUp
   for (auto _ : state) faces = det.detect(frame640x480()).size();
   state.counters["faces"] = double(faces);
   state.counters["windows"] = double(det.windows(frame640x480().size()).size());
@@ -121,6 +125,7 @@ void BM_LandmarkNetForward(benchmark::State& state) {
   layout.runningSums = state.range(1) != 0;
   fc::LandmarkNet68 net({}, layout);
   const cv::Rect2f crop = fc::landmarkCropFromBox(faces.front().box);
+  benchmark::DoNotOptimize(net.run(frame640x480(), crop));  // warm-up: see kWarmUp
   for (auto _ : state) benchmark::DoNotOptimize(net.run(frame640x480(), crop));
 }
 BENCHMARK(BM_LandmarkNetForward)->Args({1, 1})->Args({0, 0})->Args({1, 0})->Args({0, 1})->Unit(benchmark::kMillisecond);
@@ -138,6 +143,7 @@ void BM_InitFeaturePointsCnn(benchmark::State& state) {
   o.landmarks = fc::LandmarkMethod::Cnn;
   o.cnnMirror = state.range(0) != 0;
   o.cnnSecondPass = state.range(1) != 0;
+  benchmark::DoNotOptimize(fc::initFeaturePoints(frame640x480(), faces.front(), o));  // warm-up: see kWarmUp
   for (auto _ : state) benchmark::DoNotOptimize(fc::initFeaturePoints(frame640x480(), faces.front(), o));
 }
 BENCHMARK(BM_InitFeaturePointsCnn)->Args({1, 1})->Args({0, 1})->Args({1, 0})->Args({0, 0})->Unit(benchmark::kMillisecond);
@@ -158,6 +164,8 @@ void BM_DetectAndInitFeaturePoints(benchmark::State& state) {
   if (setting == 4 || setting == 6) o.landmarks = fc::LandmarkMethod::Cnn, o.cnnMirror = o.cnnSecondPass = false;
   if (setting >= 5) dynamic_cast<fc::BlazeFaceDetector&>(*det).minFaceFraction = 0.18;
   size_t faces = 0;
+  if (const auto warm = det->detect(frame640x480()); !warm.empty())  // warm-up: see kWarmUp
+    benchmark::DoNotOptimize(fc::initFeaturePoints(frame640x480(), warm.front(), o));
   for (auto _ : state) {
     const auto found = det->detect(frame640x480());
     faces = found.size();
@@ -178,6 +186,7 @@ void BM_RedetectNearAndInitFeaturePoints(benchmark::State& state) {
   }
   fc::FeatureInitOptions o;
   o.cnnMirror = state.range(0) != 0;
+  benchmark::DoNotOptimize(fc::initFeaturePoints(frame640x480(), first.front(), o));  // warm-up: see kWarmUp
   size_t faces = 0;
   for (auto _ : state) {
     const auto found = det.detectNear(frame640x480(), first.front().box);
