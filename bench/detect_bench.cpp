@@ -35,6 +35,14 @@ const cv::Mat& frame640x480() {
   return f;
 }
 
+// The benchmark frame's face as BlazeFace (its defaults) finds it, found once; nullptr, after
+// telling the benchmark why, when there is none.
+const fc::FaceCandidate* blazeFaceOf(benchmark::State& state) {
+  static const std::vector<fc::FaceCandidate> faces = fc::BlazeFaceDetector().detect(frame640x480());
+  if (faces.empty()) state.SkipWithError("no face");
+  return faces.empty() ? nullptr : &faces.front();
+}
+
 // Arguments: smallest face (% of the image height), pyramid step (× 100), 1 = LBP cascade.
 void BM_CascadeDetect(benchmark::State& state) {
   fc::CascadeFaceDetector det(state.range(2) ? "lbpcascades/lbpcascade_frontalface.xml" : "");
@@ -82,15 +90,11 @@ BENCHMARK(BM_BlazeFaceDetect)
 
 // Feature points from a BlazeFace detection (keypoint alignment + part templates).
 void BM_InitFeaturePointsFromKeypoints(benchmark::State& state) {
-  fc::BlazeFaceDetector det;
-  const auto faces = det.detect(frame640x480());
-  if (faces.empty()) {
-    state.SkipWithError("no face");
-    return;
-  }
+  const fc::FaceCandidate* face = blazeFaceOf(state);
+  if (!face) return;
   fc::FeatureInitOptions o;
   o.landmarks = fc::LandmarkMethod::Geometric;
-  for (auto _ : state) benchmark::DoNotOptimize(fc::initFeaturePoints(frame640x480(), faces.front(), o));
+  for (auto _ : state) benchmark::DoNotOptimize(fc::initFeaturePoints(frame640x480(), *face, o));
 }
 BENCHMARK(BM_InitFeaturePointsFromKeypoints)->Unit(benchmark::kMillisecond);
 
@@ -114,17 +118,13 @@ BENCHMARK(BM_InitFeaturePoints)->Arg(0)->Arg(1)->Arg(2)->Unit(benchmark::kMillis
 // the layout (landmark_net.h): pad_mode SAME instead of Padding layers, running 2-input sums
 // (1, 1 = the default; 0, 0 = the first layout).
 void BM_LandmarkNetForward(benchmark::State& state) {
-  fc::BlazeFaceDetector det;
-  const auto faces = det.detect(frame640x480());
-  if (faces.empty()) {
-    state.SkipWithError("no face");
-    return;
-  }
+  const fc::FaceCandidate* face = blazeFaceOf(state);
+  if (!face) return;
   fc::LandmarkNetLayout layout;
   layout.samePadMode = state.range(0) != 0;
   layout.runningSums = state.range(1) != 0;
   fc::LandmarkNet68 net({}, layout);
-  const cv::Rect2f crop = fc::landmarkCropFromBox(faces.front().box);
+  const cv::Rect2f crop = fc::landmarkCropFromBox(face->box);
   benchmark::DoNotOptimize(net.run(frame640x480(), crop));  // warm-up: see kWarmUp
   for (auto _ : state) benchmark::DoNotOptimize(net.run(frame640x480(), crop));
 }
@@ -133,18 +133,14 @@ BENCHMARK(BM_LandmarkNetForward)->Args({1, 1})->Args({0, 0})->Args({1, 0})->Args
 // Feature points from the landmark network. Arguments: mirrored second opinion, second pass
 // (1, 0 = the default: one batch of two crops; 1, 1 = four forward passes).
 void BM_InitFeaturePointsCnn(benchmark::State& state) {
-  fc::BlazeFaceDetector det;
-  const auto faces = det.detect(frame640x480());
-  if (faces.empty()) {
-    state.SkipWithError("no face");
-    return;
-  }
+  const fc::FaceCandidate* face = blazeFaceOf(state);
+  if (!face) return;
   fc::FeatureInitOptions o;
   o.landmarks = fc::LandmarkMethod::Cnn;
   o.cnnMirror = state.range(0) != 0;
   o.cnnSecondPass = state.range(1) != 0;
-  benchmark::DoNotOptimize(fc::initFeaturePoints(frame640x480(), faces.front(), o));  // warm-up: see kWarmUp
-  for (auto _ : state) benchmark::DoNotOptimize(fc::initFeaturePoints(frame640x480(), faces.front(), o));
+  benchmark::DoNotOptimize(fc::initFeaturePoints(frame640x480(), *face, o));  // warm-up: see kWarmUp
+  for (auto _ : state) benchmark::DoNotOptimize(fc::initFeaturePoints(frame640x480(), *face, o));
 }
 BENCHMARK(BM_InitFeaturePointsCnn)->Args({1, 1})->Args({0, 1})->Args({1, 0})->Args({0, 0})->Unit(benchmark::kMillisecond);
 
@@ -178,18 +174,16 @@ BENCHMARK(BM_DetectAndInitFeaturePoints)->DenseRange(0, 7)->Unit(benchmark::kMil
 // Re-detection near the last box (BlazeFaceDetector::detectNear: one window, re-framed
 // keypoints) + feature points. Argument: 1 = the network with its mirror (the default), 0 = without.
 void BM_RedetectNearAndInitFeaturePoints(benchmark::State& state) {
+  const fc::FaceCandidate* first = blazeFaceOf(state);
+  if (!first) return;
   fc::BlazeFaceDetector det;
-  const auto first = det.detect(frame640x480());
-  if (first.empty()) {
-    state.SkipWithError("no face");
-    return;
-  }
   fc::FeatureInitOptions o;
   o.cnnMirror = state.range(0) != 0;
-  benchmark::DoNotOptimize(fc::initFeaturePoints(frame640x480(), first.front(), o));  // warm-up: see kWarmUp
+  benchmark::DoNotOptimize(fc::initFeaturePoints(frame640x480(), *first, o));  // warm-up: see kWarmUp
+  benchmark::DoNotOptimize(det.detectNear(frame640x480(), first->box));
   size_t faces = 0;
   for (auto _ : state) {
-    const auto found = det.detectNear(frame640x480(), first.front().box);
+    const auto found = det.detectNear(frame640x480(), first->box);
     faces = found.size();
     if (!found.empty()) benchmark::DoNotOptimize(fc::initFeaturePoints(frame640x480(), found.front(), o));
   }
