@@ -206,7 +206,10 @@ bool LiveSession::start(const LiveSourceChoice& choice, const Rig& rig, std::sha
     pendingSource_ = std::move(source);
     pendingInit_ = std::move(init);
     pendingRedetect_ = std::move(redetect);
-    prepareRig(rig, std::move(mesh));
+    if (building_)
+      queuedRig_.emplace(rig, std::move(mesh));  // after the solve still running (now stale)
+    else
+      prepareRig(rig, std::move(mesh));
     return true;
   }
   mesh_ = std::move(mesh);
