@@ -294,6 +294,18 @@ TEST_F(TruncatedVideo, PipelineOnACutFileReportsTheCutAndDeliversTheFramesBefore
 // variable frame rate (or a muxer's rounding) puts above the real number. Such a file must
 // read to its end without a "truncated" error. Simulated exactly: an intact MKV from
 // OpenCV's FFmpeg writer with its Duration element doubled.
+
+// Doubles the big-endian floating-point number (Real, stored as the same-size Bits) at v.
+template <typename Real, typename Bits>
+void doubleBigEndian(char* v) {
+  Bits u = 0;
+  for (size_t k = 0; k < sizeof(Bits); ++k) u = Bits(u << 8) | static_cast<unsigned char>(v[k]);
+  Real x;
+  std::memcpy(&x, &u, sizeof x);
+  x *= 2;
+  std::memcpy(&u, &x, sizeof u);
+  for (size_t k = sizeof(Bits); k-- > 0; u >>= 8) v[k] = char(u & 0xff);
+}
 TEST(SourceFailure, MatroskaWhoseCountIsAnOverestimateEndsWithoutError) {
   const fs::path dir = fs::temp_directory_path() / ("fc_mkv_" + std::to_string(::getpid()));
   fs::create_directories(dir);
@@ -319,23 +331,10 @@ TEST(SourceFailure, MatroskaWhoseCountIsAnOverestimateEndsWithoutError) {
   const unsigned char size = static_cast<unsigned char>(bytes[at + 2]);
   ASSERT_TRUE(size == 0x84 || size == 0x88) << int(size);
   char* v = &bytes[at + 3];
-  if (size == 0x88) {
-    uint64_t u = 0;
-    for (int k = 0; k < 8; ++k) u = (u << 8) | static_cast<unsigned char>(v[k]);
-    double d;
-    std::memcpy(&d, &u, 8);
-    d *= 2;
-    std::memcpy(&u, &d, 8);
-    for (int k = 7; k >= 0; --k, u >>= 8) v[k] = char(u & 0xff);
-  } else {
-    uint32_t u = 0;
-    for (int k = 0; k < 4; ++k) u = (u << 8) | static_cast<unsigned char>(v[k]);
-    float f;
-    std::memcpy(&f, &u, 4);
-    f *= 2;
-    std::memcpy(&u, &f, 4);
-    for (int k = 3; k >= 0; --k, u >>= 8) v[k] = char(u & 0xff);
-  }
+  if (size == 0x88)
+    doubleBigEndian<double, uint64_t>(v);
+  else
+    doubleBigEndian<float, uint32_t>(v);
   const fs::path longer = dir / "longer.mkv";
   std::ofstream(longer, std::ios::binary) << bytes;
 

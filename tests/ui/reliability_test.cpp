@@ -117,6 +117,19 @@ class ReliabilityTest : public QObject {
     return QString::fromStdString(file.string());
   }
 
+  // Offers the recovery with "open the default avatar" as the usual start (which sets
+  // fellBack) and clicks Recover; false when the dialog did not show.
+  bool acceptRecoveryWithFallback(bool& fellBack) {
+    w_->offerRecovery([this, &fellBack] {
+      fellBack = true;
+      w_->openAvatar(defaultAvatar());
+    });
+    auto* box = w_->findChild<RecoveryDialog*>("recoveryDialog");
+    if (!box || !box->isVisible()) return false;
+    QTest::mouseClick(box->findChild<QPushButton*>("recoverButton"), Qt::LeftButton);
+    return true;
+  }
+
  private slots:
   void initTestCase() {
     // XDG_DATA_HOME is this test's own folder: whatever an earlier run left is stale.
@@ -260,13 +273,7 @@ class ReliabilityTest : public QObject {
     writeRig(r, orphan.toStdString());
     QSignalSpy loaded(w_, &MainWindow::avatarLoaded);
     bool fellBack = false;
-    w_->offerRecovery([&] {
-      fellBack = true;
-      w_->openAvatar(defaultAvatar());
-    });
-    auto* box = w_->findChild<RecoveryDialog*>("recoveryDialog");
-    QVERIFY(box && box->isVisible());
-    QTest::mouseClick(box->findChild<QPushButton*>("recoverButton"), Qt::LeftButton);
+    QVERIFY(acceptRecoveryWithFallback(fellBack));
     QTRY_VERIFY_WITH_TIMEOUT(fellBack, 30000);
     QTRY_COMPARE_WITH_TIMEOUT(loaded.count(), 1, 30000);  // the default avatar: it may be open already
     QCOMPARE(w_->avatar()->vertexCount(), 468);
@@ -286,13 +293,7 @@ class ReliabilityTest : public QObject {
     w_->loader()->setShowDelay(0);
     QSignalSpy loaded(w_, &MainWindow::avatarLoaded);
     bool fellBack = false;
-    w_->offerRecovery([&] {
-      fellBack = true;
-      w_->openAvatar(defaultAvatar());
-    });
-    auto* box = w_->findChild<RecoveryDialog*>("recoveryDialog");
-    QVERIFY(box && box->isVisible());
-    QTest::mouseClick(box->findChild<QPushButton*>("recoverButton"), Qt::LeftButton);
+    QVERIFY(acceptRecoveryWithFallback(fellBack));
     QProgressDialog* dialog = w_->loader()->progressDialog();
     QVERIFY(dialog->isVisible());
     QVERIFY(!fellBack);
