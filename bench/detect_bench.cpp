@@ -115,20 +115,27 @@ void BM_InitFeaturePoints(benchmark::State& state) {
 BENCHMARK(BM_InitFeaturePoints)->Arg(0)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond);
 
 // One forward pass of the 68-point landmark network on the BlazeFace face's crop. Arguments:
-// the layout (landmark_net.h): pad_mode SAME instead of Padding layers, running 2-input sums
-// (1, 1 = the default; 0, 0 = the first layout).
+// the layout (landmark_net.h): pad_mode SAME instead of Padding layers, running 2-input sums,
+// small depthwise maps padded to OpenCV's fast size (1, 1, 1 = the default; 0, 0, 0 = the first layout).
 void BM_LandmarkNetForward(benchmark::State& state) {
   const fc::FaceCandidate* face = blazeFaceOf(state);
   if (!face) return;
   fc::LandmarkNetLayout layout;
   layout.samePadMode = state.range(0) != 0;
   layout.runningSums = state.range(1) != 0;
+  layout.padSmallDepthwise = state.range(2) != 0;
   fc::LandmarkNet68 net({}, layout);
   const cv::Rect2f crop = fc::landmarkCropFromBox(face->box);
   benchmark::DoNotOptimize(net.run(frame640x480(), crop));  // warm-up: see kWarmUp
   for (auto _ : state) benchmark::DoNotOptimize(net.run(frame640x480(), crop));
 }
-BENCHMARK(BM_LandmarkNetForward)->Args({1, 1})->Args({0, 0})->Args({1, 0})->Args({0, 1})->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_LandmarkNetForward)
+    ->Args({1, 1, 1})
+    ->Args({1, 1, 0})
+    ->Args({0, 0, 0})
+    ->Args({1, 0, 0})
+    ->Args({0, 1, 0})
+    ->Unit(benchmark::kMillisecond);
 
 // Feature points from the landmark network. Arguments: mirrored second opinion, second pass
 // (1, 0 = the default: one batch of two crops; 1, 1 = four forward passes).

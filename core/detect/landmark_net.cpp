@@ -52,7 +52,8 @@ cv::Mat row(const TfjsTensor& t) { return cv::Mat(1, int(t.size()), CV_32F, cons
 class Builder {
  public:
   Builder(cv::dnn::Net& net, const Weights& w, const LandmarkNetLayout& layout)
-      : net_(net), w_(w), samePadMode_(layout.samePadMode), runningSums_(layout.runningSums) {}
+      : net_(net), w_(w), samePadMode_(layout.samePadMode), runningSums_(layout.runningSums),
+        padSmallDepthwise_(layout.padSmallDepthwise) {}
 
   // A convolution with TensorFlow's "same" padding. With stride 2 on an even size TF pads
   // only the bottom/right (one pixel); OpenCV's symmetric pad would shift the sampling grid
@@ -60,8 +61,12 @@ class Builder {
   // pad_mode "SAME" (OpenCV's own TF convention: the odd pixel at the end, computed inside
   // the convolution) or an explicit zero Padding layer (a copy of the feature map per
   // stride-2 convolution). Both give the same points (tests/detect); SAME is the default.
-  int conv(const std::string& name, int input, const cv::Mat& filter, const cv::Mat* bias, int stride, int group) {
+  // `size`: the input map's side (the network's maps are square).
+  int conv(const std::string& name, int input, int size, const cv::Mat& filter, const cv::Mat* bias, int stride,
+           int group) {
     const int k = filter.size[2];
+    if (padSmallDepthwise_ && stride == 1 && group > 1 && k == 3 && size < kFastDepthwiseMinSize)
+      return paddedDepthwise(name, input, size, filter);
     int pad = (k - 1) / 2;
     const bool tfSame = stride == 2 && k > 1;
     if (tfSame && !samePadMode_) {
@@ -87,6 +92,35 @@ class Builder {
     return link(p, {input});
   }
 
+  // The stride-1 3×3 depthwise convolution (pad 1, no bias) of a small map as OpenCV's fast
+  // path computes it (kFastDepthwiseMinSize): zero-pad the map by m on every side, convolve
+  // without padding, keep the central size × size. The zeros around the map are the zeros pad 1
+  // would have read, so every output is the same sum.
+  int paddedDepthwise(const std::string& name, int input, int size, const cv::Mat& filter) {
+    const int m = (kFastDepthwiseMinSize - size + 1) / 2;
+    cv::dnn::LayerParams pp;
+    pp.name = name + "/grow", pp.type = "Padding";
+    const int pads[] = {0, 0, 0, 0, m, m, m, m};  // N, C, H (before, after), W
+    pp.set("paddings", cv::dnn::DictValue::arrayInt(pads, 8));
+    int x = link(pp, {input});
+    cv::dnn::LayerParams p;
+    p.name = name, p.type = "Convolution";
+    p.set("kernel_h", 3), p.set("kernel_w", 3);
+    p.set("pad_h", 0), p.set("pad_w", 0);
+    p.set("num_output", filter.size[0]);
+    p.set("group", filter.size[0]);
+    p.set("bias_term", false);
+    p.blobs.push_back(filter);
+    x = link(p, {x});
+    // Output side size + 2m − 2; output (m − 1, m − 1) is the original's (0, 0).
+    cv::dnn::LayerParams sp;
+    sp.name = name + "/crop", sp.type = "Slice";
+    const int begin[] = {0, 0, m - 1, m - 1}, extent[] = {-1, -1, size, size};
+    sp.set("begin", cv::dnn::DictValue::arrayInt(begin, 4));
+    sp.set("size", cv::dnn::DictValue::arrayInt(extent, 4));
+    return link(sp, {x});
+  }
+
   int relu(const std::string& name, int input) {
     cv::dnn::LayerParams p;
     p.name = name, p.type = "ReLU";
@@ -101,39 +135,41 @@ class Builder {
   }
 
   // tfjs separableConv2d: depthwise 3×3 (with the stride), then pointwise 1×1, then the bias.
-  int separable(const std::string& prefix, int input, int in, int out, int stride) {
+  int separable(const std::string& prefix, int input, int size, int in, int out, int stride) {
     const cv::Mat dw = depthwiseFilter(tensor(w_, prefix + "/depthwise_filter", size_t(9 * in)), 3, in);
     const cv::Mat pw = convFilter(tensor(w_, prefix + "/pointwise_filter", size_t(in * out)), 1, in, out);
     const cv::Mat b = row(tensor(w_, prefix + "/bias", size_t(out)));
-    const int d = conv(prefix + "/dw", input, dw, nullptr, stride, in);
-    return conv(prefix + "/pw", d, pw, &b, 1, 1);
+    const int d = conv(prefix + "/dw", input, size, dw, nullptr, stride, in);
+    return conv(prefix + "/pw", d, size / stride, pw, &b, 1, 1);
   }
 
-  // One dense block (face-api.js denseBlock4): returns the layer id of its output.
-  int denseBlock(const std::string& prefix, int input, int in, int out, bool first) {
+  // One dense block (face-api.js denseBlock4) on a size × size input: returns the layer id
+  // of its output (size / 2).
+  int denseBlock(const std::string& prefix, int input, int size, int in, int out, bool first) {
+    const int half = size / 2;
     int c0;
     if (first) {
       const cv::Mat f = convFilter(tensor(w_, prefix + "/conv0/filters", size_t(9 * in * out)), 3, in, out);
       const cv::Mat b = row(tensor(w_, prefix + "/conv0/bias", size_t(out)));
-      c0 = conv(prefix + "/conv0", input, f, &b, 2, 1);
+      c0 = conv(prefix + "/conv0", input, size, f, &b, 2, 1);
     } else {
-      c0 = separable(prefix + "/conv0", input, in, out, 2);
+      c0 = separable(prefix + "/conv0", input, size, in, out, 2);
     }
     const int out1 = relu(prefix + "/relu0", c0);
-    const int out2 = separable(prefix + "/conv1", out1, out, out, 1);
+    const int out2 = separable(prefix + "/conv1", out1, half, out, out, 1);
     if (!runningSums_) {
       const int in3 = relu(prefix + "/relu1", sum(prefix + "/sum1", {out1, out2}));
-      const int out3 = separable(prefix + "/conv2", in3, out, out, 1);
+      const int out3 = separable(prefix + "/conv2", in3, half, out, out, 1);
       const int in4 = relu(prefix + "/relu2", sum(prefix + "/sum2", {out1, out2, out3}));
-      const int out4 = separable(prefix + "/conv3", in4, out, out, 1);
+      const int out4 = separable(prefix + "/conv3", in4, half, out, out, 1);
       return relu(prefix + "/relu3", sum(prefix + "/sum3", {out1, out2, out3, out4}));
     }
     // The same sums kept as a running total: each adds one map to the previous sum (2
     // inputs) instead of re-reading all earlier outputs (up to 4).
     const int s1 = sum(prefix + "/sum1", {out1, out2});
-    const int out3 = separable(prefix + "/conv2", relu(prefix + "/relu1", s1), out, out, 1);
+    const int out3 = separable(prefix + "/conv2", relu(prefix + "/relu1", s1), half, out, out, 1);
     const int s2 = sum(prefix + "/sum2", {s1, out3});
-    const int out4 = separable(prefix + "/conv3", relu(prefix + "/relu2", s2), out, out, 1);
+    const int out4 = separable(prefix + "/conv3", relu(prefix + "/relu2", s2), half, out, out, 1);
     return relu(prefix + "/relu3", sum(prefix + "/sum3", {s2, out4}));
   }
 
@@ -146,7 +182,7 @@ class Builder {
  private:
   cv::dnn::Net& net_;
   const Weights& w_;
-  bool samePadMode_, runningSums_;
+  bool samePadMode_, runningSums_, padSmallDepthwise_;
 };
 
 }  // namespace
@@ -176,10 +212,10 @@ LandmarkNet68::LandmarkNet68(const std::filesystem::path& manifestFile, const La
   Builder b(net_, w, layout);
   net_.setInputsNames({"rgb"});
   int x = 0;  // layer 0 is the network input
-  x = b.denseBlock("dense0", x, 3, 32, true);
-  x = b.denseBlock("dense1", x, 32, 64, false);
-  x = b.denseBlock("dense2", x, 64, 128, false);
-  x = b.denseBlock("dense3", x, 128, 256, false);
+  x = b.denseBlock("dense0", x, kInput, 3, 32, true);
+  x = b.denseBlock("dense1", x, kInput / 2, 32, 64, false);
+  x = b.denseBlock("dense2", x, kInput / 4, 64, 128, false);
+  x = b.denseBlock("dense3", x, kInput / 8, 128, 256, false);
   cv::dnn::LayerParams pool;
   pool.name = "pool", pool.type = "Pooling";
   pool.set("pool", "ave");

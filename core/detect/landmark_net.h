@@ -26,7 +26,15 @@ namespace fc {
 struct LandmarkNetLayout {
   bool samePadMode = true;  // TF "same" stride-2 padding by pad_mode SAME, not a Padding layer
   bool runningSums = true;  // dense-block sums as a running 2-input total, not 2–4-input sums
+  // Stride-1 depthwise convolutions on maps smaller than kFastDepthwiseMinSize (dense2's 14×14,
+  // dense3's 7×7) run on the map zero-padded to that size, then cropped back: the same sums.
+  bool padSmallDepthwise = true;
 };
+
+// OpenCV 4.6 (Debian 12) runs a 3×3 depthwise convolution on an input under 18 px wide on a
+// slow path: measured one thread, 128 channels at 14×14 0.23–0.35 ms, at 18×18 0.05 ms;
+// 17 px still slow. Padded to this size first, dense2's and dense3's take 0.06 / 0.10 ms.
+inline constexpr int kFastDepthwiseMinSize = 18;
 
 class LandmarkNet68 {
  public:

@@ -120,17 +120,19 @@ TEST(LandmarkNet, EveryLayoutGivesTheSamePoints) {
   const auto& a = astronaut();
   const cv::Rect2f crop = landmarkCropFromBox(a.faceBox);
   LandmarkNetLayout first;
-  first.samePadMode = first.runningSums = false;
+  first.samePadMode = first.runningSums = first.padSmallDepthwise = false;
   const auto reference = LandmarkNet68({}, first).run(a.bgr, crop);
   for (const bool same : {false, true})
-    for (const bool running : {false, true}) {
-      LandmarkNetLayout layout;
-      layout.samePadMode = same, layout.runningSums = running;
-      const auto pts = LandmarkNet68({}, layout).run(a.bgr, crop);
-      double worst = 0;
-      for (int i = 0; i < 68; ++i) worst = std::max(worst, cv::norm(pts[i] - reference[i]));
-      EXPECT_LT(worst / interOcularDistance(a.feature), 1e-3) << "pad_mode SAME " << same << ", running sums " << running;
-    }
+    for (const bool running : {false, true})
+      for (const bool padded : {false, true}) {
+        LandmarkNetLayout layout;
+        layout.samePadMode = same, layout.runningSums = running, layout.padSmallDepthwise = padded;
+        const auto pts = LandmarkNet68({}, layout).run(a.bgr, crop);
+        double worst = 0;
+        for (int i = 0; i < 68; ++i) worst = std::max(worst, cv::norm(pts[i] - reference[i]));
+        EXPECT_LT(worst / interOcularDistance(a.feature), 1e-3)
+            << "pad_mode SAME " << same << ", running sums " << running << ", padded small depthwise " << padded;
+      }
 }
 
 TEST(LandmarkNet, InitFeaturePointsUsesItByDefaultAndFollowsTheBox) {
