@@ -31,7 +31,8 @@ const char* kUsage =
     "                         [--detector cascade|blazeface|skin-pca] [--max-frames N]\n"
     "                         [--landmarks cnn|geometric] [--no-mirror] [--second-pass]\n"
     "                         [--no-keypoints] [--no-eyes] [--no-eye-match] [--no-mouth] [--no-lips] [--brows]\n"
-    "                         [--min-face F] [--no-reframe|--reframe] [--cascade haarcascades/<file>.xml [--scale-step S]]\n"
+    "                         [--min-face F] [--no-reframe|--reframe] [--large-faces-first]\n"
+    "                         [--cascade haarcascades/<file>.xml [--scale-step S]]\n"
     "       facecloner detect eval <annotations.xml> [--detector …] [--no-…] (as above)\n"
     "       facecloner detect train [--out DIR] [--dlib-training training_with_face_landmarks.xml]\n\n"
     "Find faces and place the 12 MPEG-4 feature points (+4 eyelid points) in each. Prints one\n"
@@ -50,8 +51,10 @@ const char* kUsage =
     "the shorter image side; BlazeFace and --cascade; for BlazeFace on a 4:3 frame the default\n"
     "0.13 takes two windows, 0.18 one: faster); --no-reframe skips BlazeFace's second pass\n"
     "per face (faster, less precise keypoints; the default with --landmarks cnn, which does\n"
-    "not use them; --reframe forces it). --cascade picks another OpenCV cascade\n"
-    "(path relative to /usr/share/opencv4).\n\n"
+    "not use them; --reframe forces it). --large-faces-first: BlazeFace searches the whole\n"
+    "frame letterboxed first and smaller windows only if that finds nobody, as the tracker\n"
+    "does (faster; small faces beside a large one are not reported). --cascade picks another\n"
+    "OpenCV cascade (path relative to /usr/share/opencv4).\n\n"
     "eval measures on dlib-style annotations (68 iBUG points per face): detection rate and\n"
     "point errors normalised by the inter-ocular distance; lists every point worse than 10 %.\n"
     "train rebuilds resources/detect (skin model, average face and part templates from the\n"
@@ -85,6 +88,8 @@ std::unique_ptr<FaceDetector> makeDetector(const Args& a) {
     // Re-framing only sharpens the keypoints the geometric stages use.
     const bool geometric = parseInitOptions(a).landmarks == LandmarkMethod::Geometric;
     d->refineKeypoints = a.has("--reframe") || (geometric && !a.has("--no-reframe"));
+    // Every face of a group photo, not only the most prominent ones (the tracker's setting).
+    d->largeFacesFirst = a.has("--large-faces-first");
     return d;
   }
   return makeFaceDetector(kind);
@@ -253,12 +258,14 @@ int runTrain(const Args& args) {
     BlazeFaceDetector blaze;
     blaze.minFaceFraction = 0.06;
     blaze.refineKeypoints = true;  // the keypoint shape is placed on re-framed keypoints
+    blaze.largeFacesFirst = false;  // every annotated face
     const KeypointShape k = calibrateKeypointShape(readDlibLandmarksXml(*xml), blaze);
     k.save(out / "keypoint_shape.yml");
     std::cout << "wrote " << (out / "keypoint_shape.yml").string() << " (" << k.faces << " faces)\n";
     // The landmark network's offsets, found with the default detector settings it runs with.
     BlazeFaceDetector forNet;
     forNet.minFaceFraction = 0.06;
+    forNet.largeFacesFirst = false;
     const CnnPointOffsets off = calibrateCnnPointOffsets(readDlibLandmarksXml(*xml), forNet);
     off.save(out / "cnn_point_offsets.yml");
     std::cout << "wrote " << (out / "cnn_point_offsets.yml").string() << " (" << off.faces << " faces)\n";
@@ -267,7 +274,7 @@ int runTrain(const Args& args) {
 }
 
 int runDetect(const std::vector<std::string>& argv) {
-  Args args(argv, {"--json", "--draw", "--detector", "--max-frames", "--out", "--dlib-training", "--cascade", "--min-face", "--scale-step", "--landmarks"}, {"--no-mirror", "--second-pass", "--reframe", "--no-eyes", "--no-keypoints", "--no-lips", "--no-reframe", "--no-eye-match", "--no-mouth", "--brows"});
+  Args args(argv, {"--json", "--draw", "--detector", "--max-frames", "--out", "--dlib-training", "--cascade", "--min-face", "--scale-step", "--landmarks"}, {"--no-mirror", "--second-pass", "--reframe", "--large-faces-first", "--no-eyes", "--no-keypoints", "--no-lips", "--no-reframe", "--no-eye-match", "--no-mouth", "--brows"});
   if (args.positional().empty()) throw UsageError("expected an image or video, 'eval' or 'train'");
   const std::string& first = args.positional()[0];
   if (first == "train") return runTrain(args);

@@ -3,6 +3,7 @@
 #include "app/cli/args.h"
 #include "app/cli/command.h"
 #include "core/detect/face_detector.h"
+#include "core/detect/feature_point_init.h"
 #include "core/synth/poses_csv.h"
 #include "core/track/cylinder_head_tracker.h"
 #include "core/track/feature_head_tracker.h"
@@ -108,8 +109,9 @@ int runTrack(const std::vector<std::string>& argv) {
   }
 
   // The start: a given box (fitted with the tracker's box share), else the detector's best
-  // face, placed by initialCylinder: from BlazeFace's keypoints, or the cascade's box share,
-  // so either detector gives the same cylinder (docs/head-pose.md); else a centred box.
+  // face, placed by initialCylinder from its feature points (initFeaturePoints: the landmark
+  // network's), as the cloning pipeline starts, so neither the detector's framing nor its
+  // keypoints move the cylinder (docs/head-pose.md); else a centred box.
   // The detector also serves re-detection after a loss.
   std::unique_ptr<FaceDetector> detector;
   try {
@@ -123,7 +125,7 @@ int runTrack(const std::vector<std::string>& argv) {
     box = *givenBox;
   } else if (detector) {
     const auto faces = detector->detect(frame);
-    if (!faces.empty()) start = initialCylinder(faces[0], cam, faceWidth);
+    if (!faces.empty()) start = initialCylinder(faces[0], initFeaturePoints(frame, faces[0]).points, cam, faceWidth);
     else std::cerr << "track: the detector found no face in the first frame\n";
   }
   if (!start && box.area() <= 0) {

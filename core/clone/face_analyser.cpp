@@ -97,8 +97,12 @@ bool FaceAnalyser::start(const SourceFrame& frame, Analysis& a) {
         return i->box;
       });
     }
-    const TrackResult r = init->candidate ? tracker_->initialise(frame.image, initialCylinder(*init->candidate, cam))
-                                          : tracker_->initialise(frame.image, init->box);
+    // From the detector's face: the cylinder placed from the feature points (else its
+    // keypoints, else its box: initial_cylinder.h), so neither the detector's framing nor
+    // its keypoints' jitter moves the start.
+    const TrackResult r = init->candidate
+                              ? tracker_->initialise(frame.image, initialCylinder(*init->candidate, init->points, cam))
+                              : tracker_->initialise(frame.image, init->box);
     neutralPose_ = r.pose;
     cylinder = tracker_->cylinder();
   }

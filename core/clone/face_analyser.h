@@ -23,8 +23,9 @@ namespace fc {
 // The face found in a first frame: its box (the detector's convention) and the feature points
 // (extendedFeaturePoints() order, 12 or 16 of them; NaN = absent). With `candidate` (the
 // detector's face, keypoints included) the head tracker starts from core/track's
-// initialCylinder, which places the cylinder from the face's keypoints, so its start does not
-// depend on the detector's framing habits; without, from the box.
+// initialCylinder, which places the cylinder from the feature points (else the detector's
+// keypoints), so its start does not depend on the detector's framing habits; without, from
+// the box.
 struct FaceInit {
   cv::Rect box;
   std::vector<cv::Point2f> points;

@@ -38,11 +38,6 @@ void fillInput(const cv::Mat& bgr, const cv::Rect& window, cv::Mat& rgb32) {
 }  // namespace
 
 BlazeFaceDetector::BlazeFaceDetector(const std::filesystem::path& onnxFile) {
-  // refineKeypoints stays on (its default) although the landmark network does not need the
-  // keypoints (on dlib's training faces: the same 5.1 % with or without): the head tracker's
-  // starting cylinder is placed from them (core/track/initial_cylinder.h), and its proportions
-  // and every pose figure in docs/head-pose.md were measured on re-framed keypoints (without,
-  // the rendered face's cylinder came out 8 % wider: RenderedSequence.BothDetectors…).
   const auto path = onnxFile.empty() ? detectResourceDir() / "blazeface_front_128.onnx" : onnxFile;
   if (!std::filesystem::is_regular_file(path)) throw DetectError("BlazeFace model not found: " + path.string());
   try {
@@ -69,8 +64,7 @@ std::vector<cv::Rect> BlazeFaceDetector::windows(cv::Size image) const {
   // When the smallest face searched fills kSmallestFaceInWindow of the whole frame letterboxed
   // into one square (as MediaPipe runs it), that one window finds every face the level-0
   // windows would: one forward pass instead of two for a 4:3 frame.
-  if (minFace >= kSmallestFaceInWindow * longSide)
-    return {cv::Rect((image.width - longSide) / 2, (image.height - longSide) / 2, longSide, longSide)};
+  if (minFace >= kSmallestFaceInWindow * longSide) return {letterboxWindow(image)};
   const int smallest = std::max(kInput / 2, int(std::ceil(minFace / kSmallestFaceInWindow)));
   auto starts = [](int length, int side) {
     std::vector<int> s;
@@ -118,9 +112,20 @@ std::vector<BlazeFaceRaw> BlazeFaceDetector::runWindow(const cv::Mat& bgr, const
   return run(bgr, {window}).front();
 }
 
+cv::Rect BlazeFaceDetector::letterboxWindow(cv::Size image) {
+  const int longSide = std::max(image.width, image.height);
+  return {(image.width - longSide) / 2, (image.height - longSide) / 2, longSide, longSide};
+}
+
 std::vector<FaceCandidate> BlazeFaceDetector::detect(const cv::Mat& image) {
   if (image.empty() || image.depth() != CV_8U) throw std::invalid_argument("BlazeFace needs an 8-bit image");
   const auto wins = windows(image.size());
+  if (largeFacesFirst && wins.size() > 1)
+    if (auto large = detectIn(image, {letterboxWindow(image.size())}); !large.empty()) return large;
+  return detectIn(image, wins);
+}
+
+std::vector<FaceCandidate> BlazeFaceDetector::detectIn(const cv::Mat& image, const std::vector<cv::Rect>& wins) {
   const auto per = run(image, wins);
   std::vector<FaceCandidate> all;
   std::vector<cv::Rect> boxes;

@@ -31,17 +31,22 @@ class BlazeFaceDetector : public FaceDetector {
   // cascade). 0.13 is what windows as large as the shorter side find (two for 4:3);
   // smaller values add levels of smaller windows (0.06: 24 windows on 500×375); from
   // 0.13 × longer / shorter side up (0.173 for 4:3; 0.18 = 86 px on 640×480) one letterboxed
-  // window does, 3.5 ms less per 640×480 frame (docs/detection.md, Speed). Not the default:
-  // the tracker's start from the letterbox's box (then re-framed) tracked the rendered
-  // sequences measurably worse (RenderedSequence.ChmStartedFromBlazeFaceKeypoints…: mean
-  // pitch 1.34° against 0.75°), and faces of 13–17 % would be missed.
+  // window does (docs/detection.md, Speed).
   double minFaceFraction = 0.13;
+  // Search the whole frame letterboxed into one window first, and the windows() only when
+  // that finds no face. The tracker's start and its re-detection want the most prominent
+  // face, and a webcam's is large: one forward pass instead of two on a 4:3 frame (3.2 ms).
+  // The price: next to a face that large, faces smaller than 0.13 × the longer side are not
+  // reported — `facecloner detect` (every face of a group photo) turns it off.
+  bool largeFacesFirst = true;
   float minScore = 0.6f;   // sigmoid score an anchor needs
   float nmsOverlap = 0.3f; // IoU above which the weaker of two boxes is dropped
   // Re-run the model once per face found, on a window framing that face at the model's best
-  // scale, for its keypoints (one more forward pass per face). The geometric feature points
-  // and the head tracker's starting cylinder use the keypoints.
-  bool refineKeypoints = true;
+  // scale, for its keypoints (one more forward pass per face). Only the geometric feature
+  // points need keypoints that steady (LandmarkMethod::Geometric; `facecloner detect
+  // --landmarks geometric` turns it on); the landmark network (the default) and the head
+  // tracker's starting cylinder, placed from the network's points, do not use them.
+  bool refineKeypoints = false;
 
   // Re-detection near a face known from the previous frames (the tracker's last box, in
   // FaceCandidate::box's convention): one pass on the window re-framing would use for that
@@ -52,11 +57,15 @@ class BlazeFaceDetector : public FaceDetector {
 
   // The square windows (image pixels, may reach past the border) the model runs on.
   std::vector<cv::Rect> windows(cv::Size image) const;
+  // The whole image letterboxed into one square (as MediaPipe runs the model).
+  static cv::Rect letterboxWindow(cv::Size image);
   // One 128×128 window through the model, raw decoded anchors in window-input pixels
   // (for tests of the decoding).
   std::vector<BlazeFaceRaw> runWindow(const cv::Mat& bgr, const cv::Rect& window);
 
  private:
+  // detect() on the given windows: every window's anchors, suppressed and blended together.
+  std::vector<FaceCandidate> detectIn(const cv::Mat& bgr, const std::vector<cv::Rect>& windows);
   void reFrame(const cv::Mat& bgr, FaceCandidate& face);
   // The face in the re-framing window of `box` (its centre inside `box`, its width 0.7–1.4×),
   // from the score-weighted blend of its anchors; nullopt if none.

@@ -1,12 +1,23 @@
 #pragma once
 // The starting cylinder from whatever the face detector gave (issue 5): the same cylinder
-// whichever detector framed the face. The detectors disagree on the box (BlazeFace's box,
+// whichever detector framed the face, and however it framed it. The detectors disagree on the box (BlazeFace's box,
 // even mapped to the cascade's convention, framed the rendered astronaut 14 % wider and
 // 10 px higher than the Haar cascade), and the tracker's pitch error follows the cylinder's
 // width and vertical placement closely (docs/head-pose.md). The face's own points do not
-// depend on the detector's framing habits, so when the detector regressed them (BlazeFace's
-// six keypoints) the cylinder is placed from them; otherwise from the box share measured on
-// the cascade's box (kDetectorBoxCylinderShare).
+// depend on the detector's framing habits: the cylinder is placed from the face's feature
+// points when there are (initFeaturePoints' eye corners and mouth corners), else from the
+// detector's own keypoints (BlazeFace's six), else from the box share measured on the
+// cascade's box (kDetectorBoxCylinderShare).
+//
+// The feature points come first because they are the steadiest: BlazeFace's keypoints move
+// with the window the detector ran on (up to a third of the eye distance between the
+// letterboxed frame and the two square windows unless a re-framing pass, one more forward
+// pass, steadies them), while the landmark network's points barely move with the box it
+// was cropped from (the letterbox's box 6 % narrower and 15 px lower than the windows': eye
+// and mouth centres within 0.7 px on the rendered astronaut).
+
+#include <optional>
+#include <vector>
 
 #include "core/detect/face_detector.h"
 #include "core/track/cylinder_model.h"
@@ -18,12 +29,21 @@ namespace fc {
 // and plausible: eyes apart, mouth below them) or else the central
 // kDetectorBoxCylinderShare of the box's width at the box's full height.
 cv::Rect2d cylinderSpanFromFace(const FaceCandidate& face);
+// The same from the face's feature points (extendedFeaturePoints() order, 12 or 16, NaN =
+// absent): the eye centres are the midpoints of each eye's corners, the mouth centre the
+// midpoint of the mouth corners. nullopt when those are absent or not a face's (as for the
+// keypoints: eyes apart, mouth below them, eye-to-mouth 0.5–2 × the eye distance).
+std::optional<cv::Rect2d> cylinderSpanFromFeaturePoints(const std::vector<cv::Point2f>& points);
 
 // The initial cylinder and frontal pose for the trackers (HeadTracker::initialise with a
 // CylinderFit): fitCylinderToFaceBox over cylinderSpanFromFace's rectangle.
 // faceWidthMm: the physical width of that span (sets the metric scale only).
 CylinderFit initialCylinder(const FaceCandidate& face, const PinholeCamera& cam, double faceWidthMm = 150,
                             double verticalCurvature = 0);
+// The same from the face's feature points when cylinderSpanFromFeaturePoints accepts them,
+// else from `face` as above. What the cloning pipeline and `facecloner track` start from.
+CylinderFit initialCylinder(const FaceCandidate& face, const std::vector<cv::Point2f>& featurePoints,
+                            const PinholeCamera& cam, double faceWidthMm = 150, double verticalCurvature = 0);
 
 // The keypoint proportions, measured on the VTK-rendered astronaut (640×480, frame 0) as the
 // cascade box's cylinder expressed in BlazeFace's points: cylinder width 156 px over an eye
@@ -32,5 +52,19 @@ CylinderFit initialCylinder(const FaceCandidate& face, const PinholeCamera& cam,
 inline constexpr double kCylinderWidthPerEyeDistance = 1.96;
 inline constexpr double kCylinderCentreBelowEyesPerEyeMouth = 0.235;
 inline constexpr double kCylinderHeightPerEyeMouth = 2.31;
+
+// The same cylinder in the landmark network's points (eye-corner midpoints, mouth-corner
+// midpoint; the default detector's box, un-re-framed): on that frame the network gives an eye
+// distance of 86.1 px and an eye-to-mouth distance of 77.2 px (its mouth corners sit higher
+// than BlazeFace's mouth keypoint), so the re-framed keypoints' cylinder (156 × 208 px, centre
+// 20.7 px below the eyes) is 1.81 eye distances wide, centred 0.269 eye-to-mouth below the
+// eyes and 2.69 eye-to-mouth high. Its centre is on the eyes-to-mouth midline at the centre's
+// height (0.269 of the way to the mouth: 0.8 px left of the keypoints' there). On the VTK
+// harness (docs/head-pose.md) the sum of the nine cases' mean rotation errors is 10.34° against
+// the keypoints' 10.38°; the midline's midpoint (the keypoints' rule) gave 12.2°, the eyes'
+// midpoint 11.0°: the tracker is that sensitive to a pixel of start.
+inline constexpr double kCylinderWidthPerEyeCornerDistance = 1.81;
+inline constexpr double kCylinderCentreBelowEyesPerEyeCornerMouth = 0.269;
+inline constexpr double kCylinderHeightPerEyeCornerMouth = 2.69;
 
 }  // namespace fc

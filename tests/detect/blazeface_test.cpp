@@ -116,6 +116,7 @@ TEST(BlazeFace, WindowsCoverTheImageDownToTheSmallestFace) {
 
 TEST(BlazeFace, OneLetterboxedWindowWhenTheSmallestFaceFillsEnoughOfIt) {
   BlazeFaceDetector det;
+  det.largeFacesFirst = false;  // the windows as they are
   det.minFaceFraction = 0.13;  // 62 px of 480: 0.1 of a 640-px letterbox, too small for it
   EXPECT_EQ(det.windows({640, 480}).size(), 2u);
   det.minFaceFraction = 0.18;  // 86 px: 0.135 of the letterbox
@@ -151,8 +152,43 @@ TEST(BlazeFace, OneLetterboxedWindowWhenTheSmallestFaceFillsEnoughOfIt) {
   }
 }
 
+// The astronaut photo scaled to side × side on a mid-grey 640×480 frame at (x, y).
+cv::Mat astronautOnFrame(int side, int x, int y) {
+  cv::Mat frame(480, 640, CV_8UC3, cv::Scalar(128, 128, 128)), scaled;
+  cv::resize(astronaut(), scaled, cv::Size(side, side), 0, 0, cv::INTER_AREA);
+  scaled.copyTo(frame(cv::Rect(x, y, side, side)));
+  return frame;
+}
+
+TEST(BlazeFace, LargeFacesFirstTriesTheLetterboxAloneBeforeTheWindows) {
+  BlazeFaceDetector det;
+  ASSERT_TRUE(det.largeFacesFirst);  // the default
+  BlazeFaceDetector letterbox, windows;
+  letterbox.minFaceFraction = 0.18;  // the one letterboxed window only
+  windows.largeFacesFirst = false;   // the two windows of the shorter side
+  auto sameFaces = [](const std::vector<FaceCandidate>& a, const std::vector<FaceCandidate>& b) {
+    if (a.size() != b.size()) return false;
+    for (size_t i = 0; i < a.size(); ++i)
+      if (cv::norm(a[i].box.tl() - b[i].box.tl()) > 1e-3 || std::abs(a[i].box.width - b[i].box.width) > 1e-3) return false;
+    return true;
+  };
+  // A webcam-sized face (box ≈ 90 px of 480): the letterbox finds it, so that is the answer.
+  const cv::Mat large = astronautOnFrame(480, 80, 0);
+  const auto found = det.detect(large);
+  ASSERT_EQ(found.size(), 1u);
+  EXPECT_TRUE(sameFaces(found, letterbox.detect(large)));
+  // A face of 14 % of the shorter side (≈ 67 px), under what the letterbox finds: the
+  // windows' search still runs, with their answer.
+  const cv::Mat small = astronautOnFrame(340, 150, 70);
+  EXPECT_TRUE(letterbox.detect(small).empty());
+  const auto fromWindows = windows.detect(small);
+  ASSERT_EQ(fromWindows.size(), 1u);
+  EXPECT_TRUE(sameFaces(det.detect(small), fromWindows));
+}
+
 TEST(BlazeFace, DetectNearFindsTheFaceAgainWithReFramedKeypointsInOnePass) {
   BlazeFaceDetector det;
+  det.refineKeypoints = true;  // detect() re-frames too, for the comparison
   const cv::Mat img = astronaut();
   const auto faces = det.detect(img);  // re-framed keypoints
   ASSERT_EQ(faces.size(), 1u);

@@ -90,7 +90,8 @@ TEST(DlibFaces, BlazeFaceDetectsAllAndItsKeypointsAlignThePoints) {
   FC_REQUIRE_FILE(test::dlibDir() / "testing_with_face_landmarks.xml");
   BlazeFaceDetector det;
   det.minFaceFraction = 0.06;  // as for the cascade: these faces are small
-  det.refineKeypoints = true;  // the library default (facecloner detect turns it off with the network)
+  det.largeFacesFirst = false;  // every annotated face of the group photos
+  det.refineKeypoints = true;  // the geometric stages' setting (facecloner detect --landmarks geometric)
   const auto ev = evaluateLandmarks(testingSet(), det, geometric());
   const auto boxOnly = evaluateLandmarks(testingSet(), det, proportionsOnly(false));
   const auto keypointsOnly = evaluateLandmarks(testingSet(), det, proportionsOnly(true));
@@ -129,6 +130,7 @@ TEST(DlibFaces, LandmarkNetworkMeetsTheAccuracyGoalsOnFrontalFaces) {
   FC_REQUIRE_FILE(test::dlibDir() / "testing_with_face_landmarks.xml");
   BlazeFaceDetector det;
   det.minFaceFraction = 0.06;
+  det.largeFacesFirst = false;  // every annotated face of the group photos
   FeatureInitOptions cnn;
   cnn.landmarks = LandmarkMethod::Cnn;
   const auto ev = evaluateLandmarks(testingSet(), det, cnn);

@@ -182,6 +182,7 @@ TEST(LandmarkNet, BeatsTheGeometricStagesOnDlibTrainingFaces) {
   FC_REQUIRE_FILE(xml);
   BlazeFaceDetector det;
   det.minFaceFraction = 0.06;
+  det.largeFacesFirst = false;  // every annotated face of the group photos
   const auto images = readDlibLandmarksXml(xml);
   FeatureInitOptions cnn, geometric;
   cnn.landmarks = LandmarkMethod::Cnn;
@@ -227,6 +228,7 @@ TEST(CnnPointOffsets, TrainingReproducesTheShippedFile) {
   FC_REQUIRE_FILE(xml);
   BlazeFaceDetector det;
   det.minFaceFraction = 0.06;
+  det.largeFacesFirst = false;  // every annotated face of the group photos
   const CnnPointOffsets fresh = calibrateCnnPointOffsets(readDlibLandmarksXml(xml), det);
   const CnnPointOffsets* shipped = CnnPointOffsets::current();
   ASSERT_NE(shipped, nullptr);

@@ -4,6 +4,7 @@
 // measured figures with a margin (docs/head-pose.md).
 #include "core/detect/blazeface_decoding.h"
 #include "core/detect/face_detector.h"
+#include "core/detect/feature_point_init.h"
 #include "core/mesh/builtin_avatars.h"
 #include "core/mesh/load_avatar_mesh.h"
 #include "core/synth/scripted_scene.h"
@@ -44,8 +45,11 @@ class RenderedSequence : public ::testing::Test {
     return c;
   }
 
+  // fromFeaturePoints: the cylinder placed from the face's feature points (initFeaturePoints,
+  // the landmark network), as the cloning pipeline and `facecloner track` start; otherwise
+  // from the detector's face alone (the cascade's box share or BlazeFace's keypoints).
   static Run track(const std::string& motion, int frames, const std::string& method,
-                   DetectorKind detector = DetectorKind::Cascade) {
+                   DetectorKind detector = DetectorKind::Cascade, bool fromFeaturePoints = false) {
     SceneOptions base;
     base.camera = PinholeCamera::forImage(320, 240);
     const ScriptedScene scene(*renderer, MotionScript::builtin(motion).resampled(frames), base, 1);
@@ -70,7 +74,10 @@ class RenderedSequence : public ::testing::Test {
         // As `facecloner track` starts: the detector's face through initialCylinder (the
         // cascade's box share, or BlazeFace's keypoints).
         const double faceWidthMm = kSilhouetteBoxCylinderShare * widthMm;
-        r = t->initialise(f.image, initialCylinder(firstFace(f, detector, base.camera), base.camera, faceWidthMm));
+        const FaceCandidate face = firstFace(f, detector, base.camera);
+        r = t->initialise(f.image, fromFeaturePoints ? initialCylinder(face, initFeaturePoints(f.image, face).points,
+                                                                       base.camera, faceWidthMm)
+                                                     : initialCylinder(face, base.camera, faceWidthMm));
       } else {
         r = t->track(f.image);
       }
@@ -151,19 +158,24 @@ TEST_F(RenderedSequence, BothDetectorsGiveTheSameStartingCylinder) {
   EXPECT_LT(std::abs((b.y + b.height / 2) - (a.y + a.height / 2)), 0.05 * a.height);
 }
 
-TEST_F(RenderedSequence, ChmStartedFromBlazeFaceKeypointsFollowsYawAndPitch) {
-  // Measured (320×240): yaw case mean yaw 1.02°, pitch 0.75°, final 0.00°; pitch case mean
-  // pitch 1.05°, max rotation 1.88° (before the 70° × 0.75 oval and the 10° key frames:
-  // 0.89 / 1.07 / 0.00 and 2.51 / 5.12).
-  const Run yaw = track("yaw", 40, "chm", DetectorKind::BlazeFace);
+TEST_F(RenderedSequence, ChmStartedFromTheFeaturePointsFollowsYawAndPitch) {
+  // As the cloning pipeline starts: BlazeFace's face (its defaults: the letterbox first, no
+  // re-framing), the landmark network's points, the cylinder from their eye and mouth corners.
+  // Measured (320×240): yaw case mean yaw 0.74°, pitch 0.76°, final 0.00°; pitch case mean
+  // pitch 1.23°, max rotation 2.82° (from BlazeFace's re-framed keypoints: 1.02 / 0.75 / 0.00
+  // and 1.05 / 1.88; from its keypoints without re-framing the yaw case's mean yaw was 1.51°).
+  const Run yaw = track("yaw", 40, "chm", DetectorKind::BlazeFace, true);
   EXPECT_EQ(yaw.stats.lostFrames, 0);
   EXPECT_LT(yaw.stats.meanYaw, 1.5);
   EXPECT_LT(yaw.stats.meanPitch, 1.2);
   EXPECT_LT(yaw.stats.finalRotation, 1.0);
-  const Run pitch = track("pitch", 40, "chm", DetectorKind::BlazeFace);
+  const Run pitch = track("pitch", 40, "chm", DetectorKind::BlazeFace, true);
   EXPECT_EQ(pitch.stats.lostFrames, 0);
   EXPECT_LT(pitch.stats.meanPitch, 1.5);
   EXPECT_LT(pitch.stats.maxRotation, 3.0);
+  std::cout << "from the feature points: yaw case mean yaw " << yaw.stats.meanYaw << ", pitch " << yaw.stats.meanPitch
+            << ", final " << yaw.stats.finalRotation << "; pitch case mean pitch " << pitch.stats.meanPitch
+            << ", max rotation " << pitch.stats.maxRotation << "\n";
 }
 
 }  // namespace
