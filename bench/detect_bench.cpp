@@ -5,6 +5,7 @@
 #include <benchmark/benchmark.h>
 
 #include <cstdlib>
+#include <iterator>
 
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
@@ -69,23 +70,26 @@ void BM_SkinPcaDetect(benchmark::State& state) {
 BENCHMARK(BM_SkinPcaDetect)->Unit(benchmark::kMillisecond);
 
 // Arguments: smallest face (% of the image height; 13 = the default, two windows on
-// 640×480; 18 = one letterboxed window), 1 = re-frame each face for its keypoints (the default).
+// 640×480; 18 = one letterboxed window), 1 = re-frame each face for its keypoints, 1 = the
+// letterbox first (the defaults: 13, 0, 1).
 void BM_BlazeFaceDetect(benchmark::State& state) {
   fc::BlazeFaceDetector det;
   det.minFaceFraction = state.range(0) / 100.0;
   det.refineKeypoints = state.range(1) != 0;
+  det.largeFacesFirst = state.range(2) != 0;
   size_t faces = det.detect(frame640x480()).size();  // warm-up: see kWarmUp
   for (auto _ : state) faces = det.detect(frame640x480()).size();
   state.counters["faces"] = double(faces);
   state.counters["windows"] = double(det.windows(frame640x480().size()).size());
 }
 BENCHMARK(BM_BlazeFaceDetect)
-    ->Args({13, 1})
-    ->Args({13, 0})
-    ->Args({18, 1})
-    ->Args({18, 0})
-    ->Args({10, 1})
-    ->Args({6, 1})
+    ->Args({13, 0, 1})
+    ->Args({13, 0, 0})
+    ->Args({13, 1, 0})
+    ->Args({18, 0, 0})
+    ->Args({18, 1, 0})
+    ->Args({10, 0, 0})
+    ->Args({6, 0, 0})
     ->Unit(benchmark::kMillisecond);
 
 // Feature points from a BlazeFace detection (keypoint alignment + part templates).
@@ -152,20 +156,35 @@ void BM_InitFeaturePointsCnn(benchmark::State& state) {
 BENCHMARK(BM_InitFeaturePointsCnn)->Args({1, 1})->Args({0, 1})->Args({1, 0})->Args({0, 0})->Unit(benchmark::kMillisecond);
 
 // The headline figure: what the tracker pays to (re)start: a detector + feature points.
-// Argument: 0 = the library defaults (makeFaceDetector(), initFeaturePoints' defaults);
-// 1 = the Haar cascade + geometric stages, for comparison; 2 = BlazeFace without re-framing
-// + geometric; 3 = BlazeFace with re-framing + geometric (the previous default);
-// 4 = BlazeFace without re-framing + the network, one pass, no mirror (the fastest network setting);
-// 5 = one letterboxed BlazeFace window (smallest face 18 %) without re-framing + the network (mirror);
-// 6 = the same without the mirror; 7 = one letterboxed window with re-framing + the network (mirror).
+// Argument: a row of kStartSettings (0 = the library defaults, as the tracker runs them).
+struct StartSetting {
+  const char* label;
+  fc::DetectorKind detector;
+  int largeFacesFirst, reFrame;  // BlazeFace only; -1 = the library default
+  fc::LandmarkMethod landmarks;
+  bool mirror;
+};
+const StartSetting kStartSettings[] = {
+    {"defaults", fc::DetectorKind::BlazeFace, -1, -1, fc::LandmarkMethod::Cnn, true},
+    {"defaults, network without mirror", fc::DetectorKind::BlazeFace, -1, -1, fc::LandmarkMethod::Cnn, false},
+    {"previous defaults: two windows + re-framing + network", fc::DetectorKind::BlazeFace, 0, 1, fc::LandmarkMethod::Cnn, true},
+    {"two windows + network", fc::DetectorKind::BlazeFace, 0, 0, fc::LandmarkMethod::Cnn, true},
+    {"letterbox first + re-framing + network", fc::DetectorKind::BlazeFace, 1, 1, fc::LandmarkMethod::Cnn, true},
+    {"two windows + re-framing + geometric", fc::DetectorKind::BlazeFace, 0, 1, fc::LandmarkMethod::Geometric, true},
+    {"Haar cascade + geometric", fc::DetectorKind::Cascade, -1, -1, fc::LandmarkMethod::Geometric, true},
+};
+
 void BM_DetectAndInitFeaturePoints(benchmark::State& state) {
-  const int setting = int(state.range(0));
-  auto det = fc::makeFaceDetector(setting == 1 ? fc::DetectorKind::Cascade : fc::defaultDetectorKind());
+  const StartSetting& s = kStartSettings[state.range(0)];
+  state.SetLabel(s.label);
+  auto det = fc::makeFaceDetector(s.detector);
+  if (auto* blaze = dynamic_cast<fc::BlazeFaceDetector*>(det.get())) {
+    if (s.largeFacesFirst >= 0) blaze->largeFacesFirst = s.largeFacesFirst != 0;
+    if (s.reFrame >= 0) blaze->refineKeypoints = s.reFrame != 0;
+  }
   fc::FeatureInitOptions o;
-  if (setting >= 1 && setting <= 3) o.landmarks = fc::LandmarkMethod::Geometric;
-  if (setting >= 2) dynamic_cast<fc::BlazeFaceDetector&>(*det).refineKeypoints = setting == 3 || setting == 7;
-  if (setting == 4 || setting == 6) o.landmarks = fc::LandmarkMethod::Cnn, o.cnnMirror = o.cnnSecondPass = false;
-  if (setting >= 5) dynamic_cast<fc::BlazeFaceDetector&>(*det).minFaceFraction = 0.18;
+  o.landmarks = s.landmarks;
+  o.cnnMirror = s.mirror;
   size_t faces = 0;
   if (const auto warm = det->detect(frame640x480()); !warm.empty())  // warm-up: see kWarmUp
     benchmark::DoNotOptimize(fc::initFeaturePoints(frame640x480(), warm.front(), o));
@@ -176,7 +195,9 @@ void BM_DetectAndInitFeaturePoints(benchmark::State& state) {
   }
   state.counters["faces"] = double(faces);
 }
-BENCHMARK(BM_DetectAndInitFeaturePoints)->DenseRange(0, 7)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_DetectAndInitFeaturePoints)
+    ->DenseRange(0, int(std::size(kStartSettings)) - 1)
+    ->Unit(benchmark::kMillisecond);
 
 // Re-detection near the last box (BlazeFaceDetector::detectNear: one window, re-framed
 // keypoints) + feature points. Argument: 1 = the network with its mirror (the default), 0 = without.
