@@ -1,5 +1,6 @@
 #include "core/detect/landmark_net.h"
 
+#include <cmath>
 #include <map>
 #include <string>
 
@@ -149,6 +150,25 @@ class Builder {
   bool samePadMode_, runningSums_;
 };
 
+// Image pixels → input pixels for the square `crop` turned by `roll` about its centre
+// (landmark_net.h), un-mirrored: q = k·R(−roll)·(p − centre) + input centre. With roll 0 it is
+// the plain crop-and-scale. The rotation rides in the one warp the crop already needs, so
+// levelling the face costs nothing.
+cv::Matx23d imageToInput(const cv::Rect2f& crop, double roll) {
+  const double k = LandmarkNet68::kInput / double(crop.width), half = LandmarkNet68::kInput / 2.0;
+  const double c = k * std::cos(roll), s = k * std::sin(roll);
+  const double cx = crop.x + crop.width / 2.0, cy = crop.y + crop.height / 2.0;
+  return {c, s, half - (c * cx + s * cy), -s, c, half - (-s * cx + c * cy)};
+}
+
+// The inverse of imageToInput: an input pixel back to image pixels.
+cv::Point2f inputToImage(const cv::Point2d& q, const cv::Rect2f& crop, double roll) {
+  const double k = LandmarkNet68::kInput / double(crop.width), half = LandmarkNet68::kInput / 2.0;
+  const double c = std::cos(roll) / k, s = std::sin(roll) / k;
+  const double u = q.x - half, v = q.y - half;
+  return cv::Point2f(float(crop.x + crop.width / 2.0 + c * u - s * v), float(crop.y + crop.height / 2.0 + s * u + c * v));
+}
+
 }  // namespace
 
 const std::vector<int>& ibug68MirrorIndex() {
@@ -203,26 +223,28 @@ bool LandmarkNet68::available() {
   return std::filesystem::is_regular_file(detectResourceDir() / "face_landmark_68_model-weights_manifest.json");
 }
 
-std::vector<cv::Point2f> LandmarkNet68::run(const cv::Mat& bgr, const cv::Rect2f& crop) {
-  return forward(bgr, crop, {false}).front();
+std::vector<cv::Point2f> LandmarkNet68::run(const cv::Mat& bgr, const cv::Rect2f& crop, double roll) {
+  return forward(bgr, crop, roll, {false}).front();
 }
 
-std::vector<cv::Point2f> LandmarkNet68::runMirrored(const cv::Mat& bgr, const cv::Rect2f& crop) {
-  return forward(bgr, crop, {true}).front();
+std::vector<cv::Point2f> LandmarkNet68::runMirrored(const cv::Mat& bgr, const cv::Rect2f& crop, double roll) {
+  return forward(bgr, crop, roll, {true}).front();
 }
 
 std::pair<std::vector<cv::Point2f>, std::vector<cv::Point2f>> LandmarkNet68::runBoth(const cv::Mat& bgr,
-                                                                                      const cv::Rect2f& crop) {
-  auto both = forward(bgr, crop, {false, true});
+                                                                                      const cv::Rect2f& crop,
+                                                                                      double roll) {
+  auto both = forward(bgr, crop, roll, {false, true});
   return {std::move(both[0]), std::move(both[1])};
 }
 
-cv::Mat LandmarkNet68::patch(const cv::Mat& image, const cv::Rect2f& crop, bool mirror) {
+cv::Mat LandmarkNet68::patch(const cv::Mat& image, const cv::Rect2f& crop, double roll, bool mirror) {
   CV_Assert(!image.empty() && image.depth() == CV_8U && crop.width > 0);
-  // One warp crops, scales and pads (black outside the image); mirrored, x runs right to left.
+  // One warp crops, turns, scales and pads (black outside the image); mirrored, the input's
+  // x runs right to left, so the mirror is that of the levelled crop.
   const double k = kInput / double(crop.width);
-  cv::Matx23d a(k, 0, -k * crop.x, 0, k, -k * crop.y);
-  if (mirror) a = cv::Matx23d(-k, 0, kInput + k * crop.x, 0, k, -k * crop.y);
+  cv::Matx23d a = imageToInput(crop, roll);
+  if (mirror) a(0, 0) = -a(0, 0), a(0, 1) = -a(0, 1), a(0, 2) = kInput - a(0, 2);
   cv::Mat src = image;
   if (image.channels() == 1) cv::cvtColor(image, src, cv::COLOR_GRAY2BGR);
   else if (image.channels() == 4) cv::cvtColor(image, src, cv::COLOR_BGRA2BGR);
@@ -233,7 +255,7 @@ cv::Mat LandmarkNet68::patch(const cv::Mat& image, const cv::Rect2f& crop, bool 
     const double pre = 2 * k;  // leaves a ×0.5 bilinear step, which does not alias
     cv::resize(src, small, cv::Size(), pre, pre, cv::INTER_AREA);
     src = small;
-    a = cv::Matx23d(a(0, 0) / pre, 0, a(0, 2), 0, a(1, 1) / pre, a(1, 2));
+    a = cv::Matx23d(a(0, 0) / pre, a(0, 1) / pre, a(0, 2), a(1, 0) / pre, a(1, 1) / pre, a(1, 2));
   }
   cv::Mat out;
   cv::warpAffine(src, out, a, cv::Size(kInput, kInput), cv::INTER_LINEAR, cv::BORDER_CONSTANT, cv::Scalar::all(0));
@@ -241,9 +263,9 @@ cv::Mat LandmarkNet68::patch(const cv::Mat& image, const cv::Rect2f& crop, bool 
 }
 
 std::vector<std::vector<cv::Point2f>> LandmarkNet68::forward(const cv::Mat& image, const cv::Rect2f& crop,
-                                                             const std::vector<bool>& mirrors) {
+                                                             double roll, const std::vector<bool>& mirrors) {
   std::vector<cv::Mat> patches;
-  for (bool m : mirrors) patches.push_back(patch(image, crop, m));
+  for (bool m : mirrors) patches.push_back(patch(image, crop, roll, m));
   // face-api.js: RGB, minus its mean RGB, over 255. blobFromImages subtracts the mean given in
   // the swapped (R, G, B) order, then scales. Several crops go through as one batch: the
   // small late layers (7×7, 14×14) use the cores better that way.
@@ -257,9 +279,9 @@ std::vector<std::vector<cv::Point2f>> LandmarkNet68::forward(const cv::Mat& imag
     const float* v = out.ptr<float>() + b * 2 * kPoints;
     std::vector<cv::Point2f> pts(kPoints);
     for (int i = 0; i < kPoints; ++i) {
-      float x = v[2 * i], y = v[2 * i + 1];
+      double x = v[2 * i], y = v[2 * i + 1];
       if (mirrors[b]) x = 1 - x;
-      pts[i] = cv::Point2f(crop.x + x * crop.width, crop.y + y * crop.width);  // square: one scale
+      pts[i] = inputToImage({x * kInput, y * kInput}, crop, roll);
     }
     if (mirrors[b]) {
       std::vector<cv::Point2f> renumbered(kPoints);

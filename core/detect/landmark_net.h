@@ -39,21 +39,25 @@ class LandmarkNet68 {
 
   // The 68 iBUG points (index 0 = iBUG 1) in image pixels for the face framed by the square
   // `crop` (image pixels; may reach past the border, which the network sees as black, as
-  // face-api.js pads). 8-bit BGR or grey image.
-  std::vector<cv::Point2f> run(const cv::Mat& bgr, const cv::Rect2f& crop);
+  // face-api.js pads). 8-bit BGR or grey image. `roll` (radians, image y down) turns the
+  // square about its centre first: the input's x axis runs along the image direction
+  // (cos roll, sin roll), so a face whose eye line has that angle comes in level.
+  std::vector<cv::Point2f> run(const cv::Mat& bgr, const cv::Rect2f& crop, double roll = 0);
   // The same on the mirrored crop, mapped back and renumbered so index i is again iBUG i+1
   // (a second opinion for confidences, see cnn_landmarks.h).
-  std::vector<cv::Point2f> runMirrored(const cv::Mat& bgr, const cv::Rect2f& crop);
+  std::vector<cv::Point2f> runMirrored(const cv::Mat& bgr, const cv::Rect2f& crop, double roll = 0);
 
   // Both at once, as one batch of two (cheaper than two calls): {plain, mirrored}.
-  std::pair<std::vector<cv::Point2f>, std::vector<cv::Point2f>> runBoth(const cv::Mat& bgr, const cv::Rect2f& crop);
+  std::pair<std::vector<cv::Point2f>, std::vector<cv::Point2f>> runBoth(const cv::Mat& bgr, const cv::Rect2f& crop,
+                                                                        double roll = 0);
 
   // Whether the default model file is present (no load).
   static bool available();
 
  private:
-  static cv::Mat patch(const cv::Mat& bgr, const cv::Rect2f& crop, bool mirror);
-  std::vector<std::vector<cv::Point2f>> forward(const cv::Mat& bgr, const cv::Rect2f& crop, const std::vector<bool>& mirrors);
+  static cv::Mat patch(const cv::Mat& bgr, const cv::Rect2f& crop, double roll, bool mirror);
+  std::vector<std::vector<cv::Point2f>> forward(const cv::Mat& bgr, const cv::Rect2f& crop, double roll,
+                                                const std::vector<bool>& mirrors);
   cv::dnn::Net net_;
 };
 
