@@ -29,7 +29,7 @@ namespace {
 const char* kUsage =
     "usage: facecloner detect <image|video> [--json out.json] [--draw out.png]\n"
     "                         [--detector cascade|blazeface|skin-pca] [--max-frames N]\n"
-    "                         [--landmarks cnn|geometric] [--no-mirror] [--second-pass]\n"
+    "                         [--landmarks cnn|geometric] [--no-mirror] [--second-pass] [--no-level-eyes] [--no-relevel]\n"
     "                         [--no-keypoints] [--no-eyes] [--no-eye-match] [--no-mouth] [--no-lips] [--brows]\n"
     "                         [--min-face F] [--no-reframe|--reframe] [--cascade haarcascades/<file>.xml [--scale-step S]]\n"
     "       facecloner detect eval <annotations.xml> [--detector …] [--no-…] (as above)\n"
@@ -42,7 +42,11 @@ const char* kUsage =
     "--landmarks picks how the points are placed: cnn (the 68-point landmark network, the\n"
     "default; falls back to geometric when its model file is missing) or geometric. With cnn,\n"
     "--no-mirror skips the mirrored second opinion (faster, fixed confidences); --second-pass\n"
-    "adds a pass re-cropped on the first pass's points (twice the time).\n"
+    "adds a pass re-cropped on the first pass's points (twice the time); --no-level-eyes keeps\n"
+    "the crop axis-aligned instead of turning it so BlazeFace's eye keypoints are level (free);\n"
+    "--no-relevel skips the extra pass levelled by the network's own eyes, run only when they\n"
+    "are still 10 degrees or more off level after the first (a wrong keypoint angle; rare).\n"
+    "train takes --no-level-eyes / --no-relevel too, to calibrate the offsets for them.\n"
     "Stages of the geometric points can be switched for comparison: --no-keypoints (BlazeFace\n"
     "keypoint alignment), --no-eyes (eye cascade alignment, used without keypoints),\n"
     "--no-eye-match and --no-mouth (part templates), --no-lips (lip colour), --brows (brow\n"
@@ -100,6 +104,8 @@ FeatureInitOptions parseInitOptions(const Args& a) {
   }
   o.cnnMirror = !a.has("--no-mirror");
   o.cnnSecondPass = a.has("--second-pass");
+  o.cnnLevelEyes = !a.has("--no-level-eyes");
+  o.cnnRelevel = !a.has("--no-relevel");
   o.useEyeAlignment = !a.has("--no-eyes");
   o.useKeypoints = !a.has("--no-keypoints");
   o.refineEyes = !a.has("--no-eye-match");
@@ -256,10 +262,15 @@ int runTrain(const Args& args) {
     const KeypointShape k = calibrateKeypointShape(readDlibLandmarksXml(*xml), blaze);
     k.save(out / "keypoint_shape.yml");
     std::cout << "wrote " << (out / "keypoint_shape.yml").string() << " (" << k.faces << " faces)\n";
-    // The landmark network's offsets, found with the default detector settings it runs with.
+    // The landmark network's offsets, found with the detector settings it runs with: no
+    // re-framing (makeDetector), so the eye keypoints that level its crop are the same.
     BlazeFaceDetector forNet;
     forNet.minFaceFraction = 0.06;
-    const CnnPointOffsets off = calibrateCnnPointOffsets(readDlibLandmarksXml(*xml), forNet);
+    forNet.refineKeypoints = false;
+    CnnLandmarkOptions cnn;
+    cnn.levelEyes = !args.has("--no-level-eyes");
+    if (args.has("--no-relevel")) cnn.relevelDegrees = 0;
+    const CnnPointOffsets off = calibrateCnnPointOffsets(readDlibLandmarksXml(*xml), forNet, cnn);
     off.save(out / "cnn_point_offsets.yml");
     std::cout << "wrote " << (out / "cnn_point_offsets.yml").string() << " (" << off.faces << " faces)\n";
   }
@@ -267,7 +278,7 @@ int runTrain(const Args& args) {
 }
 
 int runDetect(const std::vector<std::string>& argv) {
-  Args args(argv, {"--json", "--draw", "--detector", "--max-frames", "--out", "--dlib-training", "--cascade", "--min-face", "--scale-step", "--landmarks"}, {"--no-mirror", "--second-pass", "--reframe", "--no-eyes", "--no-keypoints", "--no-lips", "--no-reframe", "--no-eye-match", "--no-mouth", "--brows"});
+  Args args(argv, {"--json", "--draw", "--detector", "--max-frames", "--out", "--dlib-training", "--cascade", "--min-face", "--scale-step", "--landmarks"}, {"--no-mirror", "--second-pass", "--no-level-eyes", "--no-relevel", "--reframe", "--no-eyes", "--no-keypoints", "--no-lips", "--no-reframe", "--no-eye-match", "--no-mouth", "--brows"});
   if (args.positional().empty()) throw UsageError("expected an image or video, 'eval' or 'train'");
   const std::string& first = args.positional()[0];
   if (first == "train") return runTrain(args);

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <memory>
 
+#include "core/detect/blazeface_decoding.h"
 #include "core/detect/cnn_point_offsets.h"
 #include "core/detect/dlib_landmarks_xml.h"
 #include "core/detect/landmark_net.h"
@@ -36,7 +37,26 @@ LandmarkNet68* threadNet() {
   return net.get();
 }
 
+// Angle of the line between the centres of the 68 points' eyes (iBUG 37–42, 43–48).
+double networkEyeLineRoll(const std::vector<cv::Point2f>& ibug) {
+  cv::Point2f right(0, 0), left(0, 0);
+  for (int i = 36; i < 42; ++i) right += ibug[i] / 6.f;
+  for (int i = 42; i < 48; ++i) left += ibug[i] / 6.f;
+  const cv::Point2f d = left - right;
+  return std::atan2(d.y, d.x);
+}
+
+bool hasEyeKeypoints(const FaceCandidate& face) { return face.keypoints.size() >= size_t(kBfKeypointCount); }
+
 }  // namespace
+
+double eyeLineRoll(const FaceCandidate& face) {
+  if (!hasEyeKeypoints(face)) return 0;
+  const cv::Point2f d = face.keypoints[kBfLeftEye] - face.keypoints[kBfRightEye];
+  // No dead zone: turning only above 3–8° made no difference on the training faces
+  // (4.25–4.27 % against 4.28 %).
+  return std::atan2(d.y, d.x);
+}
 
 cv::Rect2f landmarkCropFromBox(const cv::Rect2f& box) {
   const float side = float(kBoxScale * std::max(box.width, box.height));
@@ -58,13 +78,13 @@ std::optional<CnnLandmarks> cnnLandmarks(const cv::Mat& bgr, const FaceCandidate
   // No crop to take from an empty box: the geometric stages (proportions in the box) decide.
   if (!net || !(face.box.width >= 1 && face.box.height >= 1)) return std::nullopt;
   CnnLandmarks out;
-  auto pass = [&](const cv::Rect2f& crop) {
+  auto pass = [&](const cv::Rect2f& crop, double roll) {
     out.disagreement.assign(LandmarkNet68::kPoints, 0.f);
     if (!o.mirror) {
-      out.ibug = net->run(bgr, crop);
+      out.ibug = net->run(bgr, crop, roll);
       return;
     }
-    auto [plain, m] = net->runBoth(bgr, crop);
+    auto [plain, m] = net->runBoth(bgr, crop, roll);
     out.ibug = std::move(plain);
     const double iod = cv::norm(out.ibug[36] - out.ibug[45]) + 1e-6;  // outer eye corners
     for (size_t i = 0; i < m.size(); ++i) {
@@ -72,8 +92,21 @@ std::optional<CnnLandmarks> cnnLandmarks(const cv::Mat& bgr, const FaceCandidate
       out.ibug[i] = (out.ibug[i] + m[i]) * 0.5f;
     }
   };
-  pass(landmarkCropFromBox(face.box));
-  if (o.secondPass) pass(landmarkCropFromPoints(out.ibug));
+  // The network was trained on upright faces: levelling the eyes first takes the roll out of
+  // what it has to cope with (training faces 4.54 → 4.28 % mean, worst point of any face
+  // 20.8 → 13.4 %). The turn rides in the crop's warp: no extra cost.
+  double roll = o.levelEyes ? eyeLineRoll(face) : 0;
+  const cv::Rect2f crop = landmarkCropFromBox(face.box);
+  pass(crop, roll);
+  if (o.levelEyes && o.relevelDegrees > 0 && hasEyeKeypoints(face)) {
+    // BlazeFace's keypoints without re-framing are sometimes 10–20° off (a training face:
+    // −9.8° for an annotated +12.3°), and a crop turned the wrong way is worse than none.
+    // The network's own eye line then disagrees with the turn: run again levelled by it.
+    const double byNetwork = networkEyeLineRoll(out.ibug);
+    if (std::abs(std::remainder(byNetwork - roll, 2 * CV_PI)) >= o.relevelDegrees * CV_PI / 180)
+      pass(crop, roll = byNetwork);
+  }
+  if (o.secondPass) pass(landmarkCropFromPoints(out.ibug), roll);
   return out;
 }
 

@@ -4,7 +4,9 @@
 // initFeaturePoints, chosen by FeatureInitOptions::landmarks.
 //
 //   1. crop: a square around the detector's box (its framing is the cascade's, see
-//      FaceCandidate::box), scaled and shifted to the framing the network was trained on;
+//      FaceCandidate::box), scaled and shifted to the framing the network was trained on,
+//      turned about its centre so the detector's eye keypoints (BlazeFace) are level (and,
+//      when the network's own eyes then still sit ≥ 10° off level, once more by those);
 //   2. the network on the crop, and on its mirror image (the mirrored result renumbered),
 //      averaged: the two disagree most where the network is unsure, which gives each
 //      point its confidence;
@@ -31,6 +33,15 @@ struct CnnLandmarkOptions {
   // Move the 16 points by the per-point offsets calibrated on dlib's training faces
   // (cnn_point_offsets.h), when that file is there.
   bool applyOffsets = true;
+  // Turn the crop so the detector's eye keypoints are level (only with keypoints: BlazeFace;
+  // the cascade and skin-PCA detectors give none, their crop stays axis-aligned). Free: the
+  // turn is part of the crop's warp.
+  bool levelEyes = true;
+  // With levelEyes: when the levelled pass's own eye line is still this many degrees or more
+  // off level (the keypoints' angle was wrong), one more pass levelled by the network's eyes.
+  // It fired on 2 of the 20 detections in dlib's training photos, so it costs a pass rarely;
+  // ≤ 0 never (docs/detection.md).
+  double relevelDegrees = 10;
 };
 
 struct CnnLandmarks {
@@ -48,6 +59,10 @@ std::optional<CnnLandmarks> cnnLandmarks(const cv::Mat& bgr, const FaceCandidate
 // per point from the mirror disagreement; std::nullopt if the model file is missing.
 std::optional<FeaturePoints2D> cnnFeaturePoints(const cv::Mat& bgr, const FaceCandidate& face,
                                                 const CnnLandmarkOptions& options = {});
+
+// Step 1's turn: the angle (radians, image y down) of the line from the face's right eye to
+// its left in the detector's keypoints; 0 without keypoints.
+double eyeLineRoll(const FaceCandidate& face);
 
 // Step 1's square from a detector box, and step 3's from 68 points (image pixels).
 cv::Rect2f landmarkCropFromBox(const cv::Rect2f& box);

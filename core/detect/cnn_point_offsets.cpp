@@ -51,10 +51,11 @@ void CnnPointOffsets::apply(std::vector<cv::Point2f>& points) const {
   }
 }
 
-CnnPointOffsets calibrateCnnPointOffsets(const std::vector<AnnotatedImage>& images, FaceDetector& detector) {
+CnnPointOffsets calibrateCnnPointOffsets(const std::vector<AnnotatedImage>& images, FaceDetector& detector,
+                                         const CnnLandmarkOptions& options) {
   CnnPointOffsets c;
   c.offsets.assign(extendedFeaturePoints().size(), cv::Point2f(0, 0));
-  CnnLandmarkOptions o;
+  CnnLandmarkOptions o = options;
   o.applyOffsets = false;  // what the offsets correct
   forEachMatchedFace(images, detector, [&](const cv::Mat& bgr, const AnnotatedFace& f, const FaceCandidate& d) {
     const auto fp = cnnFeaturePoints(bgr, d, o);

@@ -12,6 +12,7 @@
 
 #include <opencv2/core.hpp>
 
+#include "core/detect/cnn_landmarks.h"
 #include "core/detect/dlib_landmarks_xml.h"
 #include "core/detect/face_detector.h"
 
@@ -31,8 +32,9 @@ struct CnnPointOffsets {
 };
 
 // The offsets from annotated faces: the network's points (without offsets) on each face the
-// detector finds, against the annotation. Throws DetectError if the network's model file is
-// missing or no annotated face is found.
-CnnPointOffsets calibrateCnnPointOffsets(const std::vector<AnnotatedImage>& images, FaceDetector& detector);
+// detector finds, against the annotation, run with `options` (their applyOffsets ignored).
+// Throws DetectError if the network's model file is missing or no annotated face is found.
+CnnPointOffsets calibrateCnnPointOffsets(const std::vector<AnnotatedImage>& images, FaceDetector& detector,
+                                         const CnnLandmarkOptions& options = {});
 
 }  // namespace fc

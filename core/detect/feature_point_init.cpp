@@ -89,6 +89,8 @@ FeaturePoints2D initFeaturePoints(const cv::Mat& image, const FaceCandidate& fac
   if (options.landmarks == LandmarkMethod::Cnn) {
     CnnLandmarkOptions co;
     co.mirror = options.cnnMirror, co.secondPass = options.cnnSecondPass;
+    co.levelEyes = options.cnnLevelEyes;
+    if (!options.cnnRelevel) co.relevelDegrees = 0;
     if (auto fp = cnnFeaturePoints(image, face, co)) return *fp;
   }
   const cv::Rect2f& box = face.box;

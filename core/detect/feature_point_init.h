@@ -50,6 +50,8 @@ struct FeatureInitOptions {
   LandmarkMethod landmarks = defaultLandmarkMethod();
   bool cnnMirror = true;      // landmark network: also the mirrored crop (confidence)
   bool cnnSecondPass = false;  // landmark network: re-crop on the first pass's points (2× the time)
+  bool cnnLevelEyes = true;   // landmark network: crop turned so the detector's eye keypoints are level
+  bool cnnRelevel = true;     // landmark network: a second pass levelled by its own eyes when the keypoints' turn was ≥ 10° off
   // Stage 2 with a detector that regresses keypoints (BlazeFace): the keypoint mean shape
   // (keypoint_shape.h) is fitted to them, and the eye cascade is not run.
   bool useKeypoints = true;
