@@ -129,6 +129,7 @@ TEST(DlibFaces, LandmarkNetworkMeetsTheAccuracyGoalsOnFrontalFaces) {
   FC_REQUIRE_FILE(test::dlibDir() / "testing_with_face_landmarks.xml");
   BlazeFaceDetector det;
   det.minFaceFraction = 0.06;
+  det.refineKeypoints = false;  // as facecloner detect runs it with the network (its keypoints level the crop)
   FeatureInitOptions cnn;
   cnn.landmarks = LandmarkMethod::Cnn;
   const auto ev = evaluateLandmarks(testingSet(), det, cnn);
@@ -139,16 +140,17 @@ TEST(DlibFaces, LandmarkNetworkMeetsTheAccuracyGoalsOnFrontalFaces) {
             << " (frontal " << ev.meanError(true) << ", worst " << ev.worstError(true) << "), without the mirror "
             << single.meanError() << " (frontal " << single.meanError(true) << ")\n";
   // The goals: ≤ 5 % mean and no point worse than 10 % on frontal faces. Measured
-  // 25/25, mean 3.4 % (frontal 3.1 %): the mean goal is met. The worst frontal point is
-  // 14.1 %: that goal is NOT met; its bound pins what is measured (the geometric stages: 23.8 %).
+  // 25/25, mean 3.2 % (frontal 2.9 %): the mean goal is met. The worst frontal point is
+  // 12.5 % (14.1 % before the crop was levelled on the eyes): that goal is NOT met; its bound
+  // pins what is measured plus 1 % (the geometric stages: 23.8 %).
   EXPECT_GE(ev.detectionRate(), 0.96);
   EXPECT_LT(ev.meanError(true), 0.05);
-  EXPECT_LT(ev.worstError(true), 0.17);
+  EXPECT_LT(ev.worstError(true), 0.135);
   EXPECT_LT(ev.meanError(), 0.05);
   for (const auto& f : ev.faces)
     if (f.detected)
       for (int k = 0; k < kMajorFeatureCount; ++k) EXPECT_TRUE(std::isfinite(f.pointError[k]));
-  // The mirrored second opinion must pay for its cost (measured 3.6 → 3.4 %).
+  // The mirrored second opinion must pay for its cost (measured 3.4 → 3.2 %).
   EXPECT_LT(ev.meanError(), single.meanError());
   // Confidence (mirror agreement) must mean something: confident points err less.
   const auto c = ev.errorByConfidence(0.5f);

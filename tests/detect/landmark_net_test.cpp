@@ -15,6 +15,7 @@
 
 #include <opencv2/imgproc.hpp>
 
+#include "core/detect/blazeface_decoding.h"
 #include "core/detect/blazeface_detector.h"
 #include "core/detect/cnn_landmarks.h"
 #include "core/detect/cnn_point_offsets.h"
@@ -133,6 +134,108 @@ TEST(LandmarkNet, EveryLayoutGivesTheSamePoints) {
     }
 }
 
+// The astronaut photo turned by `degrees` about its face centre, BlazeFace's face in it and
+// the network's 68 points; the same rotation maps upright image points into it.
+struct TurnedFace {
+  cv::Matx23d rotation;
+  std::vector<cv::Point2f> ibug;
+  double mirrorDisagreement = 0;  // mean over the 68 points, per eye distance
+};
+
+TurnedFace networkOnTurnedAstronaut(double degrees, bool levelEyes) {
+  const auto& a = astronaut();
+  const cv::Point2f centre(a.faceBox.x + a.faceBox.width / 2, a.faceBox.y + a.faceBox.height / 2);
+  TurnedFace t;
+  t.rotation = cv::Matx23d(cv::getRotationMatrix2D(centre, degrees, 1.0));
+  cv::Mat turned;
+  cv::warpAffine(a.bgr, turned, t.rotation, a.bgr.size(), cv::INTER_LINEAR, cv::BORDER_REPLICATE);
+  BlazeFaceDetector det;
+  det.refineKeypoints = false;  // as facecloner detect runs it with the network
+  const auto faces = det.detect(turned);
+  if (faces.empty()) return t;
+  CnnLandmarkOptions o;
+  o.levelEyes = levelEyes;
+  if (const auto lm = cnnLandmarks(turned, faces.front(), o)) {
+    t.ibug = lm->ibug;
+    for (float d : lm->disagreement) t.mirrorDisagreement += d / lm->disagreement.size();
+  }
+  return t;
+}
+
+// Mean distance over the 68 points between the turned photo's points and the upright
+// photo's points carried through the same rotation, per eye distance.
+double turnedDisagreement(const TurnedFace& t, const std::vector<cv::Point2f>& upright) {
+  double s = 0;
+  for (size_t i = 0; i < upright.size(); ++i) {
+    const cv::Point2f& p = upright[i];
+    const cv::Point2d expected(t.rotation(0, 0) * p.x + t.rotation(0, 1) * p.y + t.rotation(0, 2),
+                               t.rotation(1, 0) * p.x + t.rotation(1, 1) * p.y + t.rotation(1, 2));
+    s += cv::norm(cv::Point2d(t.ibug[i]) - expected);
+  }
+  return s / upright.size() / interOcularDistance(astronaut().feature);
+}
+
+TEST(LandmarkNet, LevellingTheEyesFollowsATurnedFace) {
+  const TurnedFace upright = networkOnTurnedAstronaut(0, true);
+  ASSERT_EQ(upright.ibug.size(), 68u);
+  for (const double degrees : {-25.0, 25.0}) {
+    const TurnedFace level = networkOnTurnedAstronaut(degrees, true), plain = networkOnTurnedAstronaut(degrees, false);
+    ASSERT_EQ(level.ibug.size(), 68u) << degrees;
+    ASSERT_EQ(plain.ibug.size(), 68u) << degrees;
+    const double eLevel = turnedDisagreement(level, upright.ibug), ePlain = turnedDisagreement(plain, upright.ibug);
+    std::cout << "astronaut turned " << degrees << " deg: 68 points against the upright ones / IOD, eyes levelled "
+              << eLevel << ", not levelled " << ePlain << "; plain vs mirrored " << level.mirrorDisagreement << " / "
+              << plain.mirrorDisagreement << "\n";
+    // Measured 1.1 % levelled against 1.6–1.7 % not, at ±25°: the points follow the turned
+    // face (a wrong inverse mapping or a turn the wrong way puts them a face width off).
+    EXPECT_LT(eLevel, 0.015) << degrees;
+    EXPECT_LT(eLevel, ePlain) << degrees;
+    // The mirrored crop is the levelled crop's mirror: the two still agree as upright (< 5 %).
+    EXPECT_LT(level.mirrorDisagreement, 0.05) << degrees;
+  }
+}
+
+TEST(LandmarkNet, EyeLineRollComesFromTheKeypointsOnly) {
+  FaceCandidate face;
+  face.box = cv::Rect2f(100, 100, 100, 100);
+  EXPECT_EQ(eyeLineRoll(face), 0.0);  // cascade / skin-PCA: no keypoints, no turn
+  face.keypoints.assign(kBfKeypointCount, cv::Point2f(150, 150));
+  face.keypoints[kBfRightEye] = {130, 130};  // the subject's right eye, on the image's left
+  face.keypoints[kBfLeftEye] = {170, 140};   // lower: the head leans to its left shoulder
+  EXPECT_NEAR(eyeLineRoll(face), std::atan2(10.0, 40.0), 1e-6);
+  // Without keypoints the crop is the axis-aligned one whatever levelEyes says.
+  const auto& a = astronaut();
+  FaceCandidate plain;
+  plain.box = a.faceBox;
+  CnnLandmarkOptions off;
+  off.levelEyes = false;
+  const auto on = cnnLandmarks(a.bgr, plain), without = cnnLandmarks(a.bgr, plain, off);
+  ASSERT_TRUE(on && without);
+  for (int i = 0; i < 68; ++i) EXPECT_LT(cv::norm(on->ibug[i] - without->ibug[i]), 1e-3) << i;
+}
+
+TEST(LandmarkNet, LevellingTheEyesPaysOnDlibTrainingFaces) {
+  // The choice of levelEyes (on by default) was made on these faces (docs/detection.md).
+  const auto xml = test::dlibDir() / "training_with_face_landmarks.xml";
+  FC_REQUIRE_FILE(xml);
+  BlazeFaceDetector det;
+  det.minFaceFraction = 0.06;
+  det.refineKeypoints = false;  // as facecloner detect runs it with the network
+  const auto images = readDlibLandmarksXml(xml);
+  FeatureInitOptions level, plain;
+  level.landmarks = plain.landmarks = LandmarkMethod::Cnn;
+  plain.cnnLevelEyes = false;
+  const auto el = evaluateLandmarks(images, det, level), ep = evaluateLandmarks(images, det, plain);
+  std::cout << "dlib training faces, 12-point error / IOD: eyes levelled " << el.meanError() << " (frontal "
+            << el.meanError(true) << ", worst " << el.worstError() << ", frontal " << el.worstError(true)
+            << "), not levelled " << ep.meanError() << " (frontal " << ep.meanError(true) << ", worst "
+            << ep.worstError() << ", frontal " << ep.worstError(true) << ")\n";
+  EXPECT_LT(el.meanError(), ep.meanError());
+  EXPECT_LE(el.meanError(true), ep.meanError(true));
+  EXPECT_LT(el.worstError(), ep.worstError());
+  EXPECT_LT(el.worstError(true), ep.worstError(true));
+}
+
 TEST(LandmarkNet, InitFeaturePointsUsesItByDefaultAndFollowsTheBox) {
   const auto& a = astronaut();
   const auto fp = initFeaturePoints(a.bgr, a.faceBox);
@@ -225,6 +328,7 @@ TEST(CnnPointOffsets, TrainingReproducesTheShippedFile) {
   FC_REQUIRE_FILE(xml);
   BlazeFaceDetector det;
   det.minFaceFraction = 0.06;
+  det.refineKeypoints = false;  // as train calibrates: the keypoints that level the crop at run time
   const CnnPointOffsets fresh = calibrateCnnPointOffsets(readDlibLandmarksXml(xml), det);
   const CnnPointOffsets* shipped = CnnPointOffsets::current();
   ASSERT_NE(shipped, nullptr);
