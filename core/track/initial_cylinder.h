@@ -54,17 +54,17 @@ inline constexpr double kCylinderCentreBelowEyesPerEyeMouth = 0.235;
 inline constexpr double kCylinderHeightPerEyeMouth = 2.31;
 
 // The same cylinder in the landmark network's points (eye-corner midpoints, mouth-corner
-// midpoint; the default detector's box, un-re-framed): on that frame the network gives an eye
-// distance of 86.1 px and an eye-to-mouth distance of 77.2 px (its mouth corners sit higher
-// than BlazeFace's mouth keypoint), so the re-framed keypoints' cylinder (156 × 208 px, centre
-// 20.7 px below the eyes) is 1.81 eye distances wide, centred 0.269 eye-to-mouth below the
-// eyes and 2.69 eye-to-mouth high. Its centre is on the eyes-to-mouth midline at the centre's
-// height (0.269 of the way to the mouth: 0.8 px left of the keypoints' there). On the VTK
-// harness (docs/head-pose.md) the sum of the nine cases' mean rotation errors is 10.34° against
-// the keypoints' 10.38°; the midline's midpoint (the keypoints' rule) gave 12.2°, the eyes'
-// midpoint 11.0°: the tracker is that sensitive to a pixel of start.
+// midpoint; the default detector's box, un-re-framed, the crop levelled on its eye keypoints):
+// on that frame the network gives an eye distance of 86.35 px and an eye-to-mouth distance of
+// 76.4 px (its mouth corners sit higher than BlazeFace's mouth keypoint), so the re-framed
+// keypoints' cylinder (156 × 208 px, centre 19.9 px below the network's eyes) is 1.81 eye
+// distances wide, centred 0.261 eye-to-mouth below the eyes and 2.72 eye-to-mouth high. Its
+// centre is on the eyes-to-mouth midline at the centre's height (0.261 of the way to the
+// mouth). The tracker is sensitive to a pixel of start: on the VTK harness (docs/head-pose.md)
+// the midline's midpoint instead (the keypoints' rule, 2 px further left here) gave 12.2° summed
+// over the nine cases' mean rotation errors against 10.3–10.4°, the eyes' midpoint 11.0°.
 inline constexpr double kCylinderWidthPerEyeCornerDistance = 1.81;
-inline constexpr double kCylinderCentreBelowEyesPerEyeCornerMouth = 0.269;
-inline constexpr double kCylinderHeightPerEyeCornerMouth = 2.69;
+inline constexpr double kCylinderCentreBelowEyesPerEyeCornerMouth = 0.261;
+inline constexpr double kCylinderHeightPerEyeCornerMouth = 2.72;
 
 }  // namespace fc
