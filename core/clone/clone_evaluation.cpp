@@ -1,5 +1,7 @@
 #include "core/clone/clone_evaluation.h"
 
+#include "core/detect/feature_point_init.h"
+
 #include "core/clone/synthetic_frame_source.h"
 #include "core/features/feature_points.h"
 #include "core/track/cylinder_head_tracker.h"
@@ -79,7 +81,9 @@ FaceInitialiser truthInitialiser(const SyntheticHead& head, const Rig& rig, cons
   for (const auto& c : rig.correspondences)
     pts[size_t(c.feature)] = cv::Point2f(float(p(c.vertex, 0)), float(p(c.vertex, 1)));
   const Eigen::Vector2d lo = p.colwise().minCoeff(), hi = p.colwise().maxCoeff();
-  FaceInit init{cv::Rect(cv::Point(int(lo.x()), int(lo.y())), cv::Point(int(hi.x()), int(hi.y()))), pts, std::nullopt};
+  FaceInit init;
+  init.box = cv::Rect(cv::Point(int(lo.x()), int(lo.y())), cv::Point(int(hi.x()), int(hi.y())));
+  init.points = pts;
   return [init](const cv::Mat&) { return std::optional<FaceInit>(init); };
 }
 
@@ -123,6 +127,9 @@ EvaluationResult evaluateCloning(SyntheticRenderer& renderer, const Rig& rig, co
       if (!i || faces.empty()) return std::nullopt;
       i->box = cv::Rect(faces.front().box) & cv::Rect(0, 0, bgr.cols, bgr.rows);
       i->candidate = faces.front();
+      // The cylinder from the detector's feature points, as `facecloner clone` places it
+      // (the feature stage still starts from the truth).
+      i->cylinderPoints = initFeaturePoints(bgr, faces.front()).points;
       return i;
     };
   }

@@ -101,7 +101,11 @@ bool FaceAnalyser::start(const SourceFrame& frame, Analysis& a) {
     // keypoints, else its box: initial_cylinder.h), so neither the detector's framing nor
     // its keypoints' jitter moves the start.
     const TrackResult r = init->candidate
-                              ? tracker_->initialise(frame.image, initialCylinder(*init->candidate, init->points, cam))
+                              ? tracker_->initialise(frame.image,
+                                                     initialCylinder(*init->candidate,
+                                                                     init->cylinderPoints.empty() ? init->points
+                                                                                                  : init->cylinderPoints,
+                                                                     cam))
                               : tracker_->initialise(frame.image, init->box);
     neutralPose_ = r.pose;
     cylinder = tracker_->cylinder();

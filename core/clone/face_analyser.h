@@ -30,6 +30,10 @@ struct FaceInit {
   cv::Rect box;
   std::vector<cv::Point2f> points;
   std::optional<FaceCandidate> candidate;
+  // The points the start cylinder is placed from when not `points` (same order): e.g. the
+  // landmark network's, where `points` are known ones (ground-truth runs start the tracker as
+  // the product does, from the detector's points, and the feature stage from the truth).
+  std::vector<cv::Point2f> cylinderPoints;
 };
 using FaceInitialiser = std::function<std::optional<FaceInit>(const cv::Mat& bgr)>;
 using TrackerFactory = std::function<std::unique_ptr<HeadTracker>(const PinholeCamera&)>;
