@@ -1,8 +1,8 @@
 #pragma once
 // BlazeFace (MediaPipe's short-range face detector, the "front" 128×128 model) run through
 // OpenCV DNN, behind the FaceDetector interface. Besides the box it gives 6 keypoints
-// (eyes, nose tip, mouth centre, ear tragions) that initFeaturePoints uses to align the
-// mean shape (feature_point_init.h).
+// (eyes, nose tip, mouth centre, ear tragions): the landmark network levels its crop on the
+// eyes' line, the geometric stages align the mean shape to them (feature_point_init.h).
 //
 // The model sees faces that fill a good part of its 128-px input, so small faces are found
 // by running it on overlapping square windows of a few sizes (a coarse pyramid) down to `minFaceFraction` of the image.
@@ -44,8 +44,10 @@ class BlazeFaceDetector : public FaceDetector {
   // Re-run the model once per face found, on a window framing that face at the model's best
   // scale, for its keypoints (one more forward pass per face). Only the geometric feature
   // points need keypoints that steady (LandmarkMethod::Geometric; `facecloner detect
-  // --landmarks geometric` turns it on); the landmark network (the default) and the head
-  // tracker's starting cylinder, placed from the network's points, do not use them.
+  // --landmarks geometric` turns it on). The landmark network (the default) takes only the
+  // eye line's angle from them, to level its crop, and does no better with re-framed ones
+  // (dlib training faces 4.2 / 3.5 % both ways); the head tracker's starting cylinder is
+  // placed from the network's points (core/track/initial_cylinder.h).
   bool refineKeypoints = false;
 
   // Re-detection near a face known from the previous frames (the tracker's last box, in
