@@ -24,15 +24,19 @@ namespace {
 // benchmark below makes its own detector or net; one call before the timed loop keeps that
 // set-up out of the figures (at --benchmark_min_time=0.5 it added 2–5 ms to each).
 
+// The astronaut photo scaled to `rows` × `rows` on a grey 4:3 canvas `rows` high.
+cv::Mat astronautFrame(int rows) {
+  const cv::Mat photo = cv::imread(std::string(FC_SOURCE_RESOURCE_DIR) + "/avatars/astronaut_face/astronaut.png");
+  if (photo.empty()) throw std::runtime_error("astronaut.png not found");
+  const int cols = rows * 4 / 3;
+  cv::Mat scaled, canvas(rows, cols, CV_8UC3, cv::Scalar(128, 128, 128));
+  cv::resize(photo, scaled, cv::Size(rows, rows), 0, 0, rows < photo.rows ? cv::INTER_AREA : cv::INTER_LINEAR);
+  scaled.copyTo(canvas(cv::Rect((cols - rows) / 2, 0, rows, rows)));
+  return canvas;
+}
+
 const cv::Mat& frame640x480() {
-  static const cv::Mat f = [] {
-    const cv::Mat photo = cv::imread(std::string(FC_SOURCE_RESOURCE_DIR) + "/avatars/astronaut_face/astronaut.png");
-    if (photo.empty()) throw std::runtime_error("astronaut.png not found");
-    cv::Mat scaled, canvas(480, 640, CV_8UC3, cv::Scalar(128, 128, 128));
-    cv::resize(photo, scaled, cv::Size(480, 480), 0, 0, cv::INTER_AREA);
-    scaled.copyTo(canvas(cv::Rect(80, 0, 480, 480)));
-    return canvas;
-  }();
+  static const cv::Mat f = astronautFrame(480);
   return f;
 }
 
@@ -154,6 +158,22 @@ void BM_InitFeaturePointsCnn(benchmark::State& state) {
   for (auto _ : state) benchmark::DoNotOptimize(fc::initFeaturePoints(frame640x480(), *face, o));
 }
 BENCHMARK(BM_InitFeaturePointsCnn)->Args({1, 1})->Args({0, 1})->Args({1, 0})->Args({0, 0})->Unit(benchmark::kMillisecond);
+
+// The network's points (with its mirror) by frame size: argument = frame height (4:3, the face
+// scaling with it: box ≈ 90 px at 480 rows, ≈ 270 px at 1440, where the crop is first reduced
+// by area averaging).
+void BM_InitFeaturePointsCnnByFrameSize(benchmark::State& state) {
+  const cv::Mat frame = astronautFrame(int(state.range(0)));
+  const auto faces = fc::BlazeFaceDetector().detect(frame);
+  if (faces.empty()) {
+    state.SkipWithError("no face");
+    return;
+  }
+  benchmark::DoNotOptimize(fc::initFeaturePoints(frame, faces.front()));  // warm-up: see kWarmUp
+  for (auto _ : state) benchmark::DoNotOptimize(fc::initFeaturePoints(frame, faces.front()));
+  state.counters["box"] = faces.front().box.width;
+}
+BENCHMARK(BM_InitFeaturePointsCnnByFrameSize)->Arg(480)->Arg(960)->Arg(1440)->Unit(benchmark::kMillisecond);
 
 // The headline figure: what the tracker pays to (re)start: a detector + feature points.
 // Argument: a row of kStartSettings (0 = the library defaults, as the tracker runs them).

@@ -274,34 +274,61 @@ std::pair<std::vector<cv::Point2f>, std::vector<cv::Point2f>> LandmarkNet68::run
   return {std::move(both[0]), std::move(both[1])};
 }
 
-cv::Mat LandmarkNet68::patch(const cv::Mat& image, const cv::Rect2f& crop, double roll, bool mirror) {
+LandmarkNet68::PatchSource LandmarkNet68::patchSource(const cv::Mat& image, const cv::Rect2f& crop, double roll) {
   CV_Assert(!image.empty() && image.depth() == CV_8U && crop.width > 0);
-  // One warp crops, turns, scales and pads (black outside the image); mirrored, the input's
-  // x runs right to left, so the mirror is that of the levelled crop.
-  const double k = kInput / double(crop.width);
-  cv::Matx23d a = imageToInput(crop, roll);
-  if (mirror) a(0, 0) = -a(0, 0), a(0, 1) = -a(0, 1), a(0, 2) = kInput - a(0, 2);
-  cv::Mat src = image;
-  if (image.channels() == 1) cv::cvtColor(image, src, cv::COLOR_GRAY2BGR);
-  else if (image.channels() == 4) cv::cvtColor(image, src, cv::COLOR_BGRA2BGR);
+  PatchSource out;
+  out.toInput = imageToInput(crop, roll);
+  // Only the part of the image the turned crop can sample (its bounding box + 2 px for the
+  // bilinear taps and the area averaging) is converted and reduced: the whole frame was, once
+  // per crop — at 1920×1440 with a 310-px face 38 ms for the plain + mirrored pair against
+  // 6 ms at 640×480 (fc_detect_bench BM_InitFeaturePointsCnnByFrameSize).
+  const double half = 0.5 * crop.width * (std::abs(std::cos(roll)) + std::abs(std::sin(roll))) + 2;
+  const double cx = crop.x + crop.width / 2.0, cy = crop.y + crop.height / 2.0;
+  const cv::Rect reach(cv::Point(int(std::floor(cx - half)), int(std::floor(cy - half))),
+                       cv::Point(int(std::ceil(cx + half)) + 1, int(std::ceil(cy + half)) + 1));
+  const cv::Rect roi = reach & cv::Rect(0, 0, image.cols, image.rows);
+  if (roi.empty()) {  // the crop lies wholly outside: an all-black input, as face-api.js pads
+    out.pixels = cv::Mat(1, 1, CV_8UC3, cv::Scalar::all(0));
+    out.toInput = cv::Matx23d(0, 0, -1e6, 0, 0, -1e6);
+    return out;
+  }
+  // ROI pixel (x, y) is image pixel (x + roi.x, y + roi.y).
+  cv::Matx23d& a = out.toInput;
+  a(0, 2) += a(0, 0) * roi.x + a(0, 1) * roi.y;
+  a(1, 2) += a(1, 0) * roi.x + a(1, 1) * roi.y;
+  const cv::Mat part = image(roi);
+  if (image.channels() == 1) cv::cvtColor(part, out.pixels, cv::COLOR_GRAY2BGR);
+  else if (image.channels() == 4) cv::cvtColor(part, out.pixels, cv::COLOR_BGRA2BGR);
+  else out.pixels = part;
   // Large faces are reduced with area averaging first: bilinear sampling alone aliases
   // when a face is several times larger than the 112-px input.
+  const double k = kInput / double(crop.width);
   if (k < 0.5) {
     cv::Mat small;
     const double pre = 2 * k;  // leaves a ×0.5 bilinear step, which does not alias
-    cv::resize(src, small, cv::Size(), pre, pre, cv::INTER_AREA);
-    src = small;
+    cv::resize(out.pixels, small, cv::Size(), pre, pre, cv::INTER_AREA);
+    out.pixels = small;
     a = cv::Matx23d(a(0, 0) / pre, a(0, 1) / pre, a(0, 2), a(1, 0) / pre, a(1, 1) / pre, a(1, 2));
   }
+  return out;
+}
+
+cv::Mat LandmarkNet68::patch(const PatchSource& source, bool mirror) {
+  // One warp crops, turns, scales and pads (black outside the image); mirrored, the input's
+  // x runs right to left, so the mirror is that of the levelled crop.
+  cv::Matx23d a = source.toInput;
+  if (mirror) a(0, 0) = -a(0, 0), a(0, 1) = -a(0, 1), a(0, 2) = kInput - a(0, 2);
   cv::Mat out;
-  cv::warpAffine(src, out, a, cv::Size(kInput, kInput), cv::INTER_LINEAR, cv::BORDER_CONSTANT, cv::Scalar::all(0));
+  cv::warpAffine(source.pixels, out, a, cv::Size(kInput, kInput), cv::INTER_LINEAR, cv::BORDER_CONSTANT,
+                 cv::Scalar::all(0));
   return out;
 }
 
 std::vector<std::vector<cv::Point2f>> LandmarkNet68::forward(const cv::Mat& image, const cv::Rect2f& crop,
                                                              double roll, const std::vector<bool>& mirrors) {
+  const PatchSource source = patchSource(image, crop, roll);  // shared by the plain and mirrored crop
   std::vector<cv::Mat> patches;
-  for (bool m : mirrors) patches.push_back(patch(image, crop, roll, m));
+  for (bool m : mirrors) patches.push_back(patch(source, m));
   // face-api.js: RGB, minus its mean RGB, over 255. blobFromImages subtracts the mean given in
   // the swapped (R, G, B) order, then scales. Several crops go through as one batch: the
   // small late layers (7×7, 14×14) use the cores better that way.

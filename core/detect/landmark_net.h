@@ -63,7 +63,14 @@ class LandmarkNet68 {
   static bool available();
 
  private:
-  static cv::Mat patch(const cv::Mat& bgr, const cv::Rect2f& crop, double roll, bool mirror);
+  // The pixels a crop is warped from (the part of the image it reaches, as BGR, reduced for a
+  // large face) and the affine map from them to input pixels (un-mirrored).
+  struct PatchSource {
+    cv::Mat pixels;
+    cv::Matx23d toInput;
+  };
+  static PatchSource patchSource(const cv::Mat& bgr, const cv::Rect2f& crop, double roll);
+  static cv::Mat patch(const PatchSource& source, bool mirror);
   std::vector<std::vector<cv::Point2f>> forward(const cv::Mat& bgr, const cv::Rect2f& crop, double roll,
                                                 const std::vector<bool>& mirrors);
   cv::dnn::Net net_;

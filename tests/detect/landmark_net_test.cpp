@@ -256,6 +256,35 @@ TEST(LandmarkNet, InitFeaturePointsUsesItByDefaultAndFollowsTheBox) {
   EXPECT_THROW(initFeaturePoints(cv::Mat(), a.faceBox), std::invalid_argument);
 }
 
+TEST(LandmarkNet, ALargeFaceGivesThePointsOfItsSmallerCopy) {
+  // A face several times the 112-px input is area-reduced first, from the part of the image
+  // the crop reaches only (not the whole frame, once per crop): the same face at 3× the size
+  // must give the same points, scaled. Measured: within 0.8 % of the eye distance of the 1x
+  // face's; 3.6 % against the annotation (1x: 3.5 %); an ROI origin 5 px off gives 5.9 %.
+  const auto& a = astronaut();
+  cv::Mat large;
+  cv::resize(a.bgr, large, cv::Size(), 3, 3, cv::INTER_LINEAR);
+  const cv::Rect2f box3(a.faceBox.x * 3, a.faceBox.y * 3, a.faceBox.width * 3, a.faceBox.height * 3);
+  ASSERT_GT(box3.width, 2 * LandmarkNet68::kInput) << "the reduction path";
+  const auto small = initFeaturePoints(a.bgr, a.faceBox), big = initFeaturePoints(large, box3);
+  double worst = 0;
+  std::vector<cv::Point2f> bigScaled;
+  for (size_t i = 0; i < small.points.size(); ++i) {
+    bigScaled.push_back(big.points[i] / 3.f);
+    worst = std::max(worst, cv::norm(bigScaled[i] - small.points[i]));
+  }
+  const double iod = interOcularDistance(a.feature);
+  const double errSmall = meanMajorError(small.points, a.feature), errBig = meanMajorError(bigScaled, a.feature);
+  std::cout << "3x face: worst point " << worst / iod * 100 << " % IOD from the 1x face's; against the annotation "
+            << errBig * 100 << " % (1x: " << errSmall * 100 << " %)\n";
+  EXPECT_LT(worst / iod, 0.03);
+  EXPECT_LT(errBig, errSmall + 0.01);
+  // And a large face at the image's edge, half its crop outside: still a face's points.
+  const cv::Mat edge = large(cv::Rect(int(box3.x + box3.width / 2), 0, large.cols - int(box3.x + box3.width / 2), large.rows)).clone();
+  const auto half = initFeaturePoints(edge, box3 - cv::Point2f(box3.x + box3.width / 2, 0));
+  for (const auto& p : half.points) EXPECT_TRUE(std::isfinite(p.x) && std::isfinite(p.y));
+}
+
 TEST(LandmarkNet, FallsBackToTheGeometricStagesWithoutItsModel) {
   // A resource folder with everything but the network. The network is loaded once per
   // thread, so the check runs in a fresh thread.
