@@ -219,8 +219,14 @@ std::string offProblem(std::istream& in, Bytes fileBytes) {
     return "declares " + std::to_string(nv) + " vertices and " + std::to_string(nf) + " faces in " +
            std::to_string(fileBytes) + " bytes";
   if (binary) {
-    // Colour layouts of binary OFF vary; without them a vertex is xyz [+ normal] [+ uv] floats.
-    if (magic.find('C') != std::string::npos || magic.find('4') != std::string::npos || magic[0] == 'n') return {};
+    // Without colours, homogeneous or n-D coordinates a vertex is xyz [+ normal] [+ uv] floats.
+    // With them the record size depends on how the writer stored the colour, so the face
+    // records cannot be found and checked before OpenMesh reads them — and it trusts their
+    // corner counts (a COFF BINARY face declaring 1.2 billion corners: a 1 GiB allocation,
+    // found by fuzz_mesh_off). Such files are refused rather than read unchecked.
+    if (magic.find('C') != std::string::npos || magic.find('4') != std::string::npos || magic[0] == 'n')
+      return "binary OFF with vertex colours or 4-D / n-D vertices (" + magic +
+             ") is not supported; save it as text OFF, PLY or OBJ";
     const int vertexBytes = 12 + (magic.find('N') != std::string::npos ? 12 : 0) +
                             (magic.compare(0, 2, "ST") == 0 ? 8 : 0);
     Bytes pos = Bytes(std::max<std::streamoff>(0, in.tellg())) + Bytes(nv) * Bytes(vertexBytes);

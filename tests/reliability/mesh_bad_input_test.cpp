@@ -149,6 +149,23 @@ TEST(MeshBadInput, HandWrittenTextCases) {
   }
 }
 
+TEST(MeshBadInput, BinaryOffWithColoursIsRefusedWithAReason) {
+  // Its record sizes cannot be checked before OpenMesh reads them (check_mesh_file.cpp).
+  ScratchDir dir;
+  std::string off = "COFF BINARY\n";
+  const std::int32_t counts[] = {3, 1, 0};
+  off.append(reinterpret_cast<const char*>(counts), sizeof counts);
+  off += std::string(3 * 16, '\0');
+  const auto p = dir.write("colours_binary.off", off);
+  try {
+    loadAvatarMesh(p);
+    FAIL() << "loaded";
+  } catch (const MeshError& e) {
+    EXPECT_EQ(e.code(), MeshErrorCode::ReadFailed);
+    EXPECT_NE(std::string(e.what()).find("save it as text OFF, PLY or OBJ"), std::string::npos) << e.what();
+  }
+}
+
 TEST(MeshBadInput, BinaryStlCountLargerThanFile) {
   ScratchDir dir;
   std::string stl(80, ' ');
