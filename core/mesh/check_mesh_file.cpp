@@ -205,8 +205,13 @@ std::string offProblem(std::istream& in, Bytes fileBytes) {
     // keyword's line; counts there would leave its counters unset (found by fuzz_mesh_off).
     if (!binaryWord.empty() && binaryWord[0] != '#') return "text after the OFF keyword on its line";
     std::string rest;
-    while (trimmed(rest).empty() || rest[0] == '#') {
+    for (std::size_t first = std::string::npos; first == std::string::npos;) {
       if (!std::getline(in, rest)) return "no vertex and face counts";
+      first = rest.find_first_not_of(" \t\r");
+      // OpenMesh's text reader does not skip a comment there: it loops on it for ever (found
+      // by fuzz_mesh_off: "OFF\n# 4 6\n…" hung; blank lines are fine).
+      if (first != std::string::npos && rest[first] == '#')
+        return "a comment line before the vertex and face counts (not readable)";
     }
     // Exactly "nV nF nE": OpenMesh reads three numbers from the stream wherever they are, so
     // a short count line makes it take a coordinate as a count (found by fuzz_mesh_off).

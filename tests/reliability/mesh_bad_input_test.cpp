@@ -127,6 +127,8 @@ TEST(MeshBadInput, HandWrittenTextCases) {
       {"header_only.off", "OFF\n", MeshErrorCode::ReadFailed},
       {"counts_on_keyword_line.off", "OFF 0 0 5 2 ", MeshErrorCode::ReadFailed},
       {"short_count_line.off", "OFF\n0 1\n0 -3\n\n3 1 2 4\n", MeshErrorCode::ReadFailed},
+      {"comment_before_counts.off", "OFF\n# 3 1\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n", MeshErrorCode::ReadFailed},
+      {"indented_comment_before_counts.off", "OFF\n  # c\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n", MeshErrorCode::ReadFailed},
       {"counts_lie.off", "OFF\n4000000000 1 0\n0 0 0\n", MeshErrorCode::ReadFailed},
       {"no_faces.off", "OFF\n3 0 0\n0 0 0\n1 0 0\n0 1 0\n", MeshErrorCode::NoFaces},
       {"face_corners_lie.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n2000000000 0 1 2\n", MeshErrorCode::ReadFailed},
