@@ -2,7 +2,10 @@
 
 #include "core/mesh/check_om_file.h"
 
+#include <cctype>
+#include <cmath>
 #include <cstdint>
+#include <cstdlib>
 #include <cstring>
 #include <fstream>
 #include <sstream>
@@ -177,6 +180,35 @@ std::string plyProblem(std::istream& in, Bytes fileBytes) {
   return {};
 }
 
+// A text OFF record: whitespace-separated numbers only, at least `minNumbers` of them; the
+// first `integers` must be whole numbers in [0, below) (a face's corner count is checked by
+// the caller). OpenMesh's text reader pulls numbers from the stream wherever they are, so one
+// stray byte or a short line shifts every later read (a face "count" taken from a coordinate:
+// a 1 GiB allocation, found by fuzz_mesh_off).
+bool numbersOnly(const std::string& line, std::size_t minNumbers, std::size_t integers, long long below,
+                 std::vector<long long>* ints = nullptr) {
+  std::istringstream ls(line);
+  std::string tok;
+  std::size_t n = 0;
+  while (ls >> tok) {
+    // Decimal numbers, and "nan"/"inf" (the loader names those itself: NonFiniteCoordinates).
+    std::string word = tok.substr(tok[0] == '-' || tok[0] == '+' ? 1 : 0);
+    for (char& c : word) c = char(std::tolower(static_cast<unsigned char>(c)));
+    const bool nonFinite = word == "nan" || word == "inf" || word == "infinity";
+    for (unsigned char c : tok)
+      if (!nonFinite && !(std::isdigit(c) || c == '+' || c == '-' || c == '.' || c == 'e' || c == 'E')) return false;
+    char* end = nullptr;
+    const double v = std::strtod(tok.c_str(), &end);
+    if (end != tok.c_str() + tok.size()) return false;
+    if (n < integers) {
+      if (v != std::floor(v) || v < 0 || v >= double(below)) return false;
+      if (ints) ints->push_back((long long)v);
+    }
+    ++n;
+  }
+  return n >= minNumbers;
+}
+
 // OFF: "[ST][C][N][4][n]OFF [BINARY]", then vertex, face and edge counts.
 std::string offProblem(std::istream& in, Bytes fileBytes) {
   std::string line;
@@ -248,11 +280,14 @@ std::string offProblem(std::istream& in, Bytes fileBytes) {
     }
     return {};
   }
-  // ASCII: skip the vertex lines, then every face line must hold the corners it declares.
+  // ASCII: every vertex line holds numbers only (at least x y z), then every face line holds
+  // its corner count and that many vertex indices (then numbers only, e.g. a colour).
   for (long long v = 0; v < nv;) {
     if (!std::getline(in, line)) return "vertices are cut off";
     line = trimmed(line);
-    if (!line.empty() && line[0] != '#') ++v;
+    if (line.empty() || line[0] == '#') continue;
+    if (!numbersOnly(line, 3, 0, 0)) return "vertex " + std::to_string(v) + " is not three or more numbers";
+    ++v;
   }
   for (long long f = 0; f < nf;) {
     if (!std::getline(in, line)) return "faces are cut off (" + std::to_string(f) + " of " + std::to_string(nf) + ")";
@@ -265,6 +300,8 @@ std::string offProblem(std::istream& in, Bytes fileBytes) {
     long long tokens = 0;
     while (fs >> tok) ++tokens;
     if (corners < 0 || corners > tokens) return "face " + std::to_string(f) + " declares " + std::to_string(corners) + " corners";
+    if (!numbersOnly(line, std::size_t(corners) + 1, std::size_t(corners) + 1, std::max(nv, corners + 1)))
+      return "face " + std::to_string(f) + " is not a corner count and that many vertex indices";
     ++f;
   }
   return {};
