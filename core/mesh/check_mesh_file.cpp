@@ -185,8 +185,7 @@ std::string plyProblem(std::istream& in, Bytes fileBytes) {
 // the caller). OpenMesh's text reader pulls numbers from the stream wherever they are, so one
 // stray byte or a short line shifts every later read (a face "count" taken from a coordinate:
 // a 1 GiB allocation, found by fuzz_mesh_off).
-bool numbersOnly(const std::string& line, std::size_t minNumbers, std::size_t integers, long long below,
-                 std::vector<long long>* ints = nullptr) {
+bool numbersOnly(const std::string& line, std::size_t minNumbers, std::size_t integers, long long below) {
   std::istringstream ls(line);
   std::string tok;
   std::size_t n = 0;
@@ -200,10 +199,7 @@ bool numbersOnly(const std::string& line, std::size_t minNumbers, std::size_t in
     char* end = nullptr;
     const double v = std::strtod(tok.c_str(), &end);
     if (end != tok.c_str() + tok.size()) return false;
-    if (n < integers) {
-      if (v != std::floor(v) || v < 0 || v >= double(below)) return false;
-      if (ints) ints->push_back((long long)v);
-    }
+    if (n < integers && (v != std::floor(v) || v < 0 || v >= double(below))) return false;
     ++n;
   }
   return n >= minNumbers;
