@@ -2,11 +2,12 @@
 
 # --- facecloner (CLI): every app/cli/cmd_*.cpp is a sub-command that registers itself.
 file(GLOB FC_CLI_COMMAND_FILES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/cmd_*.cpp)
-# cmd_<module>.cpp is built only when its core module is (see FC_CORE_MODULES).
+# cmd_<module>.cpp and cmd_<module>_<more>.cpp are built only when that core module is (see
+# FC_CORE_MODULES).
 set(FC_CLI_COMMANDS "")
 foreach(f ${FC_CLI_COMMAND_FILES})
   get_filename_component(n ${f} NAME_WE)
-  string(REPLACE "cmd_" "" n ${n})
+  string(REGEX REPLACE "^cmd_([a-z]+).*$" "\\1" n ${n})
   if(NOT n IN_LIST FC_ALL_CORE_MODULES OR TARGET fc_${n})
     list(APPEND FC_CLI_COMMANDS ${f})
   endif()

@@ -9,5 +9,9 @@ fc_core_module(synth
   occluder.cpp
   scripted_scene.cpp
   sequence_writer.cpp
-  feature_vertices.cpp)
+  feature_vertices.cpp
+  raster_synthetic_renderer.cpp
+  face_population.cpp
+  face_variation.cpp)
 target_link_libraries(fc_synth PUBLIC fc_mesh fc_pose fc_features opencv_core opencv_imgproc opencv_imgcodecs opencv_videoio PRIVATE nlohmann_json::nlohmann_json)
+target_compile_definitions(fc_synth PRIVATE FC_SOURCE_POPULATION_DIR="${PROJECT_SOURCE_DIR}/tests/data/population")

@@ -110,7 +110,8 @@ MotionScript MotionScript::resampled(int frameCount) const {
 
 const std::vector<std::string>& MotionScript::builtinNames() {
   static const std::vector<std::string> names{"translation", "yaw",      "pitch",    "roll", "depth",
-                                              "combined",    "lighting", "occluder", "drift"};
+                                              "combined",    "lighting", "occluder", "drift",
+                                              "yaw60",       "shake_fast", "occluder70"};
   return names;
 }
 
@@ -147,6 +148,20 @@ MotionScript MotionScript::builtin(const std::string& name) {
             {key(0, 0, 0, 0), key(200, 25, 10, 0, 30, 0, 0), key(400, -25, -10, 10, -30, 0, 60),
              key(600, 15, -15, -10, 0, 20, 0), key(800, -10, 10, 5, 0, 0, -40), key(999, 0, 0, 0)},
             1000};
+  // Issue 16's harder cases.
+  if (name == "yaw60") return {name, {key(0, 0, 0, 0), key(45, 60, 0, 0), key(135, -60, 0, 0), key(179, 0, 0, 0)}, 180};
+  if (name == "shake_fast") {  // head shakes ±25° in 8 frames a swing: ≥ 150°/s on average at 30 fps
+    std::vector<MotionKey> k{key(0, 0, 0, 0), key(10, 0, 0, 0)};
+    for (int i = 0; i < 6; ++i) k.push_back(key(18 + 8 * i, i % 2 ? -25 : 25, 0, 0));
+    k.push_back(key(70, 0, 0, 0));
+    k.push_back(key(89, 0, 0, 0));
+    return {name, k, 90};
+  }
+  if (name == "occluder70")  // a hand near the camera hides 75% of the face for a second (30 frames)
+    return {name,
+            {key(0, 0, 0, 0), key(15, 5, 0, 0), withOccluder(key(30, 5, 0, 0), 0.75), withOccluder(key(60, 5, 0, 0), 0.75),
+             key(70, 0, 0, 0), key(99, 0, 0, 0)},
+            100};
   throw MotionScriptError("unknown motion '" + name + "'");
 }
 

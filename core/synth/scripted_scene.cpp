@@ -32,7 +32,11 @@ SynthFrame ScriptedScene::frame(int index, const Positions* deformed) const {
     const cv::Mat face = renderer_.head().silhouette(deformed, f.pose, scene.camera);
     // Hand size in pixels at the head's depth, so it scales with the face.
     const double z = f.pose.translation.z();
-    const cv::Size2d hand(scene.camera.fx * kHandWidthMm / z, scene.camera.fy * kHandHeightMm / z);
+    // A hand that hides most of the face is held nearer the camera than the head, so it looks
+    // larger: above 45 % it is drawn at twice the head-depth size (one hand cannot cover 70 %
+    // of a face at the face's own depth).
+    const double near = f.channels.occluder > 0.45 ? 2.0 : 1.0;
+    const cv::Size2d hand(near * scene.camera.fx * kHandWidthMm / z, near * scene.camera.fy * kHandHeightMm / z);
     f.occluder = placeOccluder(face, hand, f.channels.occluder);
     f.occludedFraction = occludedFraction(face, f.occluder);
     drawOccluder(f.image, f.occluder);

@@ -28,6 +28,7 @@ class ScriptedScene {
   ScriptedScene(SyntheticRenderer& renderer, MotionScript script, SceneOptions base, std::uint64_t seed = 1);
 
   const MotionScript& script() const { return script_; }
+  SyntheticRenderer& renderer() const { return renderer_; }
   const SceneOptions& baseScene() const { return base_; }
   HeadPose startPose() const { return start_; }
   int frameCount() const { return script_.frameCount(); }

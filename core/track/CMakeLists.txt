@@ -15,7 +15,9 @@ fc_core_module(track
   synthetic_face_sequence.cpp
   pose_accuracy.cpp
   synthetic_evaluation.cpp
-  frontal_face_warp.cpp)
+  frontal_face_warp.cpp
+  landmark_check.cpp
+  landmark_pose.cpp)
 # fc_detect for FaceCandidate (initial_cylinder.h: the start from any detector's face).
 target_link_libraries(fc_track PUBLIC fc_pose fc_mesh fc_detect Eigen3::Eigen
   opencv_core opencv_imgproc opencv_imgcodecs opencv_video opencv_calib3d)

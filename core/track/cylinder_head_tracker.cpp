@@ -42,6 +42,10 @@ TrackResult CylinderHeadTracker::initialise(const cv::Mat& frame, const Cylinder
   lost_ = false;
   initialised_ = true;
   updates_ = rollbacks_ = 0;
+  checkState_ = check_.measurePose ? startLandmarkCheck(check_, frame, cylinder_, pose_, camera_) : LandmarkCheckState{};
+  sinceCheck_ = 0;
+  verifiedPose_ = pose_;
+  verifiedTemplate_ = current_;
   TrackResult first;
   first.pose = pose_;
   first.status = TrackStatus::Tracked;
@@ -102,6 +106,25 @@ TrackResult CylinderHeadTracker::track(const cv::Mat& frame, const cv::Mat& grey
   pose_ = reg.pose;
   out.pose = pose_;
 
+  // The landmark check: every few frames, and on every frame judged occluded (where wrong
+  // locks start), the face's measured points must agree with the ones this pose predicts.
+  bool verified = false;
+  if (checking() && (++sinceCheck_ >= check_.everyFrames || out.occluded)) {
+    sinceCheck_ = 0;
+    out.landmarkDisagreement = landmarkDisagreementDeg(check_, checkState_, pose_, camera_, frame);
+    if (out.landmarkDisagreement > check_.maxDisagreementDeg) {
+      // The pose no longer explains the image: back to the last confirmed state, and lost
+      // (recovery registers the key frames again and is checked too).
+      lost_ = true;
+      pose_ = verifiedPose_;
+      current_ = lastGood_ = verifiedTemplate_;
+      out.pose = pose_;
+      out.status = TrackStatus::Lost;
+      return out;
+    }
+    verified = !out.occluded && std::isfinite(out.landmarkDisagreement);
+  }
+
   if (out.occluded) {
     current_ = lastGood_;  // the paper's rollback: this frame's region contains the occluder
     ++rollbacks_;
@@ -113,6 +136,10 @@ TrackResult CylinderHeadTracker::track(const cv::Mat& frame, const cv::Mat& grey
     double nearest = 1e9;
     for (const auto& k : keyFrames_) nearest = std::min(nearest, rotationErrorDeg(pose_, k.pose));
     if (nearest >= opt_.keyFrameSpacingDeg) keyFrames_.push_back(sampleCylinderTemplate(pyr, cylinder_, pose_, opt_.templ));
+  }
+  if (verified) {
+    verifiedPose_ = pose_;
+    verifiedTemplate_ = current_;
   }
   return out;
 }
@@ -131,6 +158,13 @@ TrackResult CylinderHeadTracker::tryRecover(const cv::Mat& frame, const cv::Mat&
       seeds.push_back(b);
       seeds.push_back(a);
       searchBox = cv::Rect(0, 0, camera_.width, camera_.height);
+      if (checking()) {
+        // The face's own points say how it is turned: with that rotation the key frames can
+        // be matched at any pose, not only near the last good or the frontal one.
+        FaceCandidate around;
+        around.box = cv::Rect2f(*box);
+        if (const auto m = measuredTrackerPose(check_, checkState_, frame, around, a)) seeds.push_back(*m);
+      }
     }
   }
   const TrackingPyramid pyr = buildTrackingPyramid(grey, camera_, opt_.pyramidLevels, searchBox);
@@ -143,6 +177,12 @@ TrackResult CylinderHeadTracker::tryRecover(const cv::Mat& frame, const cv::Mat&
   }
   TrackResult out;
   out.quality = best.quality;
+  if (best.quality >= opt_.recoverAbove && checking()) {
+    // A template can match a wrong pose well (a face-like hand, a turned face): recover
+    // only to a pose the face's own points confirm.
+    out.landmarkDisagreement = landmarkDisagreementDeg(check_, checkState_, best.pose, camera_, frame);
+    if (out.landmarkDisagreement > check_.maxDisagreementDeg) best.quality = 0;
+  }
   if (best.quality < opt_.recoverAbove) {
     out.pose = pose_;
     out.status = TrackStatus::Lost;
@@ -151,6 +191,9 @@ TrackResult CylinderHeadTracker::tryRecover(const cv::Mat& frame, const cv::Mat&
   lost_ = false;
   pose_ = best.pose;
   adoptTemplate(pyr, pose_);
+  verifiedPose_ = pose_;
+  verifiedTemplate_ = current_;
+  sinceCheck_ = 0;
   out.pose = pose_;
   out.status = TrackStatus::Recovered;
   return out;

@@ -17,6 +17,7 @@
 
 #include "core/track/cylinder_template.h"
 #include "core/track/head_tracker.h"
+#include "core/track/landmark_check.h"
 #include "core/track/template_registration.h"
 
 namespace fc {
@@ -62,6 +63,7 @@ class CylinderHeadTracker : public HeadTracker {
   TrackResult track(const cv::Mat& frame) override;
   TrackResult track(const cv::Mat& frame, const cv::Mat& grey) override;
   void setRedetector(FaceRedetector redetect) override { redetect_ = std::move(redetect); }
+  void setLandmarkCheck(LandmarkCheck check) override { check_ = std::move(check); }
   const CylinderModel& cylinder() const override { return cylinder_; }
   const PinholeCamera& camera() const override { return camera_; }
   std::string name() const override { return "chm"; }
@@ -76,6 +78,7 @@ class CylinderHeadTracker : public HeadTracker {
 
  private:
   TrackResult tryRecover(const cv::Mat& frame, const cv::Mat& grey);
+  bool checking() const { return check_.measurePose && checkState_.active(); }
   void adoptTemplate(const TrackingPyramid& pyr, const HeadPose& pose,
                      const std::vector<cv::Point2f>& outliers = {});
 
@@ -90,6 +93,11 @@ class CylinderHeadTracker : public HeadTracker {
   bool initialised_ = false;
   int updates_ = 0, rollbacks_ = 0;
   FaceRedetector redetect_;
+  LandmarkCheck check_;
+  LandmarkCheckState checkState_;
+  int sinceCheck_ = 0;
+  HeadPose verifiedPose_;                       // the last pose the check confirmed
+  CylinderTemplate verifiedTemplate_;           // and the template at that time
 };
 
 }  // namespace fc

@@ -7,15 +7,18 @@
 // head frame is the camera frame at the first frame translated to the tracked head centre
 // (the cylinder's centre), so the rotation is the head's rotation relative to the first frame.
 
+#include "core/detect/face_detector.h"
 #include "core/pose/head_pose.h"
 #include "core/track/cylinder_model.h"
 
 #include <opencv2/core.hpp>
 
 #include <functional>
+#include <limits>
 #include <memory>
 #include <optional>
 #include <string>
+#include <vector>
 
 namespace fc {
 
@@ -28,6 +31,24 @@ struct TrackResult {
   double quality = 0;     // 0..1: robust inlier fraction (CHM) or PnP inlier ratio (features)
   bool occluded = false;  // CHM: frame judged occluded, template rolled back (still tracked)
   bool reregistered = false;  // CHM: pose corrected against the reference key frame this frame
+  // CHM with a LandmarkCheck: the check's rotation disagreement on this frame, degrees (NaN: not checked).
+  double landmarkDisagreement = std::numeric_limits<double>::quiet_NaN();
+};
+
+// "It knows when it is wrong" (issue 16): an independent per-frame measurement of the head's
+// rotation from the face's own points (the landmark network + PnP in practice:
+// landmark_check.h) against the tracker's. A pose that no longer explains the image — a
+// wrong lock after an occluder, a divergence at large yaw — shows as rotations that
+// disagree; the tracker then says `lost` instead of reporting a wrong pose as tracked, and
+// recovers only to a pose the measurement confirms.
+struct LandmarkCheck {
+  // The head → camera pose the face's own points give in `frame`, looked for around `face`
+  // (its box and keypoints); nullopt when it cannot be measured. Only its rotation relative
+  // to the first frame's is used.
+  std::function<std::optional<HeadPose>(const cv::Mat& frame, const FaceCandidate& face)> measurePose;
+  FaceCandidate start;                 // the first frame's face
+  int everyFrames = 5;                 // cadence while tracking; frames judged occluded and recoveries always
+  double maxDisagreementDeg = 20;      // rotation disagreement above which the pose is judged wrong
 };
 
 // Called on lost frames to find the face again (e.g. the core/detect detector). Returns a
@@ -55,6 +76,9 @@ class HeadTracker {
     return track(frame);
   }
   virtual void setRedetector(FaceRedetector redetect) = 0;
+  // Before initialise(): check the pose against measured feature points (trackers without
+  // the ability ignore it).
+  virtual void setLandmarkCheck(LandmarkCheck check) { (void)check; }
   // The head geometry the pose refers to (the cloning pipeline warps faces with it).
   virtual const CylinderModel& cylinder() const = 0;
   virtual const PinholeCamera& camera() const = 0;

@@ -1,0 +1,118 @@
+#include "core/clone/rendered_pose_evaluation.h"
+
+#include "core/detect/face_detector.h"
+#include "core/detect/feature_point_init.h"
+#include "core/track/cylinder_head_tracker.h"
+#include "core/track/feature_head_tracker.h"
+#include "core/track/initial_cylinder.h"
+#include "core/track/landmark_check.h"
+
+#include <opencv2/core.hpp>
+#include <opencv2/imgproc.hpp>
+
+#include <algorithm>
+#include <chrono>
+#include <stdexcept>
+
+namespace fc {
+
+PoseRunResult runRenderedPoseCase(const ScriptedScene& scene, const PoseRunOptions& o) {
+  const PinholeCamera& cam = scene.baseScene().camera;
+  std::unique_ptr<HeadTracker> tracker;
+  if (o.method == "chm") {
+    ChmOptions c;
+    c.faceWidthMm = o.faceWidthMm;
+    tracker = std::make_unique<CylinderHeadTracker>(cam, c);
+  } else if (o.method == "features") {
+    FeatureOptions f;
+    f.faceWidthMm = o.faceWidthMm;
+    tracker = std::make_unique<FeatureHeadTracker>(cam, f);
+  } else {
+    throw std::invalid_argument("unknown tracking method '" + o.method + "' (expected chm or features)");
+  }
+  // The start and the re-detection of `facecloner track`, so the figures are the command's.
+  const std::unique_ptr<FaceDetector> detector = makeFaceDetector();
+  FaceDetector* det = detector.get();
+  tracker->setRedetector([det](const cv::Mat& f) -> std::optional<cv::Rect> {
+    const auto faces = det->detect(f);
+    if (faces.empty()) return std::nullopt;
+    return cv::Rect(faces[0].box);
+  });
+
+  PoseRunResult out;
+  PoseErrorAccumulator acc;
+  cv::RNG rng(0x5eed);
+  std::vector<bool> lost, occluded;
+  std::vector<double> trackedErrors;
+  HeadPose est0, truth0;
+  double trackSeconds = 0;
+  for (int k = 0; k < scene.frameCount(); ++k) {
+    SynthFrame f = scene.frame(k);
+    if (o.sensorNoiseGrey > 0) {
+      cv::Mat noise(f.image.size(), CV_16SC3);
+      rng.fill(noise, cv::RNG::NORMAL, 0, o.sensorNoiseGrey);
+      cv::Mat img;
+      f.image.convertTo(img, CV_16SC3);
+      img += noise;
+      img.convertTo(f.image, CV_8UC3);
+    }
+    TrackResult r;
+    if (k == 0) {
+      const auto faces = detector->detect(f.image);
+      out.detectorFoundFace = !faces.empty();
+      if (!faces.empty()) {
+        const std::vector<cv::Point2f> points = initFeaturePoints(f.image, faces[0]).points;
+        if (o.landmarkCheck) {
+          LandmarkCheck check = landmarkNetworkCheck(faces[0], cam);
+          if (o.maxDisagreementDeg > 0) check.maxDisagreementDeg = o.maxDisagreementDeg;
+          if (o.checkEveryFrames > 0) check.everyFrames = o.checkEveryFrames;
+          tracker->setLandmarkCheck(std::move(check));
+        }
+        r = tracker->initialise(f.image, initialCylinder(faces[0], points, cam, o.faceWidthMm));
+      } else {
+        const cv::Rect box = cv::boundingRect(scene.renderer().head().silhouette(nullptr, f.pose, cam));
+        r = tracker->initialise(f.image, fitCylinderToFaceBox(box, cam, o.faceWidthMm, 0, kSilhouetteBoxCylinderShare));
+      }
+      est0 = r.pose;
+      truth0 = f.pose;
+    } else {
+      const auto t0 = std::chrono::steady_clock::now();
+      r = tracker->track(f.image);
+      trackSeconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    }
+    acc.add(f.pose, r);
+    // The reported pose's error whatever the status: a lost frame repeats the last good pose,
+    // and a frame reported tracked must be right.
+    HeadPose estRel, truthRel;
+    estRel.rotation = r.pose.rotation * est0.rotation.conjugate();
+    truthRel.rotation = f.pose.rotation * truth0.rotation.conjugate();
+    const double err = rotationErrorDeg(estRel, truthRel);
+    out.estimated.push_back(estRel.euler());
+    out.truth.push_back(truthRel.euler());
+    const bool isLost = r.status == TrackStatus::Lost;
+    out.rotationError.push_back(err);
+    out.status.emplace_back(toString(r.status));
+    out.disagreement.push_back(r.landmarkDisagreement);
+    out.occludedFraction.push_back(f.occludedFraction);
+    lost.push_back(isLost);
+    occluded.push_back(f.occludedFraction > 0);
+    if (!isLost) trackedErrors.push_back(err);
+    if (!isLost && err > o.silentErrorDeg) ++out.silentFailures;
+    if (f.occludedFraction >= o.heavyOcclusion) {
+      ++out.heavyOccludedFrames;
+      out.heavyOccludedLost += isLost;
+    }
+  }
+  out.stats = acc.stats();
+  if (!trackedErrors.empty()) {
+    const size_t i = std::min(trackedErrors.size() - 1, size_t(0.95 * double(trackedErrors.size())));
+    std::nth_element(trackedErrors.begin(), trackedErrors.begin() + std::ptrdiff_t(i), trackedErrors.end());
+    out.p95Rotation = trackedErrors[i];
+  }
+  if (std::find(occluded.begin(), occluded.end(), true) != occluded.end())
+    out.framesToRecover = framesToRecover(out.rotationError, lost, occluded);
+  out.trackMsPerFrame = scene.frameCount() > 1 ? 1000 * trackSeconds / (scene.frameCount() - 1) : 0;
+  return out;
+}
+
+}  // namespace fc
