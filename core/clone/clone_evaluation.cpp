@@ -4,10 +4,13 @@
 
 #include "core/clone/synthetic_frame_source.h"
 #include "core/features/feature_points.h"
+#include "core/synth/expression_field.h"
+#include "core/synth/mouth_cavity.h"
 #include "core/track/cylinder_head_tracker.h"
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 
 namespace fc {
 namespace {
@@ -29,6 +32,25 @@ std::vector<ExpressionSegment> fourExpressions(int start) {
   }
   return s;
 }
+
+// Each expression field expression for 30 frames, then three of them together.
+std::vector<ExpressionSegment> fieldExpressions(int start) {
+  std::vector<ExpressionSegment> s;
+  for (const auto& n : ExpressionField::names()) {
+    s.push_back({n, start, 30, 1.0});
+    start += 30;
+  }
+  s.push_back({"jaw_open", start, 30, 0.6});
+  s.push_back({"smile", start, 30, 1.0});
+  s.push_back({"brow_raise", start, 30, 1.0});
+  return s;
+}
+
+// Σ estimate·truth and Σ truth·truth: the least-squares slope through 0.
+struct Slope {
+  double num = 0, den = 0;
+  double value() const { return den > 0 ? num / den : 0; }
+};
 
 double percentile(std::vector<double> v, double q) {
   if (v.empty()) return 0;
@@ -66,6 +88,21 @@ std::vector<EvaluationCase> standardEvaluationCases() {
   return cs;
 }
 
+std::vector<EvaluationCase> fieldEvaluationCases() {
+  const int frames = 12 + 30 * int(ExpressionField::names().size() + 1) + 3;
+  std::vector<EvaluationCase> cs;
+  cs.push_back({"field_expressions", MotionScript("still", {key(0, 0, 0, 0)}, frames), fieldExpressions(12), true});
+  MotionKey a = key(60, 25, -12, 0), b = key(120, -25, 12, 0), d = key(180, 15, 8, 0);
+  a.tx = 15;
+  b.tx = -15;
+  b.ty = 10;
+  d.tz = 15;
+  cs.push_back({"field_expressions_head_motion",
+                MotionScript("head_motion", {key(0, 0, 0, 0), key(12, 0, 0, 0), a, b, d, key(frames - 1, 0, 0, 0)}, frames),
+                fieldExpressions(12), true});
+  return cs;
+}
+
 CylinderModel truthCylinder(const SyntheticHead& head) {
   const Positions h = head.headVertices(nullptr);
   CylinderModel c;
@@ -90,12 +127,31 @@ FaceInitialiser truthInitialiser(const SyntheticHead& head, const Rig& rig, cons
 EvaluationResult evaluateCloning(SyntheticRenderer& renderer, const Rig& rig, const EvaluationCase& c,
                                  const EvaluationOptions& opt) {
   const SyntheticHead& head = renderer.head();
-  const Positions rest = head.restVertices();
-  const RbfDeformer deformer(rest, rigBasis(rig, rest), rig.rbf);
-  const ExpressionTimeline timeline(rig, rest, c.expressions);
+  // A render mesh may carry a mouth cavity after the face's vertices: the face alone is
+  // deformed (by the rig or by the expression field) and the cavity placed from its lips.
+  const MouthCavity cavity;
+  const bool withCavity = cavity.carriedBy(head.vertexCount());
+  const Positions rest = withCavity ? Positions(head.restVertices().topRows(kFaceMeshVertexCount)) : head.restVertices();
+  std::optional<RbfDeformer> deformer;
+  std::optional<ExpressionTimeline> timeline;
+  std::optional<ExpressionField> field;
+  if (c.expressionField) {
+    field.emplace(rest);
+  } else {
+    deformer.emplace(rest, rigBasis(rig, rest), rig.rbf);
+    timeline.emplace(rig, rest, c.expressions);
+  }
   auto deformedAt = [&](int i) -> std::optional<Positions> {
     if (c.expressions.empty()) return std::nullopt;
-    return deformer.deform(rigDisplacements(rig, timeline.at(i)));
+    Positions face;
+    if (field) {
+      std::vector<ExpressionAmount> amounts;
+      for (const auto& s : c.expressions) amounts.push_back({s.name, segmentEnvelope(s, i) * s.strength});
+      face = field->deformed(amounts);
+    } else {
+      face = deformer->deform(rigDisplacements(rig, timeline->at(i)));
+    }
+    return withCavity ? cavity.appendTo(face) : face;
   };
 
   SceneOptions scene;
@@ -156,6 +212,8 @@ EvaluationResult evaluateCloning(SyntheticRenderer& renderer, const Rig& rig, co
   r.poseSource = opt.poseFromTruth ? "truth" : opt.tracker;
   std::vector<double> err, errMoving, cross, poseErr;
   std::vector<std::vector<double>> perFeature(extendedFeaturePoints().size());
+  std::vector<std::pair<std::string, Slope>> slopes;
+  Slope allSlope;
   OneEuroSettings filter;
   cv::RNG noise(12345);
   while (auto f = source.next()) {
@@ -201,13 +259,26 @@ EvaluationResult evaluateCloning(SyntheticRenderer& renderer, const Rig& rig, co
       }
     }
     const size_t crossBefore = cross.size();
+    std::string active;  // the expressions of this frame, for the gain per kind
+    for (const auto& s : c.expressions)
+      if (segmentEnvelope(s, f->index) > 0) active += (active.empty() ? "" : "+") + s.name;
+    auto slope = std::find_if(slopes.begin(), slopes.end(), [&](const auto& p) { return p.first == active; });
+    if (!active.empty() && slope == slopes.end()) slope = slopes.insert(slopes.end(), std::pair<std::string, Slope>(active, Slope{}));
     for (const auto& cr : rig.correspondences) {
       const Eigen::Vector2d truth = ((h.row(cr.vertex) - restHead.row(cr.vertex)) / iod).head<2>().transpose();
       const Eigen::Vector2d got = a.dv.row(cr.feature).head<2>().transpose();
       const double e = 100 * (got - truth).norm();
       err.push_back(e);
       perFeature[size_t(cr.feature)].push_back(e);
-      if (100 * truth.norm() > 1.0) errMoving.push_back(e);
+      if (100 * truth.norm() > 1.0) {
+        errMoving.push_back(e);
+        allSlope.num += got.dot(truth);
+        allSlope.den += truth.squaredNorm();
+        if (slope != slopes.end()) {
+          slope->second.num += got.dot(truth);
+          slope->second.den += truth.squaredNorm();
+        }
+      }
       if (100 * truth.norm() < 0.5) cross.push_back(100 * got.norm());
     }
     if (!opt.poseFromTruth) {
@@ -225,6 +296,8 @@ EvaluationResult evaluateCloning(SyntheticRenderer& renderer, const Rig& rig, co
   r.maxCrossTalkPct = cross.empty() ? 0 : *std::max_element(cross.begin(), cross.end());
   r.meanPoseErrorDeg = mean(poseErr);
   for (const auto& v : perFeature) r.meanErrorPerFeaturePct.push_back(mean(v));
+  for (const auto& [name, sl] : slopes) r.gainPerExpression.push_back({name, sl.value()});
+  r.gain = allSlope.value();
   return r;
 }
 

@@ -11,6 +11,7 @@
 #include "core/synth/synthetic_renderer.h"
 
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace fc {
@@ -19,12 +20,24 @@ struct EvaluationCase {
   std::string name;
   MotionScript motion;
   std::vector<ExpressionSegment> expressions;  // empty = pure head motion (cross-talk case)
+  // false: the expressions are knownExpressions moved by the rig's RBF (the rig measured
+  // against itself). true: they are core/synth ExpressionField names (jaw_open, smile, …)
+  // deforming the face independently of the rig (issue 17); the truth is the field's motion
+  // of the rig's feature vertices. Needs a 468-vertex FaceMesh face.
+  bool expressionField = false;
 };
 
 // "expressions" (still frontal head; smile, mouth open, brow raise, blink in turn),
 // "expressions_head_motion" (the same under yaw ±20°, pitch ±10°, roll ±8°),
 // "rotation_yaw30" (pure yaw 0 → +30° → −30° → 0), "rotation_pitch_roll" (pitch ±20°, roll ±20°).
 std::vector<EvaluationCase> standardEvaluationCases();
+
+// The expression field's cases (issue 17): "field_expressions" (still frontal head; jaw_open,
+// smile, brow_raise, brow_down, pucker, blink in turn, then jaw_open 0.6 + smile + brow_raise
+// together) and "field_expressions_head_motion" (the same under yaw ±25°, pitch ±12° and
+// 15 mm of translation). Render them with a face that carries a MouthCavity (core/synth) so
+// the parted lips show a dark mouth; evaluateCloning moves the cavity with the lips.
+std::vector<EvaluationCase> fieldEvaluationCases();
 
 struct EvaluationOptions {
   bool poseFromTruth = true;        // false: the head tracker below estimates the pose
@@ -66,6 +79,11 @@ struct EvaluationResult {
   double meanPoseErrorDeg = 0;      // tracker vs truth (0 with poseFromTruth)
   std::vector<FramePoseDiagnostics> perFrame;  // measured frames, with a tracker only
   double trackerScale = 1;          // the tracker's depth of the face front / the true one
+  // Gain: the slope of δv_xy on truth_xy (least squares through 0) over the points an
+  // expression moves (truth > 1 % IOD); per expression kind over the frames where it alone
+  // is active (a combination is named "a+b"), in the order met, and over every frame.
+  std::vector<std::pair<std::string, double>> gainPerExpression;
+  double gain = 0;
 };
 
 // Renders the case frame by frame and runs the analysis stage on it (single thread, so the

@@ -81,15 +81,18 @@ ExpressionTimeline::ExpressionTimeline(const Rig& rig, const Positions& rest, st
   for (const auto& s : segments_) full_.push_back(knownExpression(s.name, rig, rest, 1.0));
 }
 
+double segmentEnvelope(const ExpressionSegment& s, int frame) {
+  const double u = double(frame - s.startFrame) / std::max(1, s.frames);  // 0..1 across the segment
+  if (u < 0 || u > 1) return 0;
+  const double env = std::min({1.0, 3 * u, 3 * (1 - u)});
+  return env * env * (3 - 2 * env);  // smoothstep: no velocity jump at the ends of the ramps
+}
+
 FeatureTable ExpressionTimeline::at(int frame) const {
   FeatureTable d = zeroFeatureTable();
   for (size_t i = 0; i < segments_.size(); ++i) {
-    const auto& s = segments_[i];
-    const double u = double(frame - s.startFrame) / std::max(1, s.frames);  // 0..1 across the segment
-    if (u < 0 || u > 1) continue;
-    double env = std::min({1.0, 3 * u, 3 * (1 - u)});
-    env = env * env * (3 - 2 * env);  // smoothstep: no velocity jump at the ends of the ramps
-    d += full_[i] * (env * s.strength);
+    const double env = segmentEnvelope(segments_[i], frame);
+    if (env > 0) d += full_[i] * (env * segments_[i].strength);
   }
   return d;
 }

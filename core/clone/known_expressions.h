@@ -41,6 +41,9 @@ struct ExpressionSegment {
   double strength = 1;
 };
 
+// A segment's envelope at a frame (0 outside it, 1 while it holds; strength not applied).
+double segmentEnvelope(const ExpressionSegment& segment, int frame);
+
 class ExpressionTimeline {
  public:
   ExpressionTimeline(const Rig& rig, const Positions& rest, std::vector<ExpressionSegment> segments);

@@ -7,7 +7,7 @@ fc_add_gtest(fc_clone_tests
 
 if(TARGET fc_render)
   fc_add_gtest(fc_clone_render_tests
-    SOURCES clone_accuracy_test.cpp
+    SOURCES clone_accuracy_test.cpp expression_field_evaluation_test.cpp
     LIBS fc_clone fc_render)
   vtk_module_autoinit(TARGETS fc_clone_render_tests MODULES ${VTK_LIBRARIES})
   # The program behind the accuracy tables of docs/cloning.md (not a test).

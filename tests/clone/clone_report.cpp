@@ -6,6 +6,7 @@
 #include "ui/render/vtk_synthetic_renderer.h"
 #include "core/clone/clone_pipeline.h"
 #include "core/clone/video_frame_source.h"
+#include "core/synth/mouth_cavity.h"
 
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
@@ -59,9 +60,13 @@ int sideBySide(int argc, char** argv) {
 // poses unless "chm"); --case runs only the named cases (evaluation runs are slow under Xvfb),
 // FC_OCCLUSION_FILL=1 turns AnalyserOptions::occlusionFill on (yaw ±30°: 0.66 / 2.74 % against 0.71 / 3.28 %),
 // --frames prints the tracker's per-frame pose error against the truth (FramePoseDiagnostics).
+// --field runs fieldEvaluationCases() (expressions by core/synth's ExpressionField, not the rig;
+// the face carries a dark MouthCavity), --face MESH evaluates another FaceMesh face (its rig
+// from the landmarks.json beside it), --cavity adds the mouth cavity to the standard cases.
 int main(int argc, char** argv) {
   if (argc > 3 && std::string(argv[1]) == "side") return sideBySide(argc, argv);
-  bool truth = true, noPrior = false, frames = false;
+  bool truth = true, noPrior = false, frames = false, field = false, withCavity = false;
+  std::string facePath;
   std::set<std::string> only;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
@@ -69,18 +74,22 @@ int main(int argc, char** argv) {
     else if (a == "truth") truth = true;
     else if (a == "--no-prior") noPrior = true;
     else if (a == "--frames") frames = true;
+    else if (a == "--field") field = withCavity = true;
+    else if (a == "--cavity") withCavity = true;
+    else if (a == "--face" && i + 1 < argc) facePath = argv[++i];
     else if (a == "--case" && i + 1 < argc) only.insert(argv[++i]);
     else {
-      std::cerr << "unknown argument " << a << "\nusage: clone_report [truth|chm] [--case NAME]... [--no-prior] [--frames]\n"
+      std::cerr << "unknown argument " << a << "\nusage: clone_report [truth|chm] [--case NAME]... [--no-prior] [--frames]"
+                   " [--field] [--cavity] [--face MESH]\n"
                    "       clone_report side <video> <out-prefix> <frame>...\n";
       return 2;
     }
   }
-  const auto path = builtinAvatarPath();
+  const auto path = facePath.empty() ? builtinAvatarPath() : std::filesystem::path(facePath);
   AvatarMesh mesh = loadAvatarMesh(path);
   Rig rig = makeRig(mesh, path.string(), seedCorrespondences(mesh.vertexCount(), landmarksPathFor(path)), WidthRule::Constant);
-  VtkSyntheticRenderer renderer(mesh);
-  for (const auto& c : standardEvaluationCases()) {
+  VtkSyntheticRenderer renderer(withCavity ? MouthCavity().addTo(mesh) : mesh);
+  for (const auto& c : field ? fieldEvaluationCases() : standardEvaluationCases()) {
     if (!only.empty() && !only.count(c.name)) continue;
     EvaluationOptions o; o.poseFromTruth = truth;
     if (noPrior) o.analyser.stabilised.useShapePrior = false;
@@ -98,6 +107,8 @@ int main(int argc, char** argv) {
               << " p95=" << r.p95CrossTalkPct << " max=" << r.maxCrossTalkPct << " rot=" << r.maxRotationDeg
               << " poseErr=" << r.meanPoseErrorDeg << "\n  per feature:";
     for (double e : r.meanErrorPerFeaturePct) std::cout << " " << e;
+    std::cout << "\n  gain " << r.gain << ":";
+    for (const auto& [name, g] : r.gainPerExpression) std::cout << " " << name << "=" << g;
     std::cout << "\n";
     if (frames) {
       std::cout << "  tracker scale " << r.trackerScale << "\n  frame yawErr pitchErr rollErr shiftX shiftY shiftZ(mm) reproj%IOD cross%IOD\n";

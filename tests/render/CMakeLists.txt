@@ -4,7 +4,7 @@ if(NOT TARGET fc_render)
   return()
 endif()
 fc_add_gtest(fc_render_tests
-  SOURCES vtk_synthetic_renderer_test.cpp scripted_render_test.cpp
+  SOURCES vtk_synthetic_renderer_test.cpp scripted_render_test.cpp mouth_cavity_render_test.cpp
   LIBS fc_render fc_synth fc_mesh)
 
 # The command line end to end: a tiny sequence, and a bad motion name as a usage error (exit 2).
