@@ -55,7 +55,9 @@ const char* kUsage =
     "  --per-frame FILE        every frame of every run: error, status, the check's disagreement\n"
     "  --no-landmark-check     track without checking the pose against the landmark network\n"
     "  --max-disagreement DEG  the check's threshold (LandmarkCheck::maxDisagreementDeg)\n"
+    "  --disagreement-slope K  the check's growth with the turn (disagreementPerTurnDeg)\n"
     "  --check-every N         the check's cadence in frames\n"
+    "  --landmark-pose-error   with --per-frame: also the landmark pose's own error on every frame\n"
     "  --write-landmark-model FILE  write the landmark pose model (core/track/landmark_pose.h):\n"
     "                the mean of the selected faces, which must be the training split; no evaluation\n";
 
@@ -95,9 +97,9 @@ std::unique_ptr<SyntheticRenderer> makeRenderer(const std::string& kind, const A
 
 int runEvaluatePose(const std::vector<std::string>& argv) {
   Args args(argv, {"--population", "--split", "--faces", "--renderers", "--sizes", "--motions", "--methods",
-                   "--variations", "--frames", "--noise", "--face-width", "--csv", "--per-frame", "--max-disagreement", "--write-landmark-model",
+                   "--variations", "--frames", "--noise", "--face-width", "--csv", "--per-frame", "--max-disagreement", "--disagreement-slope", "--write-landmark-model",
                    "--check-every"},
-            {"--no-landmark-check"});
+            {"--no-landmark-check", "--landmark-pose-error"});
   if (!args.positional().empty()) throw UsageError("unexpected argument '" + args.positional()[0] + "'");
   const std::filesystem::path dir = args.value("--population") ? std::filesystem::path(*args.value("--population"))
                                                                : defaultPopulationDir();
@@ -149,7 +151,9 @@ int runEvaluatePose(const std::vector<std::string>& argv) {
   opt.sensorNoiseGrey = args.number("--noise", 2);
   opt.faceWidthMm = args.number("--face-width", 150);
   opt.landmarkCheck = !args.has("--no-landmark-check");
+  opt.landmarkPoseError = args.has("--landmark-pose-error");
   opt.maxDisagreementDeg = args.number("--max-disagreement", -1);
+  opt.disagreementPerTurnDeg = args.number("--disagreement-slope", -1);
   opt.checkEveryFrames = int(args.number("--check-every", 0));
   if (frames < 0 || opt.sensorNoiseGrey < 0 || opt.faceWidthMm <= 0)
     throw UsageError("--frames, --noise and --face-width must be positive");
@@ -256,14 +260,16 @@ int runEvaluatePose(const std::vector<std::string>& argv) {
     std::ofstream out(*file);
     if (!out) throw std::runtime_error("cannot write '" + *file + "'");
     out << "face,variation,renderer,size,motion,method,frame,rotation_error,status,disagreement,occluded,"
-           "yaw,pitch,roll,true_yaw,true_pitch,true_roll\n";
+           "yaw,pitch,roll,true_yaw,true_pitch,true_roll,landmark_pose_error,landmark_pose_angle\n";
     for (const Row& row : rows)
       for (size_t k = 0; k < row.r.status.size(); ++k)
         out << row.face << ',' << row.variation << ',' << row.renderer << ',' << row.size << ',' << row.motion << ','
             << row.method << ',' << k << ',' << row.r.rotationError[k] << ',' << row.r.status[k] << ','
             << row.r.disagreement[k] << ',' << row.r.occludedFraction[k] << ',' << row.r.estimated[k].yaw << ','
             << row.r.estimated[k].pitch << ',' << row.r.estimated[k].roll << ',' << row.r.truth[k].yaw << ','
-            << row.r.truth[k].pitch << ',' << row.r.truth[k].roll << '\n';
+            << row.r.truth[k].pitch << ',' << row.r.truth[k].roll << ','
+            << (k < row.r.landmarkPoseError.size() ? row.r.landmarkPoseError[k] : std::nan("")) << ','
+            << (k < row.r.landmarkPoseAngle.size() ? row.r.landmarkPoseAngle[k] : std::nan("")) << '\n';
   }
   if (const auto csv = args.value("--csv")) {
     std::ofstream out(*csv);

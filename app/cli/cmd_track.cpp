@@ -8,6 +8,7 @@
 #include "core/track/cylinder_head_tracker.h"
 #include "core/track/feature_head_tracker.h"
 #include "core/track/initial_cylinder.h"
+#include "core/track/landmark_check.h"
 #include "core/track/pose_accuracy.h"
 
 #include <opencv2/videoio.hpp>
@@ -24,7 +25,8 @@ namespace {
 const char* kUsage =
     "usage: facecloner track <video|image-pattern> --out poses.csv [--method chm|features]\n"
     "                        [--focal PX] [--box x,y,w,h] [--face-width MM] [--truth poses.csv]\n"
-    "                        [--scene scene.csv] [--detector blazeface|cascade|skin-pca]\n\n"
+    "                        [--scene scene.csv] [--detector blazeface|cascade|skin-pca]\n"
+    "                        [--no-landmark-check]\n\n"
     "Track the head through a video file or an image sequence (a printf pattern such as\n"
     "frames/frame_%05d.png) and write one row per frame:\n"
     "  frame,qw,qx,qy,qz,tx,ty,tz,yaw_deg,pitch_deg,roll_deg,status\n"
@@ -42,7 +44,10 @@ const char* kUsage =
     "  --face-width  the face's width in mm, which sets the metric scale (default 150)\n"
     "  --truth       ground-truth poses.csv (e.g. from `facecloner synth`): print the errors\n"
     "  --scene       with --truth: the sequence's scene.csv (`facecloner synth`); also print the\n"
-    "                frames needed to recover after the occluder has left\n";
+    "                frames needed to recover after the occluder has left\n"
+    "  --no-landmark-check  do not check the pose against the face's own landmarks (by default\n"
+    "                every few frames the landmark network's pose must agree, or the frame is\n"
+    "                reported lost rather than tracked with a wrong pose: docs/head-pose.md)\n";
 
 cv::Rect parseBox(const std::string& s) {
   int x, y, w, h;
@@ -71,7 +76,8 @@ std::vector<bool> readOccludedFrames(const std::string& file, size_t frames) {
 }
 
 int runTrack(const std::vector<std::string>& argv) {
-  Args args(argv, {"--out", "-o", "--method", "--focal", "--box", "--face-width", "--truth", "--scene", "--detector"});
+  Args args(argv, {"--out", "-o", "--method", "--focal", "--box", "--face-width", "--truth", "--scene", "--detector"},
+            {"--no-landmark-check"});
   if (args.positional().size() != 1) throw UsageError("expected one video file or image pattern");
   const auto out = args.value("--out") ? args.value("--out") : args.value("-o");
   if (!out) throw UsageError("--out is required");
@@ -125,8 +131,12 @@ int runTrack(const std::vector<std::string>& argv) {
     box = *givenBox;
   } else if (detector) {
     const auto faces = detector->detect(frame);
-    if (!faces.empty()) start = initialCylinder(faces[0], initFeaturePoints(frame, faces[0]).points, cam, faceWidth);
-    else std::cerr << "track: the detector found no face in the first frame\n";
+    if (!faces.empty()) {
+      start = initialCylinder(faces[0], initFeaturePoints(frame, faces[0]).points, cam, faceWidth);
+      if (!args.has("--no-landmark-check")) tracker->setLandmarkCheck(landmarkNetworkCheck(faces[0], cam));
+    } else {
+      std::cerr << "track: the detector found no face in the first frame\n";
+    }
   }
   if (!start && box.area() <= 0) {
     box = cv::Rect(frame.cols * 3 / 8, frame.rows / 4, frame.cols / 4, frame.rows / 2);

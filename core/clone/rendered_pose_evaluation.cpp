@@ -12,6 +12,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <limits>
 #include <stdexcept>
 
 namespace fc {
@@ -45,6 +46,8 @@ PoseRunResult runRenderedPoseCase(const ScriptedScene& scene, const PoseRunOptio
   std::vector<bool> lost, occluded;
   std::vector<double> trackedErrors;
   HeadPose est0, truth0;
+  LandmarkCheck probe;          // the landmark pose measured on its own (options.landmarkPoseError)
+  LandmarkCheckState probeState;
   double trackSeconds = 0;
   for (int k = 0; k < scene.frameCount(); ++k) {
     SynthFrame f = scene.frame(k);
@@ -65,6 +68,7 @@ PoseRunResult runRenderedPoseCase(const ScriptedScene& scene, const PoseRunOptio
         if (o.landmarkCheck) {
           LandmarkCheck check = landmarkNetworkCheck(faces[0], cam);
           if (o.maxDisagreementDeg > 0) check.maxDisagreementDeg = o.maxDisagreementDeg;
+          if (o.disagreementPerTurnDeg >= 0) check.disagreementPerTurnDeg = o.disagreementPerTurnDeg;
           if (o.checkEveryFrames > 0) check.everyFrames = o.checkEveryFrames;
           tracker->setLandmarkCheck(std::move(check));
         }
@@ -75,6 +79,10 @@ PoseRunResult runRenderedPoseCase(const ScriptedScene& scene, const PoseRunOptio
       }
       est0 = r.pose;
       truth0 = f.pose;
+      if (o.landmarkPoseError && !faces.empty()) {
+        probe = landmarkNetworkCheck(faces[0], cam);
+        probeState = startLandmarkCheck(probe, f.image, tracker->cylinder(), r.pose, cam);
+      }
     } else {
       const auto t0 = std::chrono::steady_clock::now();
       r = tracker->track(f.image);
@@ -88,6 +96,18 @@ PoseRunResult runRenderedPoseCase(const ScriptedScene& scene, const PoseRunOptio
     truthRel.rotation = f.pose.rotation * truth0.rotation.conjugate();
     const double err = rotationErrorDeg(estRel, truthRel);
     out.estimated.push_back(estRel.euler());
+    if (o.landmarkPoseError) {
+      double e = std::numeric_limits<double>::quiet_NaN(), angle = e;
+      if (probeState.active())
+        if (const auto m = checkLandmarks(probe, probeState, r.pose, cam, f.image).measured) {
+          HeadPose mRel;
+          mRel.rotation = m->rotation * est0.rotation.conjugate();
+          e = rotationErrorDeg(mRel, truthRel);
+          angle = rotationErrorDeg(mRel, HeadPose{});
+        }
+      out.landmarkPoseError.push_back(e);
+      out.landmarkPoseAngle.push_back(angle);
+    }
     out.truth.push_back(truthRel.euler());
     const bool isLost = r.status == TrackStatus::Lost;
     out.rotationError.push_back(err);

@@ -22,7 +22,11 @@ struct PoseRunOptions {
   double heavyOcclusion = 0.7;  // occluded fraction at which the tracker should say `lost`
   bool landmarkCheck = true;    // the tracker checks its pose against the landmark network (landmark_check.h)
   double maxDisagreementDeg = -1;  // > 0: overrides LandmarkCheck::maxDisagreementDeg
+  double disagreementPerTurnDeg = -1;  // ≥ 0: overrides LandmarkCheck::disagreementPerTurnDeg
   int checkEveryFrames = 0;     // > 0: overrides LandmarkCheck::everyFrames
+  // Also measure the landmark pose alone on every frame (as the check does, around the
+  // tracker's pose) and record its own error: to judge the check's measurement itself.
+  bool landmarkPoseError = false;
 };
 
 struct PoseRunResult {
@@ -39,6 +43,8 @@ struct PoseRunResult {
   std::vector<double> disagreement;   // per frame, the landmark check's (NaN: not checked)
   std::vector<double> occludedFraction;  // per frame, the share of the face the hand hid
   std::vector<EulerDeg> estimated, truth;  // per frame, relative to frame 0
+  std::vector<double> landmarkPoseError;   // with options.landmarkPoseError: per frame, degrees (NaN: none)
+  std::vector<double> landmarkPoseAngle;   // ... and the measured rotation's angle from the first frame
 };
 
 // Renders `scene`'s frames and tracks them. Throws std::invalid_argument for an unknown method.

@@ -106,13 +106,19 @@ TrackResult CylinderHeadTracker::track(const cv::Mat& frame, const cv::Mat& grey
   pose_ = reg.pose;
   out.pose = pose_;
 
-  // The landmark check: every few frames, and on every frame judged occluded (where wrong
-  // locks start), the face's measured points must agree with the ones this pose predicts.
+  // The landmark check: every few frames, and on every frame that matched less well or turned
+  // far since the last check (where wrong locks start), the rotation the face's own points
+  // give must agree with this pose's.
   bool verified = false;
-  if (checking() && (++sinceCheck_ >= check_.everyFrames || out.occluded)) {
+  if (checking() && (++sinceCheck_ >= check_.everyFrames || out.occluded || reg.quality < check_.checkBelowQuality ||
+                     rotationErrorDeg(pose_, verifiedPose_) > check_.checkAfterTurnDeg)) {
     sinceCheck_ = 0;
-    out.landmarkDisagreement = landmarkDisagreementDeg(check_, checkState_, pose_, camera_, frame);
-    if (out.landmarkDisagreement > check_.maxDisagreementDeg) {
+    const LandmarkVerdict v = checkLandmarks(check_, checkState_, pose_, camera_, frame);
+    out.landmarkDisagreement = v.disagreementDeg;
+    out.landmarkAngle = v.measuredAngleDeg;
+    // Wrong: the face's own points give another rotation, or a frame that matched badly has
+    // no face where the pose puts it (hidden by a hand: lost, not tracked).
+    if (v.checked && ((!v.faceFound && out.occluded) || v.wrong(check_))) {
       // The pose no longer explains the image: back to the last confirmed state, and lost
       // (recovery registers the key frames again and is checked too).
       lost_ = true;
@@ -122,7 +128,9 @@ TrackResult CylinderHeadTracker::track(const cv::Mat& frame, const cv::Mat& grey
       out.status = TrackStatus::Lost;
       return out;
     }
-    verified = !out.occluded && std::isfinite(out.landmarkDisagreement);
+    // Only a frame that matched cleanly confirms a pose: under a hand sliding in the
+    // measurement itself is unreliable, so there it may only raise the alarm.
+    verified = !out.occluded && reg.quality >= check_.checkBelowQuality && v.measured.has_value();
   }
 
   if (out.occluded) {
@@ -163,7 +171,7 @@ TrackResult CylinderHeadTracker::tryRecover(const cv::Mat& frame, const cv::Mat&
         // be matched at any pose, not only near the last good or the frontal one.
         FaceCandidate around;
         around.box = cv::Rect2f(*box);
-        if (const auto m = measuredTrackerPose(check_, checkState_, frame, around, a)) seeds.push_back(*m);
+        if (const auto m = check_.measurePose(frame, around).pose) seeds.push_back(rebasedPose(checkState_, *m, a));
       }
     }
   }
@@ -180,8 +188,10 @@ TrackResult CylinderHeadTracker::tryRecover(const cv::Mat& frame, const cv::Mat&
   if (best.quality >= opt_.recoverAbove && checking()) {
     // A template can match a wrong pose well (a face-like hand, a turned face): recover
     // only to a pose the face's own points confirm.
-    out.landmarkDisagreement = landmarkDisagreementDeg(check_, checkState_, best.pose, camera_, frame);
-    if (out.landmarkDisagreement > check_.maxDisagreementDeg) best.quality = 0;
+    const LandmarkVerdict v = checkLandmarks(check_, checkState_, best.pose, camera_, frame);
+    out.landmarkDisagreement = v.disagreementDeg;
+    out.landmarkAngle = v.measuredAngleDeg;
+    if (v.checked && (!v.faceFound || v.wrong(check_))) best.quality = 0;
   }
   if (best.quality < opt_.recoverAbove) {
     out.pose = pose_;

@@ -13,6 +13,7 @@
 
 #include <opencv2/core.hpp>
 
+#include <algorithm>
 #include <functional>
 #include <limits>
 #include <memory>
@@ -31,8 +32,10 @@ struct TrackResult {
   double quality = 0;     // 0..1: robust inlier fraction (CHM) or PnP inlier ratio (features)
   bool occluded = false;  // CHM: frame judged occluded, template rolled back (still tracked)
   bool reregistered = false;  // CHM: pose corrected against the reference key frame this frame
-  // CHM with a LandmarkCheck: the check's rotation disagreement on this frame, degrees (NaN: not checked).
+  // CHM with a LandmarkCheck: the check's rotation disagreement on this frame and the measured
+  // rotation's angle from the first frame, degrees (NaN: not checked).
   double landmarkDisagreement = std::numeric_limits<double>::quiet_NaN();
+  double landmarkAngle = std::numeric_limits<double>::quiet_NaN();
 };
 
 // "It knows when it is wrong" (issue 16): an independent per-frame measurement of the head's
@@ -41,14 +44,34 @@ struct TrackResult {
 // wrong lock after an occluder, a divergence at large yaw — shows as rotations that
 // disagree; the tracker then says `lost` instead of reporting a wrong pose as tracked, and
 // recovers only to a pose the measurement confirms.
+struct LandmarkMeasurement {
+  bool faceFound = false;         // a face was seen where the tracker expects it
+  std::optional<HeadPose> pose;   // head → camera pose its points give (none: not measurable)
+};
 struct LandmarkCheck {
-  // The head → camera pose the face's own points give in `frame`, looked for around `face`
-  // (its box and keypoints); nullopt when it cannot be measured. Only its rotation relative
-  // to the first frame's is used.
-  std::function<std::optional<HeadPose>(const cv::Mat& frame, const FaceCandidate& face)> measurePose;
+  // Looks for the face in `frame` near `expected` (the first frame's face moved with the
+  // tracker's pose) and measures its pose from its own points. Only the rotation relative to
+  // the first frame's measurement is used.
+  std::function<LandmarkMeasurement(const cv::Mat& frame, const FaceCandidate& expected)> measurePose;
   FaceCandidate start;                 // the first frame's face
   int everyFrames = 5;                 // cadence while tracking; frames judged occluded and recoveries always
-  double maxDisagreementDeg = 20;      // rotation disagreement above which the pose is judged wrong
+  // Also checked: frames that match less well than this (a hand sliding in before the
+  // rollback threshold), and frames whose rotation moved this far from the last checked one.
+  double checkBelowQuality = 0.9;
+  double checkAfterTurnDeg = 8;
+  // The pose is judged wrong when the rotations disagree by more than maxDisagreementDeg +
+  // disagreementPerMeasuredDeg × the smaller of the two turns (each from the first frame):
+  // the landmark pose is accurate near frontal (1.5° mean under 10° on the training faces)
+  // and less so the more the face is turned (13° at 40–50°), so the margin grows with the
+  // turn; the smaller turn, because a tracker that turned the wrong way while the face came
+  // back to frontal, or a measurement under a hand, must not earn itself a wide margin.
+  // Chosen on the population's training faces (docs/head-pose.md): 0.7 % false alarms on
+  // frames within 5° of the truth, every frame under a ≥ 70 % occluder caught.
+  double maxDisagreementDeg = 14;
+  double disagreementPerTurnDeg = 1.0;
+  bool judgesWrong(double disagreementDeg, double measuredTurnDeg, double trackedTurnDeg) const {
+    return disagreementDeg > maxDisagreementDeg + disagreementPerTurnDeg * std::min(measuredTurnDeg, trackedTurnDeg);
+  }
 };
 
 // Called on lost frames to find the face again (e.g. the core/detect detector). Returns a

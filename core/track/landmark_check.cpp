@@ -1,17 +1,17 @@
 #include "core/track/landmark_check.h"
 
 #include "core/detect/cnn_landmarks.h"
+#include "core/detect/face_detector.h"
 #include "core/track/landmark_pose.h"
 
 #include <Eigen/Geometry>
 
 #include <cmath>
 #include <limits>
+#include <memory>
 
 namespace fc {
 namespace {
-
-constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 cv::Point2f apply(const Eigen::Matrix3d& s, const cv::Point2f& p) {
   const Eigen::Vector3d q = s * Eigen::Vector3d(p.x, p.y, 1);
@@ -25,10 +25,28 @@ LandmarkCheck landmarkNetworkCheck(const FaceCandidate& face, const PinholeCamer
   c.start = face;
   const LandmarkPoseModel& model = defaultLandmarkPoseModel();
   if (model.empty()) return c;
-  c.measurePose = [&model, cam](const cv::Mat& frame, const FaceCandidate& f) -> std::optional<HeadPose> {
-    const auto lm = cnnLandmarks(frame, f);
-    if (!lm) return std::nullopt;
-    return landmarkPose(model, lm->ibug, cam);
+  std::shared_ptr<FaceDetector> detector;
+  try {
+    detector = makeFaceDetector();
+  } catch (const std::exception&) {
+    return c;
+  }
+  c.measurePose = [&model, cam, detector](const cv::Mat& frame, const FaceCandidate& expected) {
+    LandmarkMeasurement m;
+    const cv::Point2f want = (expected.box.tl() + expected.box.br()) * 0.5f;
+    const FaceCandidate* best = nullptr;
+    double bestDist = 0.5 * expected.box.width;
+    const std::vector<FaceCandidate> faces = detector->detect(frame);
+    for (const FaceCandidate& f : faces) {
+      const double d = cv::norm((f.box.tl() + f.box.br()) * 0.5f - want);
+      if (d < bestDist) bestDist = d, best = &f;
+    }
+    if (!best) return m;
+    m.faceFound = true;
+    CnnLandmarkOptions o;
+    o.mirror = false;  // one pass: the check needs the turn, not the last half pixel
+    if (const auto lm = cnnLandmarks(frame, *best, o)) m.pose = landmarkPose(model, lm->ibug, cam);
+    return m;
   };
   return c;
 }
@@ -48,7 +66,7 @@ LandmarkCheckState startLandmarkCheck(const LandmarkCheck& check, const cv::Mat&
         s.anchorPixels.push_back(p);
       }
     }
-  s.firstMeasured = check.measurePose(firstFrame, check.start);
+  s.firstMeasured = check.measurePose(firstFrame, check.start).pose;
   return s;
 }
 
@@ -71,27 +89,30 @@ FaceCandidate movedFace(const LandmarkCheck& check, const LandmarkCheckState& st
   return face;
 }
 
-std::optional<HeadPose> measuredTrackerPose(const LandmarkCheck& check, const LandmarkCheckState& state,
-                                            const cv::Mat& frame, const FaceCandidate& around, const HeadPose& fallback) {
-  if (!state.active()) return std::nullopt;
-  const auto m = check.measurePose(frame, around);
-  if (!m) return std::nullopt;
+HeadPose rebasedPose(const LandmarkCheckState& state, const HeadPose& measured, const HeadPose& fallback) {
   // Rotations relative to each one's first frame are comparable (both are camera-frame
   // rotations of the same head); each method's own constant bias cancels.
   HeadPose p = fallback;
-  p.rotation = (m->rotation * state.firstMeasured->rotation.conjugate() * state.firstTracked.rotation).normalized();
+  p.rotation = (measured.rotation * state.firstMeasured->rotation.conjugate() * state.firstTracked.rotation).normalized();
   return p;
 }
 
-double landmarkDisagreementDeg(const LandmarkCheck& check, const LandmarkCheckState& state, const HeadPose& pose,
+LandmarkVerdict checkLandmarks(const LandmarkCheck& check, const LandmarkCheckState& state, const HeadPose& pose,
                                const PinholeCamera& cam, const cv::Mat& frame) {
-  if (!state.active()) return kNaN;
+  LandmarkVerdict v;
+  if (!state.active()) return v;
   const FaceCandidate face = movedFace(check, state, pose, cam);
   const cv::Rect2f image(0, 0, float(frame.cols), float(frame.rows));
-  if ((face.box & image).area() < 0.5f * face.box.area()) return kNaN;  // mostly outside: nothing to measure
-  const auto measured = measuredTrackerPose(check, state, frame, face, pose);
-  if (!measured) return kNaN;
-  return rotationErrorDeg(*measured, pose);
+  if ((face.box & image).area() < 0.5f * face.box.area()) return v;  // mostly outside: nothing to measure
+  const LandmarkMeasurement m = check.measurePose(frame, face);
+  v.checked = true;
+  v.faceFound = m.faceFound;
+  if (!m.pose) return v;
+  v.measured = rebasedPose(state, *m.pose, pose);
+  v.measuredAngleDeg = rotationErrorDeg(*v.measured, state.firstTracked);
+  v.trackedAngleDeg = rotationErrorDeg(pose, state.firstTracked);
+  v.disagreementDeg = rotationErrorDeg(*v.measured, pose);
+  return v;
 }
 
 }  // namespace fc

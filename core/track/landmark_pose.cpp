@@ -103,8 +103,13 @@ std::optional<HeadPose> landmarkPose(const LandmarkPoseModel& model, const std::
   cv::Mat rvec, tvec;
   // SQPnP: the global minimum without a starting guess (the check must not inherit the
   // tracker's pose), then Levenberg–Marquardt from it.
-  if (!cv::solvePnP(obj, img, K, cv::noArray(), rvec, tvec, false, cv::SOLVEPNP_SQPNP)) return std::nullopt;
-  cv::solvePnP(obj, img, K, cv::noArray(), rvec, tvec, true, cv::SOLVEPNP_ITERATIVE);
+  // Points the network collapsed (a face it cannot see) make the solvers throw.
+  try {
+    if (!cv::solvePnP(obj, img, K, cv::noArray(), rvec, tvec, false, cv::SOLVEPNP_SQPNP)) return std::nullopt;
+    cv::solvePnP(obj, img, K, cv::noArray(), rvec, tvec, true, cv::SOLVEPNP_ITERATIVE);
+  } catch (const cv::Exception&) {
+    return std::nullopt;
+  }
   cv::Mat r;
   cv::Rodrigues(rvec, r);
   Eigen::Matrix3d re;

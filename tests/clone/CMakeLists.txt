@@ -3,6 +3,7 @@
 fc_add_gtest(fc_clone_tests
   SOURCES one_euro_filter_test.cpp bounded_queue_test.cpp frame_sources_test.cpp retargeter_test.cpp
     face_analyser_test.cpp model_motion_transfer_test.cpp clone_pipeline_test.cpp source_failure_test.cpp soak_test.cpp atomic_write_test.cpp
+    population_pose_test.cpp
   LIBS fc_clone)
 
 if(TARGET fc_render)
@@ -22,4 +23,17 @@ if(TARGET facecloner)
   fc_add_gtest(fc_clone_cli_tests SOURCES clone_cli_test.cpp LIBS fc_mesh nlohmann_json::nlohmann_json)
   add_dependencies(fc_clone_cli_tests facecloner)
   target_compile_definitions(fc_clone_cli_tests PRIVATE FC_FACECLONER_EXE="$<TARGET_FILE:facecloner>")
+endif()
+
+# `facecloner evaluate-pose` end to end on one test face, small and short: the table is printed
+# and the population summary line names the method.
+if(TARGET facecloner)
+  add_test(NAME facecloner_evaluate_pose_prints_the_population_table
+    COMMAND facecloner evaluate-pose --faces hopper --renderers raster --sizes 320x240 --motions yaw --frames 30)
+  set_tests_properties(facecloner_evaluate_pose_prints_the_population_table PROPERTIES
+    PASS_REGULAR_EXPRESSION "chm over all 1 runs: mean rotation error [0-9.]+" LABELS fc_clone_cli_tests)
+  add_test(NAME facecloner_evaluate_pose_model_needs_the_training_split
+    COMMAND facecloner evaluate-pose --split test --write-landmark-model ${CMAKE_CURRENT_BINARY_DIR}/model.yml)
+  set_tests_properties(facecloner_evaluate_pose_model_needs_the_training_split PROPERTIES
+    PASS_REGULAR_EXPRESSION "needs --split train" LABELS fc_clone_cli_tests)
 endif()
