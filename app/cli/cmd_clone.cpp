@@ -76,7 +76,7 @@ const char* kCloneUsage =
 
 const char* kBenchUsage =
     "usage: facecloner bench [--frames N] [--repeats R] [--big-rig-levels L] [--accuracy]\n"
-    "                        [--tracker chm|features]\n\n"
+    "                        [--tracker chm|features] [--no-landmark-fusion]\n\n"
     "Render a 640x480 synthetic sequence of the default avatar (head motion + expressions),\n"
     "then run the whole cloning pipeline on it (pose + features + parameters + deformation) and\n"
     "print JSON figures: fps, per-stage ms, capture-to-output latency; deformation time of a\n"
@@ -84,7 +84,9 @@ const char* kBenchUsage =
     "truth measurements (dv error in % IOD, cross-talk during pure rotation). --repeats R runs\n"
     "each pipeline R times (default 1) and adds the least CPU time per frame of the R runs\n"
     "(best_cpu_ms_per_frame): on a shared machine the neighbours only ever add time. Needs the\n"
-    "VTK renderer and an X display (xvfb-run -a facecloner bench).\n";
+    "VTK renderer and an X display (xvfb-run -a facecloner bench). --no-landmark-fusion runs\n"
+    "the feature stage with LK alone (AnalyserOptions::fusion off), to see what the landmark\n"
+    "network's pass per frame costs.\n";
 
 // The built-in avatar rigged with the constant width rule: the default (Mahalanobis-length)
 // widths overshoot on this 16-point face (a 7 mm brow raise moved vertices by metres in our
@@ -360,7 +362,7 @@ nlohmann::json evaluationJson(const EvaluationResult& r) {
 #endif
 
 int runBench(const std::vector<std::string>& argv) {
-  Args a(argv, {"--frames", "--repeats", "--big-rig-levels", "--tracker"}, {"--accuracy"});
+  Args a(argv, {"--frames", "--repeats", "--big-rig-levels", "--tracker"}, {"--accuracy", "--no-landmark-fusion"});
 #ifndef FC_HAVE_RENDER
   (void)a;
   std::cerr << "facecloner bench: built without the VTK renderer (fc_render)\n";
@@ -370,6 +372,7 @@ int runBench(const std::vector<std::string>& argv) {
   const int levels = int(a.number("--big-rig-levels", 4));
   const int repeats = std::max(1, int(a.number("--repeats", 1)));
   const std::string tracker = a.valueOr("--tracker", "chm");
+  const bool fusion = !a.has("--no-landmark-fusion");
   auto [rig, mesh] = defaultRig();
   VtkSyntheticRenderer renderer(mesh);
   const SyntheticHead& head = renderer.head();
@@ -394,9 +397,11 @@ int runBench(const std::vector<std::string>& argv) {
   nlohmann::json out;
   out["frame_size"] = {scene.camera.width, scene.camera.height};
   out["tracker"] = tracker;
+  out["landmark_fusion"] = fusion;
   out["hardware_threads"] = std::thread::hardware_concurrency();
   auto runPipeline = [&](std::shared_ptr<const Retargeter> r) {
     PipelineOptions po;
+    po.analyser.fusion.enabled = fusion;
     auto src = std::make_unique<MemoryFrameSource>(images, 30, loops, poses);
     ClonePipeline p(std::move(src), r, namedTracker(tracker), truthInitialiser(head, rig, poses[0], scene.camera), po,
                     std::make_shared<FaceShapePrior>(defaultFaceShapePrior()));

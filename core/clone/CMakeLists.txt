@@ -12,6 +12,8 @@ fc_core_module(clone
   stabilised_face.cpp
   model_motion_transfer.cpp
   feature_tracker.cpp
+  stabilised_landmarks.cpp
+  landmark_fusion.cpp
   animation_parameters.cpp
   retargeter.cpp
   face_analyser.cpp

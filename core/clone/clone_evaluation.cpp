@@ -214,6 +214,7 @@ EvaluationResult evaluateCloning(SyntheticRenderer& renderer, const Rig& rig, co
   std::vector<std::vector<double>> perFeature(extendedFeaturePoints().size());
   std::vector<std::pair<std::string, Slope>> slopes;
   Slope allSlope;
+  std::vector<Slope> featureSlopes(extendedFeaturePoints().size());
   OneEuroSettings filter;
   cv::RNG noise(12345);
   while (auto f = source.next()) {
@@ -274,6 +275,8 @@ EvaluationResult evaluateCloning(SyntheticRenderer& renderer, const Rig& rig, co
         errMoving.push_back(e);
         allSlope.num += got.dot(truth);
         allSlope.den += truth.squaredNorm();
+        featureSlopes[size_t(cr.feature)].num += got.dot(truth);
+        featureSlopes[size_t(cr.feature)].den += truth.squaredNorm();
         if (slope != slopes.end()) {
           slope->second.num += got.dot(truth);
           slope->second.den += truth.squaredNorm();
@@ -298,6 +301,7 @@ EvaluationResult evaluateCloning(SyntheticRenderer& renderer, const Rig& rig, co
   for (const auto& v : perFeature) r.meanErrorPerFeaturePct.push_back(mean(v));
   for (const auto& [name, sl] : slopes) r.gainPerExpression.push_back({name, sl.value()});
   r.gain = allSlope.value();
+  for (const Slope& sl : featureSlopes) r.gainPerFeature.push_back(sl.value());
   return r;
 }
 

@@ -84,6 +84,8 @@ struct EvaluationResult {
   // is active (a combination is named "a+b"), in the order met, and over every frame.
   std::vector<std::pair<std::string, double>> gainPerExpression;
   double gain = 0;
+  // The same slope per extendedFeaturePoints() entry over every frame that moves it (0 if none).
+  std::vector<double> gainPerFeature;
 };
 
 // Renders the case frame by frame and runs the analysis stage on it (single thread, so the

@@ -63,16 +63,21 @@ const char* toString(CloneStatus s) {
 FaceAnalyser::FaceAnalyser(TrackerFactory trackers, FaceInitialiser initialiser, AnalyserOptions options,
                            std::shared_ptr<const FaceShapePrior> prior)
     : trackers_(std::move(trackers)), init_(std::move(initialiser)), opt_(options), prior_(std::move(prior)),
-      features_(options.lk), calibration_(options.calibrationFrames) {}
+      features_(options.lk), fusion_(options.fusion), calibration_(options.calibrationFrames) {}
 
 void FaceAnalyser::recalibrate() {
   calibration_.restart();
+  if (landmarks_) fusion_.reset(neutralStab_, iodStabilisedPx());
   filter_.reset();
 }
 
 void FaceAnalyser::reset() {
   tracker_.reset();
   face_.reset();
+}
+
+double FaceAnalyser::iodStabilisedPx() const {
+  return cv::norm(neutralStab_[size_t(kRightEyeOuter)] - neutralStab_[size_t(kLeftEyeOuter)]);
 }
 
 bool FaceAnalyser::start(const SourceFrame& frame, Analysis& a) {
@@ -120,6 +125,14 @@ bool FaceAnalyser::start(const SourceFrame& frame, Analysis& a) {
   face_->warp(grey_, neutralPose_, stab_);
   features_.reset(stab_, neutralStab_);
   neutralImage_ = stab_.clone();
+  if (opt_.fusion.enabled && !landmarks_ && StabilisedLandmarks::available())
+    landmarks_ = std::make_unique<StabilisedLandmarks>(opt_.fusion.mirror);
+  if (landmarks_) {
+    const cv::Point2f lo = face_->toStabilised(cv::Point2f(float(init->box.x), float(init->box.y)));
+    const cv::Point2f hi = face_->toStabilised(cv::Point2f(float(init->box.br().x), float(init->box.br().y)));
+    landmarks_->setNeutral(stab_, cv::Rect2f(lo, hi), neutralStab_);
+    fusion_.reset(neutralStab_, iodStabilisedPx());
+  }
   calibration_.setFrames(opt_.calibrationFrames);
   calibration_.restart();
   filter_.reset();
@@ -183,7 +196,22 @@ Analysis FaceAnalyser::analyse(const SourceFrame& frame, bool smoothing, const O
   t0 = std::chrono::steady_clock::now();
   a.facePose = !opt_.poseFromTruth && opt_.transferTrackerMotion ? face_->facePose(a.pose) : a.pose;
   if (!first) face_->warp(grey_, a.facePose, stab_, opt_.occlusionFill ? &neutralImage_ : nullptr);
-  const auto& tracked = first ? features_.points() : features_.track(stab_);
+  const bool calibrating = calibration_.calibrating();  // this frame is one of the neutral ones
+  std::vector<TrackedPoint> tracked = first ? features_.points() : features_.track(stab_);
+  if (landmarks_) {
+    // During calibration the network's readings make its neutral; after it they are fused.
+    const auto reading = landmarks_->read(stab_);
+    if (calibrating) {
+      fusion_.addNeutral(reading.points);
+    } else {
+      tracked = fusion_.fuse(tracked, reading.points);
+      if (opt_.fusion.reseedLk) {
+        std::vector<cv::Point2f> seeds;
+        for (const auto& p : tracked) seeds.push_back(p.position);
+        features_.reseed(seeds);
+      }
+    }
+  }
   a.featuresMs = msSince(t0);
 
   t0 = std::chrono::steady_clock::now();
@@ -202,7 +230,6 @@ Analysis FaceAnalyser::analyse(const SourceFrame& frame, bool smoothing, const O
         if (std::isfinite(neutralStab_[f].x)) a.dvRaw.row(int(f)) -= residual;
     }
   }
-  const bool calibrating = calibration_.calibrating();  // this frame is one of the neutral ones
   FeatureTable dv = calibration_.apply(a.dvRaw);
   if (smoothing) {
     filter_.setSettings(filterSettings);

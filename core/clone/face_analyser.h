@@ -9,8 +9,10 @@
 #include "core/clone/face_shape_prior.h"
 #include "core/clone/feature_tracker.h"
 #include "core/clone/frame_source.h"
+#include "core/clone/landmark_fusion.h"
 #include "core/clone/one_euro_filter.h"
 #include "core/clone/stabilised_face.h"
+#include "core/clone/stabilised_landmarks.h"
 #include "core/detect/face_detector.h"
 #include "core/track/head_tracker.h"
 
@@ -76,6 +78,10 @@ struct AnalyserOptions {
   CylinderModel truthCylinder;
   // Finds a lost face again (e.g. detectorRedetector()); unset: the initialiser's box.
   FaceRedetector redetector;
+  // The landmark network's reading of every stabilised frame, fused with LK (issue 17:
+  // landmark_fusion.h, stabilised_landmarks.h). Needs the network's model file; without it
+  // LK alone, as with enabled = false.
+  LandmarkFusionOptions fusion;
 };
 
 struct Analysis {
@@ -107,6 +113,7 @@ class FaceAnalyser {
 
  private:
   bool start(const SourceFrame& frame, Analysis& a);
+  double iodStabilisedPx() const;  // outer eye corners at neutral, stabilised pixels (NaN if absent)
 
   TrackerFactory trackers_;
   FaceInitialiser init_;
@@ -115,6 +122,8 @@ class FaceAnalyser {
   std::unique_ptr<HeadTracker> tracker_;
   std::unique_ptr<StabilisedFace> face_;
   FeatureTracker features_;
+  std::unique_ptr<StabilisedLandmarks> landmarks_;  // null: LK alone; kept across starts (its set-up is slow)
+  LandmarkFusion fusion_;
   NeutralCalibration calibration_;
   OneEuroFilterBank filter_;
   std::vector<cv::Point2f> neutralStab_;

@@ -3,6 +3,9 @@
 #include <opencv2/imgproc.hpp>
 #include <opencv2/video/tracking.hpp>
 
+#include "core/features/feature_points.h"
+
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -14,7 +17,8 @@ bool present(const cv::Point2f& p) { return std::isfinite(p.x) && std::isfinite(
 }  // namespace
 
 void FeatureTracker::buildPyramid(const cv::Mat& grey, std::vector<cv::Mat>& pyr) const {
-  const cv::Size win(opt_.window, opt_.window);
+  const int side = std::max(opt_.window, opt_.eyelidWindow);  // the pyramid's border serves the larger window
+  const cv::Size win(side, side);
   if (opt_.highPassSigma <= 0) {
     cv::buildOpticalFlowPyramid(grey, pyr, win, opt_.pyramidLevels);
     return;
@@ -40,8 +44,8 @@ void FeatureTracker::reset(const cv::Mat& neutral, const std::vector<cv::Point2f
 
 void FeatureTracker::trackFb(const std::vector<cv::Mat>& pyrA, const std::vector<cv::Mat>& pyrB,
                              const std::vector<cv::Point2f>& from, std::vector<cv::Point2f>& seed,
-                             std::vector<float>& fb) {
-  const cv::Size win(opt_.window, opt_.window);
+                             std::vector<float>& fb, int window) {
+  const cv::Size win(window, window);
   const cv::TermCriteria crit(cv::TermCriteria::COUNT | cv::TermCriteria::EPS, opt_.maxIterations, opt_.epsilon);
   std::vector<uchar> st1, st2;
   std::vector<float> err;
@@ -55,14 +59,31 @@ void FeatureTracker::trackFb(const std::vector<cv::Mat>& pyrA, const std::vector
     fb[i] = (st1[i] && st2[i]) ? float(cv::norm(back[i] - from[i])) : std::numeric_limits<float>::infinity();
 }
 
+void FeatureTracker::reseed(const std::vector<cv::Point2f>& positions) {
+  for (size_t i = 0; i < points_.size() && i < positions.size(); ++i)
+    if (present(neutral_[i]) && present(positions[i])) points_[i].position = positions[i];
+}
+
+int FeatureTracker::windowOf(size_t point) const {
+  const bool eyelid = point >= size_t(kMajorFeatureCount) && point < size_t(kMajorFeatureCount + 4);
+  return eyelid && opt_.eyelidWindow > 0 ? opt_.eyelidWindow : opt_.window;
+}
+
 const std::vector<TrackedPoint>& FeatureTracker::track(const cv::Mat& stabilised) {
   std::vector<cv::Mat> pyr;
   buildPyramid(stabilised, pyr);
+  // One LK pass per window size (the eyelids may have their own).
+  trackGroup(pyr, opt_.window);
+  if (opt_.eyelidWindow > 0 && opt_.eyelidWindow != opt_.window) trackGroup(pyr, opt_.eyelidWindow);
+  prevPyr_ = std::move(pyr);
+  return points_;
+}
 
+void FeatureTracker::trackGroup(const std::vector<cv::Mat>& pyr, int window) {
   std::vector<size_t> idx;
   std::vector<cv::Point2f> from, seed, prevPos;
   for (size_t i = 0; i < neutral_.size(); ++i)
-    if (present(neutral_[i])) {
+    if (present(neutral_[i]) && windowOf(i) == window) {
       idx.push_back(i);
       from.push_back(neutral_[i]);
       seed.push_back(points_[i].position);
@@ -75,7 +96,7 @@ const std::vector<TrackedPoint>& FeatureTracker::track(const cv::Mat& stabilised
     // of neutral has one seed in effect, so it is tracked once (at rest that is most points).
     const size_t n = idx.size();
     std::vector<float> fb;
-    trackFb(neutralPyr_, pyr, from, seed, fb);
+    trackFb(neutralPyr_, pyr, from, seed, fb, window);
     // The neutral seed only where the last position's match did not come home well: in
     // smooth motion the first match is good, and LK's cost is per tracked point.
     std::vector<size_t> second;  // j of the points that also try the neutral seed
@@ -88,7 +109,7 @@ const std::vector<TrackedPoint>& FeatureTracker::track(const cv::Mat& stabilised
       }
     if (!second.empty()) {
       std::vector<float> fb2;
-      trackFb(neutralPyr_, pyr, from2, seed2, fb2);
+      trackFb(neutralPyr_, pyr, from2, seed2, fb2, window);
       for (size_t k = 0; k < second.size(); ++k) {
         const size_t j = second[k];
         if (fb2[k] < fb[j]) {
@@ -118,7 +139,7 @@ const std::vector<TrackedPoint>& FeatureTracker::track(const cv::Mat& stabilised
         s2.push_back(prevPos[j]);
       }
       std::vector<float> fb2;
-      trackFb(prevPyr_, pyr, f2, s2, fb2);
+      trackFb(prevPyr_, pyr, f2, s2, fb2, window);
       for (size_t r = 0; r < retry.size(); ++r) {
         TrackedPoint& p = points_[idx[retry[r]]];
         if (fb2[r] <= thr) {
@@ -137,8 +158,6 @@ const std::vector<TrackedPoint>& FeatureTracker::track(const cv::Mat& stabilised
       }
     }
   }
-  prevPyr_ = std::move(pyr);
-  return points_;
 }
 
 }  // namespace fc

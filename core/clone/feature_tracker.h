@@ -29,7 +29,16 @@
 namespace fc {
 
 struct FeatureTrackOptions {
-  int window = 15;             // LK window side (stabilised pixels; ≈ 1/6 IOD at the default width)
+  // LK window side (stabilised pixels; ≈ 1/7 IOD at the default width). 9, not 15: an
+  // expression moves the skin unevenly (a brow more than the skin beside it, a lid over a still
+  // eye), and a wider window reads the mean motion of all it covers. On the population's
+  // training faces (still head, CHM) gains 0.67 → 0.75 over all kinds, brows 0.62 → 0.80,
+  // blink 0.14 → 0.41; 7 lost one face's eye corners (docs/cloning.md, "Issue 17").
+  int window = 9;
+  // The eyelid points (extendedFeaturePoints() 12–15) with a window of their own (0: window).
+  // Off: 5 read blinks larger on the training faces' still head (gain 0.41 → 0.49) but not
+  // under head motion (one face over-read at 2.1, error on moving points 3.86 → 3.91 % IOD).
+  int eyelidWindow = 0;
   int pyramidLevels = 3;       // LK pyramid levels above the base
   double fbThresholdPx = 1.0;  // forward–backward error above which a match is not trusted
   int maxIterations = 30;
@@ -55,13 +64,19 @@ class FeatureTracker {
   // One stabilised frame. Returns one entry per neutral point (absent points: confidence 0).
   const std::vector<TrackedPoint>& track(const cv::Mat& stabilised);
   const std::vector<TrackedPoint>& points() const { return points_; }
+  // Moves the points' last positions (the next frame's first seed and frame-to-frame start),
+  // e.g. to where another measurement put them (landmark_fusion.h). Absent points stay absent.
+  void reseed(const std::vector<cv::Point2f>& positions);
   const std::vector<cv::Point2f>& neutralPoints() const { return neutral_; }
   bool ready() const { return !neutralPyr_.empty(); }
 
  private:
   // Tracks `from` (in pyrA) into pyrB and back; per point: found position, FB error (inf if lost).
   void trackFb(const std::vector<cv::Mat>& pyrA, const std::vector<cv::Mat>& pyrB, const std::vector<cv::Point2f>& from,
-               std::vector<cv::Point2f>& seed, std::vector<float>& fb);
+               std::vector<cv::Point2f>& seed, std::vector<float>& fb, int window);
+  // One frame's matching of the points whose window is `window`, into points_.
+  void trackGroup(const std::vector<cv::Mat>& pyr, int window);
+  int windowOf(size_t point) const;
 
   // LK's pyramid of `grey`, high-passed first (see "Shading" above).
   void buildPyramid(const cv::Mat& grey, std::vector<cv::Mat>& pyr) const;

@@ -25,6 +25,14 @@ if(TARGET facecloner)
   target_compile_definitions(fc_clone_cli_tests PRIVATE FC_FACECLONER_EXE="$<TARGET_FILE:facecloner>")
 endif()
 
+# Issue 17: expressions on a test face of the population (renders with fc_render).
+if(TARGET fc_render)
+  fc_add_gtest(fc_clone_population_tests SOURCES population_expression_test.cpp LIBS fc_clone fc_render)
+  vtk_module_autoinit(TARGETS fc_clone_population_tests MODULES ${VTK_LIBRARIES})
+endif()
+# Issue 17: the LK / landmark-network fusion rule on hand-made points.
+fc_add_gtest(fc_clone_fusion_tests SOURCES landmark_fusion_test.cpp LIBS fc_clone)
+
 # `facecloner evaluate-pose` end to end on one test face, small and short: the table is printed
 # and the population summary line names the method.
 if(TARGET facecloner)

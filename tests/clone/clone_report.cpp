@@ -96,10 +96,27 @@ int main(int argc, char** argv) {
     if (const char* e = std::getenv("FC_NOISE")) o.sensorNoiseGrey = std::atof(e);
     if (const char* e = std::getenv("FC_HP")) o.analyser.lk.highPassSigma = std::atof(e);
     if (const char* e = std::getenv("FC_WIN")) o.analyser.lk.window = std::atoi(e);
+    if (const char* e = std::getenv("FC_FB")) o.analyser.lk.fbThresholdPx = std::atof(e);
+    if (const char* e = std::getenv("FC_LIDWIN")) o.analyser.lk.eyelidWindow = std::atoi(e);
     if (const char* e = std::getenv("FC_SEED2")) o.analyser.lk.secondSeedAboveFbPx = std::atof(e);
     if (const char* e = std::getenv("FC_TRANSFER")) o.analyser.transferTrackerMotion = std::atoi(e) != 0;
     if (const char* e = std::getenv("FC_OCCLUSION_FILL")) o.analyser.occlusionFill = std::atoi(e) != 0;
     if (const char* e = std::getenv("FC_DETSTART")) o.startFromDetector = std::atoi(e) != 0;
+    // The landmark fusion's parameters (issue 17), for choosing them on the training faces.
+    if (const char* e = std::getenv("FC_FUSE")) o.analyser.fusion.enabled = std::atoi(e) != 0;
+    if (const char* e = std::getenv("FC_FUSE_MIRROR")) o.analyser.fusion.mirror = std::atoi(e) != 0;
+    if (const char* e = std::getenv("FC_FUSE_A")) o.analyser.fusion.deadZoneIod = std::atof(e);
+    if (const char* e = std::getenv("FC_FUSE_B")) o.analyser.fusion.fullTrustIod = std::atof(e);
+    if (const char* e = std::getenv("FC_FUSE_G")) o.analyser.fusion.networkGain = std::atof(e);
+    if (const char* e = std::getenv("FC_FUSE_POINTS")) {  // comma-separated feature indices
+      o.analyser.fusion.points.clear();
+      for (const char* q = e; *q;) {
+        char* end = nullptr;
+        o.analyser.fusion.points.push_back(int(std::strtol(q, &end, 10)));
+        q = *end ? end + 1 : end;
+      }
+    }
+    if (const char* e = std::getenv("FC_FUSE_RESEED")) o.analyser.fusion.reseedLk = std::atoi(e) != 0;
     auto r = evaluateCloning(renderer, rig, c, o);
     std::cout << r.caseName << " pose=" << r.poseSource << " frames=" << r.frames << " measured=" << r.measuredFrames
               << " lost=" << r.lostFrames << " err mean=" << r.meanErrorPct << " p95=" << r.p95ErrorPct
@@ -109,6 +126,8 @@ int main(int argc, char** argv) {
     for (double e : r.meanErrorPerFeaturePct) std::cout << " " << e;
     std::cout << "\n  gain " << r.gain << ":";
     for (const auto& [name, g] : r.gainPerExpression) std::cout << " " << name << "=" << g;
+    std::cout << "\n  gain per feature:";
+    for (double g : r.gainPerFeature) std::cout << " " << g;
     std::cout << "\n";
     if (frames) {
       std::cout << "  tracker scale " << r.trackerScale << "\n  frame yawErr pitchErr rollErr shiftX shiftY shiftZ(mm) reproj%IOD cross%IOD\n";
