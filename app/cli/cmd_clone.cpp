@@ -76,7 +76,7 @@ const char* kCloneUsage =
 
 const char* kBenchUsage =
     "usage: facecloner bench [--frames N] [--repeats R] [--big-rig-levels L] [--accuracy]\n"
-    "                        [--tracker chm|features] [--no-landmark-fusion]\n\n"
+    "                        [--tracker chm|features] [--no-landmark-fusion] [--no-landmark-check]\n\n"
     "Render a 640x480 synthetic sequence of the default avatar (head motion + expressions),\n"
     "then run the whole cloning pipeline on it (pose + features + parameters + deformation) and\n"
     "print JSON figures: fps, per-stage ms, capture-to-output latency; deformation time of a\n"
@@ -86,7 +86,8 @@ const char* kBenchUsage =
     "(best_cpu_ms_per_frame): on a shared machine the neighbours only ever add time. Needs the\n"
     "VTK renderer and an X display (xvfb-run -a facecloner bench). --no-landmark-fusion runs\n"
     "the feature stage with LK alone (AnalyserOptions::fusion off), to see what the landmark\n"
-    "network's pass per frame costs.\n";
+    "network's pass per frame costs; --no-landmark-check runs the head tracker without its\n"
+    "landmark check (core/track/landmark_check.h), to see what the check costs.\n";
 
 // The built-in avatar rigged with the constant width rule: the default (Mahalanobis-length)
 // widths overshoot on this 16-point face (a 7 mm brow raise moved vertices by metres in our
@@ -362,7 +363,8 @@ nlohmann::json evaluationJson(const EvaluationResult& r) {
 #endif
 
 int runBench(const std::vector<std::string>& argv) {
-  Args a(argv, {"--frames", "--repeats", "--big-rig-levels", "--tracker"}, {"--accuracy", "--no-landmark-fusion"});
+  Args a(argv, {"--frames", "--repeats", "--big-rig-levels", "--tracker"},
+         {"--accuracy", "--no-landmark-fusion", "--no-landmark-check"});
 #ifndef FC_HAVE_RENDER
   (void)a;
   std::cerr << "facecloner bench: built without the VTK renderer (fc_render)\n";
@@ -373,6 +375,7 @@ int runBench(const std::vector<std::string>& argv) {
   const int repeats = std::max(1, int(a.number("--repeats", 1)));
   const std::string tracker = a.valueOr("--tracker", "chm");
   const bool fusion = !a.has("--no-landmark-fusion");
+  const bool landmarkCheck = !a.has("--no-landmark-check");
   auto [rig, mesh] = defaultRig();
   VtkSyntheticRenderer renderer(mesh);
   const SyntheticHead& head = renderer.head();
@@ -402,6 +405,7 @@ int runBench(const std::vector<std::string>& argv) {
   auto runPipeline = [&](std::shared_ptr<const Retargeter> r) {
     PipelineOptions po;
     po.analyser.fusion.enabled = fusion;
+    po.analyser.landmarkCheck = landmarkCheck;
     auto src = std::make_unique<MemoryFrameSource>(images, 30, loops, poses);
     ClonePipeline p(std::move(src), r, namedTracker(tracker), truthInitialiser(head, rig, poses[0], scene.camera), po,
                     std::make_shared<FaceShapePrior>(defaultFaceShapePrior()));

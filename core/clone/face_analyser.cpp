@@ -1,5 +1,7 @@
 #include "core/clone/face_analyser.h"
 
+#include "core/track/landmark_check.h"
+
 #include "core/detect/face_detector.h"
 #include "core/detect/feature_point_init.h"
 #include "core/features/feature_points.h"
@@ -102,6 +104,9 @@ bool FaceAnalyser::start(const SourceFrame& frame, Analysis& a) {
         return i->box;
       });
     }
+    // The pose is checked against the face's own landmarks, so a wrong lock is reported
+    // lost rather than driving the avatar (core/track/landmark_check.h, issue 16).
+    if (opt_.landmarkCheck && init->candidate) tracker_->setLandmarkCheck(landmarkNetworkCheck(*init->candidate, cam));
     // From the detector's face: the cylinder placed from the feature points (else its
     // keypoints, else its box: initial_cylinder.h), so neither the detector's framing nor
     // its keypoints' jitter moves the start.

@@ -78,6 +78,10 @@ struct AnalyserOptions {
   CylinderModel truthCylinder;
   // Finds a lost face again (e.g. detectorRedetector()); unset: the initialiser's box.
   FaceRedetector redetector;
+  // The head tracker checks its pose against the face's own landmarks (LandmarkCheck,
+  // core/track/landmark_check.h): a wrong pose turns the status lost instead of driving the
+  // avatar. Needs the detector's FaceCandidate from the initialiser.
+  bool landmarkCheck = true;
   // The landmark network's reading of every stabilised frame, fused with LK (issue 17:
   // landmark_fusion.h, stabilised_landmarks.h). Needs the network's model file; without it
   // LK alone, as with enabled = false.
