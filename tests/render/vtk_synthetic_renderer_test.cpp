@@ -6,6 +6,8 @@
 #include "core/mesh/builtin_avatars.h"
 #include "core/mesh/load_avatar_mesh.h"
 
+#include "tests/support/face_mask.h"
+
 #include <gtest/gtest.h>
 #include <opencv2/imgproc.hpp>
 
@@ -14,19 +16,10 @@
 namespace fc {
 namespace {
 
-constexpr int kNoseTip = 1;  // MediaPipe landmark index (landmarks.json "nose_tip")
+using test::faceMask;
+using test::maskIoU;
 
-cv::Mat faceMask(SyntheticRenderer& r, const Positions* deformed, const HeadPose& pose, SceneOptions scene) {
-  scene.background = cv::Mat(scene.camera.height, scene.camera.width, CV_8UC3, cv::Scalar::all(0));
-  const cv::Mat onBlack = r.render(deformed, pose, scene);
-  scene.background.setTo(cv::Scalar::all(255));
-  const cv::Mat onWhite = r.render(deformed, pose, scene);
-  cv::Mat diff, mask;
-  cv::absdiff(onBlack, onWhite, diff);
-  cv::cvtColor(diff, diff, cv::COLOR_BGR2GRAY);
-  cv::compare(diff, 0, mask, cv::CMP_EQ);
-  return mask;
-}
+constexpr int kNoseTip = 1;  // MediaPipe landmark index (landmarks.json "nose_tip")
 
 cv::Rect2d pointsBox(const ImagePoints& uv) {
   const Eigen::Vector2d lo = uv.colwise().minCoeff(), hi = uv.colwise().maxCoeff();
@@ -46,12 +39,6 @@ void expectBoxesAgree(const cv::Rect2d& a, const cv::Rect2d& b, double tolPx) {
   EXPECT_NEAR(a.y + a.height, b.y + b.height, tolPx);
 }
 
-double maskIoU(const cv::Mat& a, const cv::Mat& b) {
-  cv::Mat i, u;
-  cv::bitwise_and(a, b, i);
-  cv::bitwise_or(a, b, u);
-  return double(cv::countNonZero(i)) / std::max(1, cv::countNonZero(u));
-}
 
 class AstronautRender : public ::testing::Test {
  protected:

@@ -6,34 +6,18 @@
 #include "core/mesh/builtin_avatars.h"
 #include "core/mesh/load_avatar_mesh.h"
 
+#include "tests/support/face_mask.h"
+
 #include <gtest/gtest.h>
 #include <opencv2/imgproc.hpp>
 
 namespace fc {
 namespace {
 
+using test::faceMask;
+using test::maskIoU;
+
 constexpr int kNoseTip = 1, kEyeOuterR = 33, kEyeOuterL = 263;  // MediaPipe indices
-
-// The face's pixels without renderer internals: over black and over white, pixels that
-// agree belong to the face (fully covered).
-cv::Mat faceMask(SyntheticRenderer& r, const HeadPose& pose, SceneOptions scene) {
-  scene.background = cv::Mat(scene.camera.height, scene.camera.width, CV_8UC3, cv::Scalar::all(0));
-  const cv::Mat onBlack = r.render(nullptr, pose, scene);
-  scene.background.setTo(cv::Scalar::all(255));
-  const cv::Mat onWhite = r.render(nullptr, pose, scene);
-  cv::Mat diff, mask;
-  cv::absdiff(onBlack, onWhite, diff);
-  cv::cvtColor(diff, diff, cv::COLOR_BGR2GRAY);
-  cv::compare(diff, 0, mask, cv::CMP_EQ);
-  return mask;
-}
-
-double maskIoU(const cv::Mat& a, const cv::Mat& b) {
-  cv::Mat i, u;
-  cv::bitwise_and(a, b, i);
-  cv::bitwise_or(a, b, u);
-  return double(cv::countNonZero(i)) / std::max(1, cv::countNonZero(u));
-}
 
 class RasterAstronaut : public ::testing::Test {
  protected:
@@ -47,7 +31,7 @@ TEST_F(RasterAstronaut, DrawsTheFaceWhereTheGeometrySaysAtEveryPose) {
   for (const EulerDeg e : {EulerDeg{0, 0, 0}, EulerDeg{40, 0, 0}, EulerDeg{-30, 20, 10}}) {
     HeadPose pose = renderer.head().frontalPose(scene.camera);
     pose.rotation = HeadPose::fromEuler(e).rotation;
-    const cv::Mat drawn = faceMask(renderer, pose, scene);
+    const cv::Mat drawn = faceMask(renderer, nullptr, pose, scene);
     const cv::Mat truth = renderer.head().silhouette(nullptr, pose, scene.camera);
     EXPECT_GT(maskIoU(drawn, truth), 0.97) << "yaw " << e.yaw;
   }
