@@ -75,6 +75,10 @@ void RasterSyntheticRenderer::rasterise(const Positions* deformed, const HeadPos
     const Eigen::Vector2d q = pc.project(cam.row(i).transpose());
     lx = std::min(lx, q.x()), ly = std::min(ly, q.y()), hx = std::max(hx, q.x()), hy = std::max(hy, q.y());
   }
+  // Clamped before the integer conversion: a vertex just in front of the camera projects
+  // arbitrarily far.
+  lx = std::clamp(lx, -1.0, double(pc.width)), hx = std::clamp(hx, -1.0, double(pc.width));
+  ly = std::clamp(ly, -1.0, double(pc.height)), hy = std::clamp(hy, -1.0, double(pc.height));
   const cv::Rect roi = cv::Rect(cv::Point(int(std::floor(lx)) - 1, int(std::floor(ly)) - 1),
                                 cv::Point(int(std::ceil(hx)) + 2, int(std::ceil(hy)) + 2)) &
                        cv::Rect(0, 0, pc.width, pc.height);
@@ -107,10 +111,12 @@ void RasterSyntheticRenderer::rasterise(const Positions* deformed, const HeadPos
     if (A.z() <= 0 || B.z() <= 0 || C.z() <= 0) continue;
     const double area = (B.x() - A.x()) * (C.y() - A.y()) - (B.y() - A.y()) * (C.x() - A.x());
     if (std::abs(area) < 1e-12) continue;
-    const int x0 = std::max(0, int(std::ceil(std::min({A.x(), B.x(), C.x()}))));
-    const int x1 = std::min(W - 1, int(std::floor(std::max({A.x(), B.x(), C.x()}))));
-    const int y0 = std::max(0, int(std::ceil(std::min({A.y(), B.y(), C.y()}))));
-    const int y1 = std::min(H - 1, int(std::floor(std::max({A.y(), B.y(), C.y()}))));
+    const auto lo = [](double v, int n) { return int(std::ceil(std::clamp(v, -1.0, double(n)))); };
+    const auto hi = [](double v, int n) { return int(std::floor(std::clamp(v, -1.0, double(n)))); };
+    const int x0 = std::max(0, lo(std::min({A.x(), B.x(), C.x()}), W));
+    const int x1 = std::min(W - 1, hi(std::max({A.x(), B.x(), C.x()}), W));
+    const int y0 = std::max(0, lo(std::min({A.y(), B.y(), C.y()}), H));
+    const int y1 = std::min(H - 1, hi(std::max({A.y(), B.y(), C.y()}), H));
     for (int y = y0; y <= y1; ++y) {
       float* zr = zbuf.ptr<float>(y);
       cv::Vec3f* cr = colour ? col.ptr<cv::Vec3f>(y) : nullptr;

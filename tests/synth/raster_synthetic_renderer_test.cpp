@@ -82,5 +82,17 @@ TEST_F(RasterAstronaut, ColourRendersAreDeterministicAndLeaveTheBackgroundAlone)
   EXPECT_EQ(a.at<cv::Vec3b>(5, 5), cv::Vec3b(10, 200, 30));
 }
 
+TEST_F(RasterAstronaut, AHeadAcrossTheCameraPlaneIsDrawnWithoutFailing) {
+  // Part of the head behind the camera and part just in front of it, where projections run
+  // off to infinity: what is in front is clipped to the image, nothing overflows.
+  for (const double z : {30.0, 1.0, -200.0}) {
+    HeadPose pose = renderer.head().frontalPose(scene.camera);
+    pose.translation.z() = z;
+    const cv::Mat img = renderer.render(nullptr, pose, scene);
+    EXPECT_EQ(img.size(), cv::Size(640, 480)) << z;
+    EXPECT_EQ(renderer.visibleVertices(nullptr, pose, scene).size(), size_t(renderer.head().vertexCount()));
+  }
+}
+
 }  // namespace
 }  // namespace fc
