@@ -12,7 +12,9 @@
 //   - re-registration: near the reference key frame (the first frame's template) the pose
 //     is refined against it, so frame-to-frame errors do not accumulate into drift;
 //   - loss detection and re-detection: when the match fails, the tracker says so and tries
-//     each frame to register the key frame again, seeded by the re-detector's box if any.
+//     each frame to register the key frame again, seeded by the re-detector's box if any;
+//   - with a LandmarkCheck (head_tracker.h, issue 16): a pose the face's own landmarks
+//     contradict is reported lost too, and a recovery must agree with them.
 // Hand-written: no library implements a cylinder-model tracker.
 
 #include "core/track/cylinder_template.h"
