@@ -276,13 +276,21 @@ std::string offProblem(std::istream& in, Bytes fileBytes) {
     }
     return {};
   }
-  // ASCII: every vertex line holds numbers only (at least x y z), then every face line holds
-  // its corner count and that many vertex indices (then numbers only, e.g. a colour).
+  // ASCII: every vertex line holds numbers only — at least what the keyword says a vertex
+  // carries (x y z, + w for 4OFF, + a normal for N, + a colour for C, + u v for ST; a short
+  // NOFF line made OpenMesh read the next line's numbers as its normal and, shifted, a face
+  // "count" of 11111111111111111111: a 1 GiB allocation, found by fuzz_mesh_off) — then
+  // every face line holds its corner count and that many vertex indices (then numbers only,
+  // e.g. a colour).
+  const std::size_t perVertex = 3 + (magic.find('4') != std::string::npos ? 1 : 0) +
+                                (magic.find('N') != std::string::npos ? 3 : 0) +
+                                (magic.find('C') != std::string::npos ? 3 : 0) + (magic.compare(0, 2, "ST") == 0 ? 2 : 0);
   for (long long v = 0; v < nv;) {
     if (!std::getline(in, line)) return "vertices are cut off";
     line = trimmed(line);
     if (line.empty() || line[0] == '#') continue;
-    if (!numbersOnly(line, 3, 0, 0)) return "vertex " + std::to_string(v) + " is not three or more numbers";
+    if (!numbersOnly(line, perVertex, 0, 0))
+      return "vertex " + std::to_string(v) + " is not " + std::to_string(perVertex) + " or more numbers (" + magic + ")";
     ++v;
   }
   for (long long f = 0; f < nf;) {
