@@ -80,10 +80,33 @@ std::string plyProblem(std::istream& in, Bytes fileBytes) {
     std::string key;
     ls >> key;
     const std::string at = "header line " + std::to_string(n) + ": ";
+    // OpenMesh reads the header as one stream of words, not as lines (only a comment's rest
+    // is taken as a line), so a word too many on a line is read as the next keyword: a
+    // vertical tab made "property float x\vproperty floces" one line here but two
+    // properties there, the second one's name swallowed "end_header", and the reader looped
+    // at the end of the file for ever (fuzz_mesh_ply, ../shared/findings). Each keyword's
+    // line must hold exactly the words it takes, so both readings agree.
+    std::vector<std::string> words;
+    {
+      std::istringstream ws(trimmed(line));
+      for (std::string w; ws >> w;) words.push_back(w);
+    }
+    const auto wordsAre = [&](std::size_t want, const char* what) {
+      if (words.size() == want) return std::string();
+      return at + "'" + key + "' takes " + what + ", the line has " + std::to_string(words.size()) + " words";
+    };
     if (key == "end_header") {
+      if (auto problem = wordsAre(1, "no words after it"); !problem.empty()) return problem;
       ended = true;
-    } else if (key == "comment" || key == "obj_info" || key.empty()) {
+    } else if (key == "comment" || key.empty()) {
+    } else if (key == "obj_info") {
+      // OpenMesh does not know obj_info: it reads each word after it as a keyword.
+      for (std::size_t i = 1; i < words.size(); ++i)
+        if (words[i] == "comment" || words[i] == "element" || words[i] == "property" || words[i] == "end_header" ||
+            words[i] == "format")
+          return at + "obj_info holds the keyword '" + words[i] + "'";
     } else if (key == "format") {
+      if (auto problem = wordsAre(3, "a format and a version"); !problem.empty()) return problem;
       std::string version;
       ls >> format >> version;
       if (format != "ascii" && format != "binary_little_endian" && format != "binary_big_endian")
@@ -91,6 +114,7 @@ std::string plyProblem(std::istream& in, Bytes fileBytes) {
       // OpenMesh's header parser spins forever on a version that is not a number.
       if (version != "1.0") return at + "unknown PLY version '" + version + "'";
     } else if (key == "element") {
+      if (auto problem = wordsAre(3, "a name and a count"); !problem.empty()) return problem;
       PlyElement e;
       std::string count;
       ls >> e.name >> count;
@@ -116,6 +140,8 @@ std::string plyProblem(std::istream& in, Bytes fileBytes) {
       }
       std::string name;
       if (!(ls >> name)) return at + "property without a name";
+      if (auto problem = wordsAre(p.list ? 5 : 3, p.list ? "'list', two types and a name" : "a type and a name"); !problem.empty())
+        return problem;
       elements.back().properties.push_back(p);
     } else {
       return at + "unknown keyword '" + key + "'";

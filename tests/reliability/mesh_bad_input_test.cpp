@@ -171,6 +171,45 @@ TEST(MeshBadInput, BinaryOffWithColoursIsRefusedWithAReason) {
   }
 }
 
+TEST(MeshBadInput, PlyHeaderLinesHoldExactlyTheWordsOfTheirKeyword) {
+  // OpenMesh reads a PLY header as a stream of words: a word too many on a line becomes the
+  // next keyword there, and a property whose name swallows "end_header" made it loop at the
+  // end of the file for ever (issue 21's finding: a vertical tab between two properties).
+  ScratchDir dir;
+  const std::string body = "end_header\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n";
+  const std::string head = "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\n";
+  const std::string faces = "element face 1\nproperty list uchar int vertex_indices\n";
+  struct Case {
+    const char* name;
+    std::string text;
+    const char* reason;
+  };
+  const Case cases[] = {
+      {"vertical_tab.ply", head + "property float z\vproperty floces\n" + faces + body, "'property' takes a type and a name"},
+      {"extra_word.ply", head + "property float z w\n" + faces + body, "'property' takes a type and a name"},
+      {"list_extra_word.ply", head + "property float z\nelement face 1\nproperty list uchar int vertex_indices x\n" + body,
+       "'property' takes 'list', two types and a name"},
+      {"element_extra.ply", head + "property float z\nelement face 1 2\nproperty list uchar int vertex_indices\n" + body,
+       "'element' takes a name and a count"},
+      {"format_extra.ply", "ply\nformat ascii 1.0 element\nelement vertex 3\nproperty float x\nproperty float y\n"
+                           "property float z\n" + faces + body, "'format' takes a format and a version"},
+      {"obj_info_keyword.ply", head + "property float z\nobj_info end_header\n" + faces + body, "obj_info holds the keyword"},
+  };
+  for (const auto& c : cases) {
+    try {
+      loadAvatarMesh(dir.write(c.name, c.text));
+      ADD_FAILURE() << c.name << " loaded";
+    } catch (const MeshError& e) {
+      EXPECT_EQ(e.code(), MeshErrorCode::ReadFailed) << c.name;
+      EXPECT_NE(std::string(e.what()).find(c.reason), std::string::npos) << c.name << ": " << e.what();
+    }
+  }
+  // The same file written plainly (with a comment and a harmless obj_info) still loads.
+  const auto ok = dir.write("plain.ply", head + "comment made by hand, with words\nobj_info num_cols 3\nproperty float z\n" +
+                                             faces + body);
+  EXPECT_EQ(loadAvatarMesh(ok).faceCount(), 1);
+}
+
 TEST(MeshBadInput, BinaryStlCountLargerThanFile) {
   ScratchDir dir;
   std::string stl(80, ' ');
