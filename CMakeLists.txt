@@ -17,6 +17,11 @@ if(CCACHE_PROGRAM)
   set(CMAKE_CXX_COMPILER_LAUNCHER "${CCACHE_PROGRAM}")
 endif()
 
+include(GNUInstallDirs)
+# `cmake --install` and cpack install what is built, they never build everything first
+# (scripts/package.sh builds the programs it packages).
+set(CMAKE_SKIP_INSTALL_ALL_DEPENDENCY ON)
+
 option(FC_BUILD_STUDIO "Build the Qt6 studio (needs Qt6 + VTK)" ON)
 option(FC_BUILD_TESTS "Build the tests" ON)
 option(FC_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
@@ -55,6 +60,8 @@ if(FC_BUILD_STUDIO)
   add_subdirectory(ui)
 endif()
 add_subdirectory(app)
+# Install rules, desktop entry, man pages, the .deb (docs/packaging.md).
+add_subdirectory(packaging)
 
 if(FC_BUILD_TESTS)
   enable_testing()

@@ -36,6 +36,8 @@ packages=(
   xvfb xauth libgl1-mesa-dri libglx-mesa0
   # fonts: Latin and Korean UI text
   fonts-dejavu-core fonts-nanum
+  # install and package checks (tests/install, scripts/package.sh): validators, strace, man, dpkg-shlibdeps
+  desktop-file-utils appstream strace groff-base dpkg-dev
 )
 
 missing=()

@@ -16,9 +16,9 @@ endfunction()
 # render/ and ui/ test fc_render and the studio, which exist only with FC_BUILD_STUDIO.
 # deps/ comes after ui/: it checks the binaries the folders before it defined.
 if(FC_BUILD_STUDIO)
-  set(FC_TEST_DIRS ${FC_CORE_MODULES} render cli ui deps reliability)
+  set(FC_TEST_DIRS ${FC_CORE_MODULES} render cli ui deps reliability install)
 else()
-  set(FC_TEST_DIRS ${FC_CORE_MODULES} cli deps reliability)
+  set(FC_TEST_DIRS ${FC_CORE_MODULES} cli deps reliability install)
 endif()
 foreach(module ${FC_TEST_DIRS})
   if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/${module}/CMakeLists.txt" AND (TARGET fc_${module} OR NOT module IN_LIST FC_ALL_CORE_MODULES))
