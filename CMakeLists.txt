@@ -29,8 +29,26 @@ option(FC_BUILD_FUZZERS "Build the libFuzzer targets of tests/fuzz (clang only)"
 
 # The core modules, in dependency order. A developer may build a subset
 # (-DFC_CORE_MODULES="mesh;pose") while another module is in progress.
-set(FC_ALL_CORE_MODULES mesh pose features rig detect synth track clone)
+set(FC_ALL_CORE_MODULES mesh pose features rig detect synth track clone autorig)
 set(FC_CORE_MODULES "${FC_ALL_CORE_MODULES}" CACHE STRING "core/ modules to build")
+# A build folder configured before autorig joined the list keeps its old full list in the
+# cache: bring it up to date (a deliberate subset is left alone).
+if(FC_CORE_MODULES STREQUAL "mesh;pose;features;rig;detect;synth;track;clone")
+  set(FC_CORE_MODULES "${FC_ALL_CORE_MODULES}" CACHE STRING "core/ modules to build" FORCE)
+endif()
+
+# core/export (issue 18) joins the list here, after the cache is set: a cached list that holds
+# every module but export was a full list from before, and is brought up to date.
+list(APPEND FC_ALL_CORE_MODULES export)
+set(FC_MISSING_CORE_MODULES "")
+foreach(m ${FC_ALL_CORE_MODULES})
+  if(NOT m IN_LIST FC_CORE_MODULES)
+    list(APPEND FC_MISSING_CORE_MODULES ${m})
+  endif()
+endforeach()
+if(FC_MISSING_CORE_MODULES STREQUAL "export")
+  set(FC_CORE_MODULES "${FC_ALL_CORE_MODULES}" CACHE STRING "core/ modules to build" FORCE)
+endif()
 
 # Where the built-in assets live at run time when running from the build tree.
 set(FC_RESOURCE_DIR "${CMAKE_CURRENT_SOURCE_DIR}/resources")
