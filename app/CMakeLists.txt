@@ -21,6 +21,10 @@ foreach(module ${FC_CORE_MODULES})
     target_link_libraries(facecloner PRIVATE fc_${module})
   endif()
 endforeach()
+# Auto-placement of a new avatar's feature points (rig init without landmarks.json).
+if(TARGET fc_autorig)
+  target_compile_definitions(facecloner PRIVATE FC_HAVE_AUTORIG=1)
+endif()
 # Optional VTK-backed pieces (synthetic renderer) live in ui/ and are linked when built.
 if(TARGET fc_render)
   target_link_libraries(facecloner PRIVATE fc_render)

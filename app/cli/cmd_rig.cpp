@@ -12,6 +12,9 @@
 #include "core/rig/rig_io.h"
 #include "core/rig/seed_correspondences.h"
 #include "core/rig/update_rig.h"
+#ifdef FC_HAVE_AUTORIG
+#include "core/autorig/auto_place.h"
+#endif
 
 #include <cstdio>
 #include <fstream>
@@ -23,7 +26,7 @@ namespace fc::cli {
 namespace {
 
 const char* kUsage =
-    "usage: facecloner rig init <mesh> [--landmarks <file>] [-o <rig.json>] [--rule <rule>] [--sigma <s>]\n"
+    "usage: facecloner rig init <mesh> [--landmarks <file> | --auto] [-o <rig.json>] [--rule <rule>] [--sigma <s>]\n"
     "                           [--influence <r>] [--seed <n>] [--pin-centres] [--no-eyelids]\n"
     "       facecloner rig widths <rig.json> [--rule <rule>] [--sigma <s>] [--set <cluster>=<s>,...]\n"
     "                           [--clear-overrides] [--influence <r>] [--recluster] [-o <out.json>]\n"
@@ -31,6 +34,10 @@ const char* kUsage =
     "       facecloner rig info <rig.json>\n\n"
     "init     correspondences from the mesh's landmarks.json (or --landmarks), K-means clusters\n"
     "         around them and a width per cluster; writes the rig to -o (stdout if absent or '-').\n"
+    "         Without a landmarks.json (or with --auto) the points are placed automatically: the\n"
+    "         avatar is rendered from several views, the face and its landmarks are found in each\n"
+    "         and cast onto the mesh (docs/autorig.md). Each point is printed with its confidence;\n"
+    "         points the views disagree on are left out and named.\n"
     "widths   recompute the widths with another rule, or set manual per-cluster widths (--set\n"
     "         mouth_corner_left=7.5,3=6: a feature name, MPEG-4 id or cluster index); rewrites the\n"
     "         rig in place unless -o is given. --recluster re-runs K-means first.\n"
@@ -84,6 +91,38 @@ void checkOptionValues(const Args& a) {
   }
 }
 
+// Auto-placement (core/autorig), reported on stderr point by point (stdout may carry the rig).
+std::vector<Correspondence> autoCorrespondences(const AvatarMesh& mesh, bool eyelids) {
+#ifdef FC_HAVE_AUTORIG
+  AutoPlaceOptions o;
+  o.eyelids = eyelids;
+  const AutoPlacement p = autoPlaceCorrespondences(mesh, o);
+  std::cerr << "auto-placement: facing " << p.orientation.facingName() << " (detector score " << std::fixed
+            << std::setprecision(2) << p.facingScore << "; axis views";
+  for (const auto& [name, score] : p.facingScores) std::cerr << " " << name << " " << score;
+  std::cerr << "), face found in " << p.viewsWithFace << " views\n";
+  if (!p.error.empty()) throw std::runtime_error("auto-placement: " + p.error);
+  for (const PlacedPoint& pt : p.points) {
+    const auto& def = extendedFeaturePoints()[size_t(pt.feature)];
+    char line[200];
+    if (pt.vertex >= 0)
+      std::snprintf(line, sizeof line, "  %-5s %-24s vertex %7d  confidence %.2f  views %d%s\n", def.mpeg4Id, def.name,
+                    pt.vertex, pt.confidence, pt.views, pt.lowConfidence ? "  LOW: check it" : "");
+    else
+      std::snprintf(line, sizeof line, "  %-5s %-24s unassigned (%s)\n", def.mpeg4Id, def.name, pt.reason.c_str());
+    std::cerr << line;
+  }
+  std::cerr << "auto-placement: " << p.assignedCount() << " of " << p.points.size() << " points placed\n";
+  std::cerr.unsetf(std::ios::floatfield);
+  auto corr = p.correspondences();
+  if (corr.empty()) throw std::runtime_error("auto-placement placed no point");
+  return corr;
+#else
+  (void)mesh, (void)eyelids;
+  throw std::runtime_error("no landmarks file, and this build has no auto-placement (core/autorig)");
+#endif
+}
+
 int runInit(const Args& a) {
   if (a.positional().size() != 2) throw UsageError("rig init takes one mesh file");
   checkOptionValues(a);
@@ -92,7 +131,10 @@ int runInit(const Args& a) {
   const AvatarMesh mesh = loadAvatarMesh(meshPath);
   const std::filesystem::path lm = a.value("--landmarks") ? std::filesystem::path(*a.value("--landmarks"))
                                                           : landmarksPathFor(meshPath);
-  auto corr = seedCorrespondences(mesh.vertexCount(), lm, !a.has("--no-eyelids"));
+  if (a.has("--auto") && a.value("--landmarks")) throw UsageError("--auto and --landmarks exclude each other");
+  const bool automatic = a.has("--auto") || (!a.value("--landmarks") && !std::filesystem::exists(lm));
+  auto corr = automatic ? autoCorrespondences(mesh, !a.has("--no-eyelids"))
+                        : seedCorrespondences(mesh.vertexCount(), lm, !a.has("--no-eyelids"));
   const Positions rest = mesh.positions();
 
   Rig rig;
@@ -260,7 +302,7 @@ int runInfo(const Args& a) {
 
 int runRig(const std::vector<std::string>& argv) {
   Args a(argv, {"-o", "--output", "--landmarks", "--rule", "--sigma", "--influence", "--seed", "--set", "--displacements"},
-         {"--pin-centres", "--no-eyelids", "--recluster", "--clear-overrides"});
+         {"--pin-centres", "--no-eyelids", "--recluster", "--clear-overrides", "--auto"});
   if (a.positional().empty()) throw UsageError("expected init, widths, deform or info");
   const std::string sub = a.positional()[0];
   if (sub == "init") return runInit(a);
