@@ -16,6 +16,7 @@ need desktop-file-validate desktop-file-utils
 need appstreamcli appstream
 need strace strace
 need groff groff-base
+need xvfb-run xvfb
 
 tmp=$(mktemp -d /tmp/fc-install-test.XXXXXX)
 trap 'rm -rf "$tmp"' EXIT
@@ -87,8 +88,6 @@ export XDG_CACHE_HOME="$tmp/home/.cache" XDG_RUNTIME_DIR="$tmp/runtime"
 mkdir -p "$HOME" "$XDG_RUNTIME_DIR" && chmod 700 "$XDG_RUNTIME_DIR"
 unset FC_RESOURCE_DIR
 cd "$tmp"
-studio=""
-trap '[ -n "$studio" ] && kill "$studio" 2>/dev/null' EXIT
 # LeakSanitizer cannot run under ptrace: a sanitizer build's CLI is traced without it.
 trace() { ASAN_OPTIONS="${ASAN_OPTIONS:+$ASAN_OPTIONS:}detect_leaks=0" strace -f -qq -e trace=%file -o "$tmp/trace.$1" "${@:2}"; }
 
@@ -116,14 +115,21 @@ fi
 
 if [ "$with_studio" = 1 ]; then
   # The installed studio with its default avatar and no demo: only the avatar is skin-toned.
-  "$p/bin/facecloner-studio" --no-demo > studio.log 2>&1 &
-  studio=$!
-  if "$tmp/fc_screen_grab" "$tmp/studio.png" 0.01 60; then :; else
-    fail "the installed studio's screen shows no avatar (see studio.log: $(tail -3 studio.log))"
-  fi
-  kill -0 "$studio" 2>/dev/null || fail "the installed studio exited early: $(tail -5 studio.log)"
-  kill "$studio" 2>/dev/null
-  wait "$studio" 2>/dev/null
+  # On an X server of its own: ctest runs GUI tests side by side on the shared display, and
+  # the grab reads the whole screen.
+  cat > "$tmp/studio.sh" <<'STUDIO'
+"$1/bin/facecloner-studio" --no-demo > "$2/studio.log" 2>&1 &
+studio=$!
+trap 'kill "$studio" 2>/dev/null' EXIT
+"$2/fc_screen_grab" "$2/studio.png" 0.01 60
+grabbed=$?
+kill -0 "$studio" 2>/dev/null || { echo "the installed studio exited early: $(tail -5 "$2/studio.log")"; grabbed=1; }
+kill "$studio" 2>/dev/null
+wait "$studio" 2>/dev/null
+exit $grabbed
+STUDIO
+  xvfb-run -a -s "-screen 0 1280x1024x24" bash "$tmp/studio.sh" "$p" "$tmp" ||
+    fail "the installed studio's screen shows no avatar (studio.log: $(tail -3 studio.log))"
 fi
 exit $fails
 INNER
