@@ -4,19 +4,23 @@
 #      apt is only called when something is missing);
 #   2. configures and builds the project (Release, Ninja, ccache when present) in build/.
 # Run it as root, or as a user with sudo. Safe to run again: it only does what is missing.
-#   scripts/setup.sh [--no-build] [--build-dir DIR] [--jobs N]
+#   scripts/setup.sh [--no-build] [--build-dir DIR] [--jobs N] [--test-clients]
+# --test-clients also installs the programs the export tests check files in (Blender, liblo's
+# oscdump; scripts/test.sh passes it): large, and no part of the build or the studio.
 set -euo pipefail
 
 here=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 build_dir="$here/build"
 jobs=$(nproc 2>/dev/null || echo 2)
 do_build=1
+test_clients=0
 while [ $# -gt 0 ]; do
   case "$1" in
     --no-build) do_build=0 ;;
     --build-dir) build_dir=$2; shift ;;
     --jobs) jobs=$2; shift ;;
-    -h|--help) sed -n '2,9p' "$0"; exit 0 ;;
+    --test-clients) test_clients=1 ;;
+    -h|--help) sed -n '2,11p' "$0"; exit 0 ;;
     *) echo "setup.sh: unknown option $1" >&2; exit 2 ;;
   esac
   shift
@@ -30,6 +34,8 @@ packages=(
   qt6-qpa-plugins
   # numerics, vision, meshes, rendering
   libopencv-dev opencv-data libeigen3-dev libopenmesh-dev libvtk9-dev nlohmann-json3-dev
+  # take export and live streaming (core/export): glTF 2.0 writer, OSC over UDP
+  libtinygltf-dev liblo-dev
   # tests and benchmarks
   libgtest-dev libgmock-dev libbenchmark-dev
   # headless display for GUI tests and the synthetic renderer (Mesa llvmpipe, GLX)
@@ -39,6 +45,7 @@ packages=(
   # install and package checks (tests/install, scripts/package.sh): validators, strace, man, dpkg-shlibdeps
   desktop-file-utils appstream strace groff-base dpkg-dev
 )
+[ $test_clients -eq 0 ] || packages+=(blender liblo-tools)
 
 missing=()
 for p in "${packages[@]}"; do

@@ -8,7 +8,7 @@ set -euo pipefail
 here=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 build_dir="$here/build"
 
-"$here/scripts/setup.sh" --build-dir "$build_dir"
+"$here/scripts/setup.sh" --build-dir "$build_dir" --test-clients   # + Blender, oscdump for tests/export
 if [ -x "$here/scripts/fetch-test-data.sh" ]; then
   "$here/scripts/fetch-test-data.sh" "$here/tests/data/external"
 fi

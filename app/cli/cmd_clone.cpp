@@ -267,7 +267,8 @@ int runClone(const std::vector<std::string>& argv) {
 
   const fs::path animPath = a.valueOr("--anim", (out / "anim.json").string());
   CloneRecorder rec(animPath, out / "anim.csv",
-                    {{"source", sourceName}, {"rig", rigName}, {"tracker", tracker}, {"smoothing", s.smoothing},
+                    {{"source", sourceName}, {"rig", rigName}, {"mesh_hash", rig.mesh.hash}, {"tracker", tracker},
+                     {"smoothing", s.smoothing},
                      {"one_euro", {{"min_cutoff_hz", s.filter.minCutoffHz}, {"beta", s.filter.beta},
                                    {"derivative_cutoff_hz", s.filter.derivativeCutoffHz}}}});
   CloneProgress manifest;

@@ -37,6 +37,12 @@ nlohmann::json CloneRecorder::frameJson(const ClonedFrame& f) {
   nlohmann::json dv = nlohmann::json::array(), conf = nlohmann::json::array();
   for (int r = 0; r < f.dv.rows(); ++r) dv.push_back({f.dv(r, 0), f.dv(r, 1), f.dv(r, 2)});
   for (float c : f.confidence) conf.push_back(c);
+  // What drives the avatar, as the studio's takes keep it: `facecloner export` reads these.
+  nlohmann::json disp = nlohmann::json::array(), transform = nlohmann::json::array();
+  for (int r = 0; r < f.avatarDisplacements.rows(); ++r)
+    disp.push_back({f.avatarDisplacements(r, 0), f.avatarDisplacements(r, 1), f.avatarDisplacements(r, 2)});
+  for (int r = 0; r < 4; ++r)
+    for (int c = 0; c < 4; ++c) transform.push_back(f.avatarTransform.matrix()(r, c));
   return {{"index", f.index},
           {"time", f.timeSec},
           {"status", toString(f.status)},
@@ -48,6 +54,8 @@ nlohmann::json CloneRecorder::frameJson(const ClonedFrame& f) {
             {"euler_deg", {{"yaw", e.yaw}, {"pitch", e.pitch}, {"roll", e.roll}}}}},
           {"dv", dv},
           {"confidence", conf},
+          {"displacements", disp},
+          {"avatar_transform", transform},
           {"timing_ms",
            {{"capture", f.timing.captureMs},
             {"pose", f.timing.poseMs},

@@ -1,0 +1,68 @@
+#pragma once
+// ARKit blendshape weights from the animation parameters δv (12 + 4 eyelid feature points,
+// head frame: x right in the image = the subject's left, y down, z away from the camera, IODs).
+//
+// The mapping. Each shape this rig's points can see has a pattern: the δv it makes on the
+// feature points at full strength (arkitPatterns(), numbers in the .cpp, amplitudes from the
+// anatomy of the expression they name: e.g. jawOpen drops the lower lip 0.30 IOD and the mouth
+// corners 0.12). A frame's weights are the non-negative least-squares fit δv ≈ Σ_s w_s·P_s
+// (projected coordinate descent on the small Gram matrix), so shapes that move the same
+// point share it by how well each explains the whole face: a jaw drop lowers the corners
+// without reading as a frown or stretch, a brow raise is browInnerUp + browOuterUp.
+// Weights are then divided by the user's range of motion (calibration: the largest raw
+// weight of each shape in a short "make every face" take, after the neutral δv is removed)
+// and clamped to [0, 1]. The 52 names are all written (Live Link Face layout); shapes with no
+// pattern stay 0. Left/Right are the subject's own sides, as in ARKit.
+#include "core/clone/known_expressions.h"
+
+#include <nlohmann/json.hpp>
+
+#include <array>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace fc {
+
+constexpr int kArkitShapeCount = 52;
+
+// ARKit's names in Live Link Face's column order (ARFaceAnchor.BlendShapeLocation order as
+// Unreal's ELiveLinkFaceBlendShape lists them), lowerCamel as ARKit spells them.
+const std::array<const char*, kArkitShapeCount>& arkitShapeNames();
+// Index of a name, or -1.
+int arkitShapeIndex(const std::string& name);
+
+struct ArkitPattern {
+  int shape = -1;      // index in arkitShapeNames()
+  FeatureTable dv;     // the δv the shape makes at weight 1 (extended features × 3, IODs)
+};
+const std::vector<ArkitPattern>& arkitPatterns();
+
+using ArkitWeights = std::array<float, kArkitShapeCount>;
+
+// The per-user range of motion, saved beside the rig (arkitCalibrationPathFor).
+struct ArkitCalibration {
+  FeatureTable neutral = zeroFeatureTable();   // subtracted from δv before the fit
+  std::array<float, kArkitShapeCount> range{};  // raw weight that maps to 1 (0 = uncalibrated: 1)
+  int neutralFrames = 0, motionFrames = 0;
+};
+
+// Unnormalised fit (weights ≥ 0, not clamped) of one δv, after calibration.neutral is removed.
+ArkitWeights arkitRawWeights(const FeatureTable& dv, const ArkitCalibration& calibration = {});
+// The fit divided by the range and clamped to [0, 1].
+ArkitWeights arkitWeights(const FeatureTable& dv, const ArkitCalibration& calibration = {});
+
+// Neutral: the mean δv of the neutral frames. Range: per shape the largest raw weight over the
+// motion frames; shapes the user never made (below minRange) keep range 1 (the patterns'
+// own amplitude), so noise on them is not blown up to full weight.
+ArkitCalibration calibrateArkit(const std::vector<FeatureTable>& neutralFrames,
+                                const std::vector<FeatureTable>& motionFrames, float minRange = 0.2f);
+
+nlohmann::json arkitCalibrationToJson(const ArkitCalibration& c);
+ArkitCalibration arkitCalibrationFromJson(const nlohmann::json& j);  // throws std::runtime_error naming the field
+// "face.rig.json" → "face.rig.arkit.json": the calibration lives beside the rig it belongs to.
+std::filesystem::path arkitCalibrationPathFor(const std::filesystem::path& rigPath);
+void writeArkitCalibration(const ArkitCalibration& c, const std::filesystem::path& path);  // atomic
+ArkitCalibration readArkitCalibration(const std::filesystem::path& path);
+
+}  // namespace fc
