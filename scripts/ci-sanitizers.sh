@@ -89,7 +89,7 @@ mkdir -p "$artifacts"
 report=()
 for fuzzer in "$build_dir"/tests/fuzz/fuzz_*; do
   name=$(basename "$fuzzer")
-  [ "$name" != fuzz_make_seeds ] && [ -f "$fuzzer" ] && [ -x "$fuzzer" ] || continue
+  [[ "$name" != fuzz_make_* ]] && [ -f "$fuzzer" ] && [ -x "$fuzzer" ] || continue
   if [[ " $skip_targets " == *" $name "* ]]; then
     report+=("$(printf '%-16s %10s' "$name" "skipped (known open finding, see docs/reliability.md)")")
     continue

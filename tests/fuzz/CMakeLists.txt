@@ -1,4 +1,5 @@
-# tests/fuzz: libFuzzer targets for the mesh loaders and the rig JSON reader, with their
+# tests/fuzz: libFuzzer targets for the mesh loaders, the rig JSON reader and exported
+# configurations, clone progress manifests, takes and video containers, with their
 # seed corpora in corpus/<target>/. Included from the top level only with
 # FC_BUILD_FUZZERS=ON and clang. Run one with e.g.
 #   build-fuzz/tests/fuzz/fuzz_rig_json -max_total_time=60 tests/fuzz/corpus/fuzz_rig_json
@@ -12,7 +13,7 @@
 set(FC_FUZZ_SANITIZERS -fsanitize=address,undefined -fno-omit-frame-pointer)
 set(FC_FUZZ_CORPUS_DIR "${CMAKE_CURRENT_SOURCE_DIR}/corpus" CACHE INTERNAL "seed corpora of tests/fuzz")
 
-foreach(lib fc_mesh fc_features fc_rig)
+foreach(lib fc_mesh fc_features fc_rig fc_clone)
   if(TARGET ${lib})
     target_compile_options(${lib} PRIVATE -fsanitize=fuzzer-no-link ${FC_FUZZ_SANITIZERS})
     target_link_options(${lib} INTERFACE ${FC_FUZZ_SANITIZERS})
@@ -38,6 +39,23 @@ if(TARGET fc_mesh)
 endif()
 if(TARGET fc_rig)
   fc_add_fuzzer(fuzz_rig_json SOURCES fuzz_rig_json.cpp LIBS fc_rig)
+  fc_add_fuzzer(fuzz_configuration SOURCES fuzz_configuration.cpp LIBS fc_rig)
+endif()
+# The clone run's manifest and the video-file source (one binary per container: the
+# container is read from the bytes, but FFmpeg's probe also weighs the extension).
+if(TARGET fc_clone)
+  fc_add_fuzzer(fuzz_clone_progress SOURCES fuzz_clone_progress.cpp LIBS fc_clone)
+  foreach(container avi mp4 mkv)
+    fc_add_fuzzer(fuzz_video_${container} SOURCES fuzz_video_source.cpp LIBS fc_clone
+                  DEFINITIONS FC_FUZZ_VIDEO_EXT=".${container}")
+  endforeach()
+  add_executable(fuzz_make_video_seeds make_video_seeds.cpp)
+  target_link_libraries(fuzz_make_video_seeds PRIVATE opencv_core opencv_imgproc opencv_videoio)
+  # The studio's take reader needs Qt Core only; built without the studio, from its source.
+  find_package(Qt6 QUIET COMPONENTS Core)
+  if(Qt6Core_FOUND)
+    fc_add_fuzzer(fuzz_take SOURCES fuzz_take.cpp ${PROJECT_SOURCE_DIR}/ui/studio/take.cpp LIBS fc_clone Qt6::Core)
+  endif()
 endif()
 
 # Regenerates the binary mesh seeds and the valid rig seeds (see make_seeds.cpp); not a test.

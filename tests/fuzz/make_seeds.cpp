@@ -6,27 +6,13 @@
 #include "core/mesh/avatar_mesh.h"
 #include "core/rig/rig_io.h"
 #include "core/rig/update_rig.h"
+#include "tests/fuzz/octahedron.h"
 
 #include <iostream>
 
 namespace {
 
 namespace fs = std::filesystem;
-
-// A closed octahedron with texture coordinates: 6 vertices, 8 faces, every edge shared twice.
-fc::AvatarMesh octahedron() {
-  fc::AvatarMesh m;
-  const float c[6][3] = {{1, 0, 0}, {-1, 0, 0}, {0, 1, 0}, {0, -1, 0}, {0, 0, 1}, {0, 0, -1}};
-  std::vector<fc::TriMesh::VertexHandle> v;
-  for (const auto& p : c) {
-    v.push_back(m.mesh.add_vertex({p[0], p[1], p[2]}));
-    m.mesh.set_texcoord2D(v.back(), {0.5f + 0.5f * p[0], 0.5f + 0.5f * p[1]});
-  }
-  const int f[8][3] = {{0, 2, 4}, {2, 1, 4}, {1, 3, 4}, {3, 0, 4}, {2, 0, 5}, {1, 2, 5}, {3, 1, 5}, {0, 3, 5}};
-  for (const auto& t : f) m.mesh.add_face(v[size_t(t[0])], v[size_t(t[1])], v[size_t(t[2])]);
-  m.hasTexCoords = true;
-  return m;
-}
 
 bool write(const fc::AvatarMesh& m, const fs::path& p, OpenMesh::IO::Options opt) {
   fs::create_directories(p.parent_path());
@@ -43,7 +29,7 @@ int main(int argc, char** argv) {
     return 2;
   }
   const fs::path dir = argv[1];
-  const auto m = octahedron();
+  const auto m = fc::fuzz::octahedron();
   using O = OpenMesh::IO::Options;
   bool ok = write(m, dir / "fuzz_mesh_ply" / "octahedron_binary.ply", O(O::Binary) + O::VertexTexCoord) &&
             write(m, dir / "fuzz_mesh_ply" / "octahedron_ascii.ply", O(O::VertexTexCoord)) &&

@@ -21,6 +21,14 @@ std::vector<fs::path> corpus(const std::string& target) {
 
 bool isRegression(const fs::path& p) { return p.filename().string().rfind("regression-", 0) == 0; }
 
+// An input scripts/fuzz-campaign.sh merged in because it grew coverage, named by its SHA-1 as
+// libFuzzer names it: neither valid nor a known problem, so it may load or be refused, but
+// only with the reader's typed error (anything else escapes and fails the test).
+bool isExplored(const fs::path& p) {
+  const std::string n = p.filename().string();
+  return n.size() == 40 && n.find_first_not_of("0123456789abcdef") == std::string::npos;
+}
+
 class MeshCorpus : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(MeshCorpus, SeedsLoadAndRegressionsAreRefused) {
@@ -29,6 +37,11 @@ TEST_P(MeshCorpus, SeedsLoadAndRegressionsAreRefused) {
   for (const auto& f : files) {
     if (isRegression(f)) {
       EXPECT_TRUE(test::meshErrorOf(f).has_value()) << f.filename() << " must be refused";
+      continue;
+    }
+    if (isExplored(f)) {
+      // loadAvatarMesh under meshErrorOf: a MeshError is fine; the file name must be in it.
+      (void)test::meshErrorOf(f);
       continue;
     }
     try {
@@ -45,10 +58,16 @@ TEST(RigCorpus, SeedsReadBackAndRegressionsAreRefused) {
   const auto files = corpus("fuzz_rig_json");
   ASSERT_GE(files.size(), 3u);
   for (const auto& f : files) {
-    if (isRegression(f))
+    if (isRegression(f)) {
       EXPECT_THROW(readRig(f), RigError) << f.filename();
-    else
+    } else if (isExplored(f)) {
+      try {
+        readRig(f);
+      } catch (const RigError&) {
+      }
+    } else {
       EXPECT_NO_THROW(readRig(f)) << f.filename();
+    }
   }
 }
 

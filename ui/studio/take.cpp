@@ -5,6 +5,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <cmath>
 #include <stdexcept>
 
 namespace fc::ui {
@@ -103,6 +104,17 @@ Take readTake(const QString& path) {
       readRows(o.at("displacements"), f.displacements, "displacements");
       if (f.displacements.rows() != t.featureCount) throw std::runtime_error("field 'displacements': expected " + std::to_string(t.featureCount) + " rows");
       readRows(o.at("dv"), f.dv, "dv");
+      // JSON has no NaN, but 1e400 parses as infinity, and playback would drive the avatar
+      // with it; a quaternion is a rotation only up to its length (a hand-edited or rounded
+      // take), and none at all when it is zero (fuzz_take found both accepted).
+      if (!std::isfinite(f.timeSec) || !f.pose.translation.allFinite() || !f.pose.rotation.coeffs().allFinite() ||
+          !f.avatarTransform.matrix().allFinite() || !f.displacements.allFinite() || !f.dv.allFinite())
+        throw std::runtime_error("frame " + std::to_string(t.frames.size()) + ": a number is not finite");
+      const double qLength = f.pose.rotation.norm();
+      if (!(qLength >= 1e-6 && std::isfinite(qLength)))
+        throw std::runtime_error("frame " + std::to_string(t.frames.size()) + ": field 'pose.q' is not a rotation (length " +
+                                 std::to_string(qLength) + ")");
+      f.pose.rotation.normalize();
       t.frames.push_back(std::move(f));
     }
     return t;
