@@ -13,6 +13,7 @@
 #include "core/clone/clone_recorder.h"
 #include "core/clone/image_sequence_source.h"
 #include "core/clone/soak.h"
+#include "core/clone/population_soak.h"
 #include "core/clone/video_frame_source.h"
 #include "core/synth/scripted_scene.h"
 #include "core/mesh/builtin_avatars.h"
@@ -491,10 +492,70 @@ const char* kSoakUsage =
     "renderer under a looping head motion (no display needed), N frames (default 100000),\n"
     "black for --loss-frames (30) every --loss-every (3000) frames. Prints frames, time,\n"
     "resident memory at start / after warm-up / end, losses and recoveries (tracking again\n"
-    "within --recover-within frames, default 60). Exit 1 if a loss was not recovered.\n";
+    "within --recover-within frames, default 60). Exit 1 if a loss was not recovered.\n\n"
+    "facecloner soak --population [--population-dir DIR] [--split test|train|all] [--frames N]\n"
+    "                [--case-frames N] [--loss-every N] [--loss-frames N] [--size WxH] [--json FILE]\n"
+    "The generalised head tracker (CHM + landmark check, detector start) over the population's\n"
+    "faces in core's software renderer, motions occluder70, yaw60, shake_fast, combined and\n"
+    "lighting resampled to --case-frames (300) each, black frames (--loss-frames 10 every\n"
+    "--loss-every 150) and lighting jumps (x0.5 / x1.6 for 20 frames every 100). Prints the frames\n"
+    "reported tracked while > 10 degrees wrong (silent failures) and RSS after 5 cases and at the\n"
+    "end. Exit 1 on any silent failure or RSS growth above 5 %.\n";
+
+// `soak --population`: the generalised tracker over the population's faces (population_soak.h).
+int runPopulationSoakCommand(const Args& a) {
+  const std::filesystem::path dir = a.value("--population-dir") ? std::filesystem::path(*a.value("--population-dir"))
+                                                                 : defaultPopulationDir();
+  if (dir.empty()) throw UsageError("no face population found: give --population-dir DIR");
+  std::vector<PopulationFace> faces;
+  try {
+    faces = populationSplit(readPopulation(dir), a.valueOr("--split", "test"));
+  } catch (const std::exception& e) {
+    throw UsageError(e.what());
+  }
+  if (faces.empty()) throw UsageError("no faces in that split");
+  PopulationSoakOptions o;
+  o.frames = long(a.number("--frames", double(o.frames)));
+  o.caseFrames = int(a.number("--case-frames", o.caseFrames));
+  o.lossEvery = int(a.number("--loss-every", 150));
+  o.lossFrames = int(a.number("--loss-frames", 10));
+  if (auto sz = a.value("--size")) {
+    if (std::sscanf(sz->c_str(), "%dx%d", &o.width, &o.height) != 2 || o.width < 64 || o.height < 48)
+      throw UsageError("--size must be WxH, at least 64x48");
+  }
+  if (o.frames <= 0 || o.caseFrames < 2) throw UsageError("--frames and --case-frames must be positive");
+  const PopulationSoakReport r = runPopulationSoak(faces, o, [](const PopulationSoakReport& p) {
+    const auto& c = p.cases.back();
+    std::fprintf(stderr, "soak: %ld frames, %.0f s, RSS %.1f MB; %s %s: lost %d, tracked > 10° %d, black lost %d/%d\n",
+                 p.frames, p.seconds, c.rssAfter / 1048576.0, c.face.c_str(), c.motion.c_str(), c.lost, c.silentFailures,
+                 c.blackFramesLost, c.blackFrames);
+  });
+  nlohmann::json cases = nlohmann::json::array();
+  for (const auto& c : r.cases)
+    cases.push_back({{"face", c.face}, {"motion", c.motion}, {"frames", c.frames}, {"lost", c.lost},
+                     {"silent_failures", c.silentFailures}, {"black_frames", c.blackFrames},
+                     {"black_frames_lost", c.blackFramesLost}, {"mean_rotation_error_deg", c.meanRotationError},
+                     {"rss_after_bytes", c.rssAfter}});
+  const nlohmann::json j = {{"frames", r.frames}, {"seconds", r.seconds}, {"lost_frames", r.lost},
+                            {"silent_failures", r.silentFailures}, {"black_frames", r.blackFrames},
+                            {"black_frames_lost", r.blackFramesLost}, {"rss_start_bytes", r.rssStart},
+                            {"rss_after_warmup_bytes", r.rssAfterWarmup}, {"rss_end_bytes", r.rssEnd},
+                            {"rss_max_bytes", r.rssMax}, {"rss_growth", r.rssGrowth()}, {"cases", cases}};
+  if (auto path = a.value("--json")) std::ofstream(*path) << j.dump(1) << "\n";
+  std::printf("frames %ld in %.0f s (%.1f fps) over %zu cases; lost %ld; tracked while > %.0f° wrong: %ld; "
+              "black frames reported lost %ld of %ld; RSS start %.1f MB, after %d cases %.1f MB, end %.1f MB "
+              "(%+.1f %%), max %.1f MB\n",
+              r.frames, r.seconds, r.seconds > 0 ? double(r.frames) / r.seconds : 0.0, r.cases.size(), r.lost,
+              o.silentErrorDeg, r.silentFailures, r.blackFramesLost, r.blackFrames, r.rssStart / 1048576.0,
+              o.warmupCases, r.rssAfterWarmup / 1048576.0, r.rssEnd / 1048576.0, 100 * r.rssGrowth(),
+              r.rssMax / 1048576.0);
+  return r.silentFailures == 0 && r.rssGrowth() <= 0.05 ? kExitOk : kExitFailure;
+}
 
 int runSoakCommand(const std::vector<std::string>& argv) {
-  Args a(argv, {"--frames", "--loss-every", "--loss-frames", "--recover-within", "--tracker", "--size", "--json"}, {});
+  Args a(argv, {"--frames", "--loss-every", "--loss-frames", "--recover-within", "--tracker", "--size", "--json",
+                "--population-dir", "--split", "--case-frames"}, {"--population"});
+  if (a.has("--population")) return runPopulationSoakCommand(a);
   SoakOptions o;
   o.frames = long(a.number("--frames", double(o.frames)));
   o.lossEvery = int(a.number("--loss-every", o.lossEvery));

@@ -24,6 +24,7 @@ fc_core_module(clone
   input_fingerprint.cpp
   clone_progress.cpp
   soak.cpp
+  population_soak.cpp
   rendered_pose_evaluation.cpp)
 target_link_libraries(fc_clone PUBLIC fc_track fc_detect fc_synth fc_rig fc_features fc_pose fc_mesh
   Eigen3::Eigen Threads::Threads nlohmann_json::nlohmann_json opencv_core opencv_imgproc opencv_imgcodecs opencv_video opencv_videoio)

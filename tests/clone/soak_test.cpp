@@ -2,6 +2,7 @@
 // the whole pipeline with the real head tracker, the face blacked out for a second several
 // times. Every loss must be seen as a loss and followed by tracking again, and resident
 // memory must not grow with the frames processed.
+#include "core/clone/population_soak.h"
 #include "core/clone/soak.h"
 
 #include <gtest/gtest.h>
@@ -33,6 +34,47 @@ TEST(Soak, EveryInducedLossIsRecoveredAndMemoryStaysFlat) {
   RecordProperty("rss_after_warmup", r.rssAfterWarmup);
   RecordProperty("rss_end", r.rssEnd);
   RecordProperty("seconds", int(r.seconds));
+}
+
+// Issue 21's soak, short: one test face of the population under the occluder and a fast
+// turn, with black frames and lighting jumps. Every black frame must be reported lost (a
+// frame with no face is the plainest loss), and the silent failures are counted per frame.
+TEST(Soak, PopulationSoakReportsBlackFramesLostAndCountsSilentFailures) {
+  const auto dir = defaultPopulationDir();
+  if (dir.empty()) GTEST_SKIP() << "no face population (tests/data/population)";
+  std::vector<PopulationFace> faces;
+  for (const auto& f : populationSplit(readPopulation(dir), "test"))
+    if (f.id == "voc001322_man_left") faces.push_back(f);
+  ASSERT_EQ(faces.size(), 1u);
+  PopulationSoakOptions o;
+  o.frames = 240;
+  o.caseFrames = 120;
+  o.motions = {"occluder70", "yaw60"};
+  o.width = 320;
+  o.height = 240;
+  o.lossEvery = 50;  // black frames 50–54 and 100–104 of each case
+  o.lossFrames = 5;
+  o.lightJumpEvery = 30;
+  o.lightJumpFrames = 8;
+  o.warmupCases = 1;
+  const PopulationSoakReport r = runPopulationSoak(faces, o);
+  EXPECT_EQ(r.frames, 240);
+  ASSERT_EQ(r.cases.size(), 2u);
+  EXPECT_EQ(r.blackFrames, 20);
+  EXPECT_EQ(r.blackFramesLost, r.blackFrames) << "a black frame was reported tracked";
+  long silent = 0;
+  for (const auto& c : r.cases) {
+    EXPECT_EQ(c.frames, 120) << c.motion;
+    EXPECT_LT(c.lost, c.frames / 2) << c.motion << ": the run is not just lost throughout";
+    silent += c.silentFailures;
+  }
+  EXPECT_EQ(silent, r.silentFailures);
+  // The goal is 0 (issue 21). Measured: 11 of these 240 frames (on occluder70, around the
+  // hand and the lighting jumps; docs/reliability.md has the long soak's per-motion figures),
+  // so this bounds a regression, at 10 % of the frames, until the tracker gets there.
+  EXPECT_LE(r.silentFailures, r.frames / 10) << "frames reported tracked while more than 10 degrees wrong";
+  RecordProperty("silent_failures", int(r.silentFailures));
+  RecordProperty("lost", int(r.lost));
 }
 
 TEST(Soak, LossInjectingSourceBlacksOutExactlyTheScheduledFrames) {
