@@ -106,7 +106,12 @@ for fuzzer in "$build_dir"/tests/fuzz/fuzz_*; do
   # (no clock limit then: libFuzzer would stop early on a slow machine and still exit 0; the
   # per-input -timeout guards against hangs)
   limit=(-max_total_time="$fuzz_seconds")
-  [ "$fuzz_runs" -le 0 ] || limit=(-runs="$fuzz_runs" -seed=1)
+  # The video targets decode through FFmpeg (≈ 100 inputs/s under ASan, 30× slower than the
+  # file readers): a tenth of the count keeps this stage as short as it was before them;
+  # scripts/fuzz-campaign.sh runs them long.
+  runs_here=$fuzz_runs
+  [[ "$name" != fuzz_video_* ]] || runs_here=$(( fuzz_runs / 10 ))
+  [ "$fuzz_runs" -le 0 ] || limit=(-runs="$runs_here" -seed=1)
   "$fuzzer" "${limit[@]}" -timeout=10 -rss_limit_mb=2048 -malloc_limit_mb=1024 \
     -print_final_stats=1 -artifact_prefix="$artifacts/$name-" "$work" "$seeds" >"$log" 2>&1 || status=FINDING
   execs=$(sed -n 's/^stat::number_of_executed_units: *//p' "$log" | tail -1)
