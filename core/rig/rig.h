@@ -79,8 +79,11 @@ struct MeshReference {
   std::string path;               // as written in the rig file (relative to the rig file's folder, or absolute)
   std::string hash;               // meshHash() of the rest mesh
   int vertexCount = 0;
+  // Where the mesh was, absolute, when the rig was saved (optional "absolute_path"): found
+  // again when the rig file alone is moved, while `path` finds it when both move together.
+  std::string absolutePath;
   bool operator==(const MeshReference& o) const {
-    return path == o.path && hash == o.hash && vertexCount == o.vertexCount;
+    return path == o.path && absolutePath == o.absolutePath && hash == o.hash && vertexCount == o.vertexCount;
   }
 };
 

@@ -74,7 +74,10 @@ nlohmann::ordered_json rigToJson(const Rig& rig) {
   json j;
   j["format"] = kFormat;
   j["version"] = Rig::kFormatVersion;
-  j["mesh"] = {{"path", rig.mesh.path}, {"hash", rig.mesh.hash}, {"vertices", rig.mesh.vertexCount}};
+  j["mesh"] = {{"path", rig.mesh.path}};
+  if (!rig.mesh.absolutePath.empty()) j["mesh"]["absolute_path"] = rig.mesh.absolutePath;
+  j["mesh"]["hash"] = rig.mesh.hash;
+  j["mesh"]["vertices"] = rig.mesh.vertexCount;
   json corr = json::array();
   for (const auto& c : rig.correspondences) {
     const auto& d = extendedFeaturePoints().at(size_t(c.feature));
@@ -119,6 +122,8 @@ Rig rigFromJson(const json& j) {
   Rig rig;
   const json& mesh = member(j, "mesh", "");
   rig.mesh.path = asString(member(mesh, "path", "mesh"), "mesh.path");
+  if (mesh.is_object() && mesh.contains("absolute_path"))
+    rig.mesh.absolutePath = asString(mesh["absolute_path"], "mesh.absolute_path");
   rig.mesh.hash = asString(member(mesh, "hash", "mesh"), "mesh.hash");
   rig.mesh.vertexCount = intIn(member(mesh, "vertices", "mesh"), "mesh.vertices", 1, 1LL << 30);
   const int n = rig.mesh.vertexCount;
@@ -197,6 +202,17 @@ Rig readRig(const std::filesystem::path& path) {
   json j;
   try {
     in >> j;
+  } catch (const json::parse_error& e) {
+    // Say it in people's words; the parser's own text (with its exception id) goes last.
+    std::error_code ec;
+    const auto size = std::filesystem::file_size(path, ec);
+    const bool cutOff = !ec && e.byte >= size;
+    std::string what = e.what();
+    if (const auto at = what.find("] "); what.rfind("[json.exception", 0) == 0 && at != std::string::npos) what = what.substr(at + 2);
+    throw RigError("", cutOff ? "not valid JSON: the file ends before the rig does (cut off while it was written, or "
+                                "truncated by a copy); open its .bak backup if there is one (" + what + ")"
+                              : "not valid JSON at byte " + std::to_string(e.byte) + " (" + what + ")",
+                   path.string());
   } catch (const json::exception& e) {
     throw RigError("", std::string("not valid JSON: ") + e.what(), path.string());
   }
@@ -231,7 +247,16 @@ void writeRig(const Rig& rig, const std::filesystem::path& path) {
 
 std::filesystem::path resolveRigMeshPath(const Rig& rig, const std::filesystem::path& rigPath) {
   const std::filesystem::path p(rig.mesh.path);
-  return p.is_absolute() ? p : rigPath.parent_path() / p;
+  const std::filesystem::path asWritten = p.is_absolute() ? p : rigPath.parent_path() / p;
+  // Rig and mesh moved together: `path`. The rig alone moved: the absolute path it was saved
+  // with. Both copied into one folder: the mesh's name beside the rig.
+  std::error_code ec;
+  if (std::filesystem::is_regular_file(asWritten, ec)) return asWritten;
+  if (!rig.mesh.absolutePath.empty() && std::filesystem::is_regular_file(rig.mesh.absolutePath, ec))
+    return rig.mesh.absolutePath;
+  const auto beside = rigPath.parent_path() / p.filename();
+  if (!p.filename().empty() && std::filesystem::is_regular_file(beside, ec)) return beside;
+  return asWritten;  // missing everywhere: the error names the path as written
 }
 
 std::string rigMeshPathFor(const std::filesystem::path& meshPath, const std::filesystem::path& rigPath) {

@@ -193,5 +193,52 @@ TEST(RigIo, MeshPathIsRelativeToTheRigFile) {
   EXPECT_EQ(resolveRigMeshPath(rig, rigFile), fs::path("/abs/face.obj"));
 }
 
+// Issue 20: a rig saved with both paths finds its mesh when the rig alone moves (absolute),
+// when both move together (relative), and when both were copied into one folder (beside it).
+TEST(RigIo, MeshIsFoundWhenTheRigOrBothMove) {
+  TempDir dir;
+  fs::create_directories(dir.path / "meshes");
+  fs::create_directories(dir.path / "rigs");
+  std::ofstream(dir.path / "meshes" / "face.obj") << "v 0 0 0\n";
+  Rig rig;
+  rig.mesh.path = rigMeshPathFor(dir.path / "meshes" / "face.obj", dir.path / "rigs" / "face.rig.json");
+  rig.mesh.absolutePath = (dir.path / "meshes" / "face.obj").string();
+  rig.mesh.hash = "x";
+  rig.mesh.vertexCount = 1;
+  // The field round-trips, and files without it still read (it is optional).
+  auto j = rigToJson(rig);
+  EXPECT_EQ(j["mesh"]["absolute_path"], rig.mesh.absolutePath);
+  // The rig alone moves deeper: its relative path misses, the absolute one is used.
+  EXPECT_EQ(resolveRigMeshPath(rig, dir.path / "a" / "b" / "face.rig.json"), fs::path(rig.mesh.absolutePath));
+  // Both move together: the relative path wins over the (now stale) absolute one.
+  fs::create_directories(dir.path / "moved");
+  fs::rename(dir.path / "meshes", dir.path / "moved" / "meshes");
+  EXPECT_EQ(fs::weakly_canonical(resolveRigMeshPath(rig, dir.path / "moved" / "rigs" / "face.rig.json")),
+            fs::weakly_canonical(dir.path / "moved" / "meshes" / "face.obj"));
+  // Both copied into one folder: the mesh's name beside the rig.
+  fs::create_directories(dir.path / "flat");
+  fs::copy_file(dir.path / "moved" / "meshes" / "face.obj", dir.path / "flat" / "face.obj");
+  EXPECT_EQ(resolveRigMeshPath(rig, dir.path / "flat" / "face.rig.json"), dir.path / "flat" / "face.obj");
+  // Nowhere: the path as written, for the error message.
+  EXPECT_EQ(resolveRigMeshPath(rig, dir.path / "none" / "face.rig.json"), dir.path / "none" / rig.mesh.path);
+}
+
+TEST(RigIo, ACutOffFileIsSaidInWords) {
+  TempDir dir;
+  writeRig(richRig(), dir.path / "a.rig.json");
+  std::ifstream in(dir.path / "a.rig.json");
+  const std::string text((std::istreambuf_iterator<char>(in)), {});
+  std::ofstream(dir.path / "cut.rig.json") << text.substr(0, text.size() / 3);
+  try {
+    readRig(dir.path / "cut.rig.json");
+    FAIL() << "a cut-off rig was read";
+  } catch (const RigError& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find("ends before the rig does"), std::string::npos) << m;
+    EXPECT_EQ(m.find("json.exception"), std::string::npos) << m;
+    EXPECT_NE(m.find("cut.rig.json"), std::string::npos) << m;
+  }
+}
+
 }  // namespace
 }  // namespace fc

@@ -27,6 +27,9 @@ target_include_directories(fc_docs_screenshots PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(fc_docs_screenshots PRIVATE fc_studio Qt6::Test)
 vtk_module_autoinit(TARGETS fc_docs_screenshots MODULES ${VTK_LIBRARIES})
 fc_add_gui_test(fc_live_preview_test live_preview_test.cpp gui_test_util.cpp)
+# The studio as a daily tool (issue 20): video pacing, shortcuts, markers, guidance, layout, files.
+fc_add_gui_test(fc_studio_daily_test daily_tool_test.cpp gui_test_util.cpp)
+set_tests_properties(fc_studio_daily_test PROPERTIES TIMEOUT 300)
 # The take reader on its fuzz corpus and hand-written bad takes: Qt Core only, no window.
 add_executable(fc_take_file_test take_file_test.cpp)
 set_target_properties(fc_take_file_test PROPERTIES AUTOMOC ON)

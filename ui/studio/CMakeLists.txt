@@ -22,12 +22,16 @@ add_library(fc_studio STATIC
   rig_autosave.cpp
   recovery_dialog.cpp
   avatar_loader.cpp
-  display_proxy.cpp)
+  display_proxy.cpp
+  paced_file_source.cpp
+  studio_files.cpp
+  shortcuts_dialog.cpp
+  width_reach.cpp)
 set_target_properties(fc_studio PROPERTIES AUTOMOC ON)
 target_include_directories(fc_studio PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_definitions(fc_studio PRIVATE FC_VERSION="${PROJECT_VERSION}")
 target_link_libraries(fc_studio PUBLIC fc_vtkqt fc_mesh fc_rig fc_features fc_clone fc_render Qt6::Widgets Qt6::Concurrent
-  VTK::CommonCore VTK::CommonDataModel VTK::RenderingCore VTK::RenderingOpenGL2 VTK::IOImage VTK::FiltersCore)
+  VTK::CommonCore VTK::CommonDataModel VTK::RenderingCore VTK::RenderingOpenGL2 VTK::RenderingAnnotation VTK::IOImage VTK::FiltersCore)
 vtk_module_autoinit(TARGETS fc_studio MODULES ${VTK_LIBRARIES})
 
 # Translations: lrelease at every build (embedded as :/i18n/facecloner_<lang>.qm);

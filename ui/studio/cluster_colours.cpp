@@ -6,7 +6,7 @@
 
 namespace fc::ui {
 
-QColor clusterColour(int cluster) {
+QColor featureColour(int cluster) {
   if (cluster < 0) return QColor(150, 150, 150);
   // Hues spread by the golden angle so neighbouring indices differ strongly.
   static const std::array<QColor, 16> table = [] {
@@ -15,6 +15,17 @@ QColor clusterColour(int cluster) {
     return t;
   }();
   return table[size_t(cluster) % table.size()];
+}
+
+QColor clusterColour(const Rig& rig, int cluster) {
+  if (cluster < 0 || cluster >= rig.featureCount()) return featureColour(-1);
+  return featureColour(rig.correspondences[size_t(cluster)].feature);
+}
+
+std::vector<QColor> clusterPalette(const Rig& rig) {
+  std::vector<QColor> out(size_t(rig.featureCount()));
+  for (int k = 0; k < rig.featureCount(); ++k) out[size_t(k)] = clusterColour(rig, k);
+  return out;
 }
 
 QRgb heatColour(double v) {
@@ -31,17 +42,19 @@ QRgb heatColour(double v) {
   return qRgb(stops[3].r, stops[3].g, stops[3].b);
 }
 
-std::vector<QRgb> labelColours(const std::vector<int>& labels, int highlighted, const std::vector<int>& only) {
-  // The colours repeat every 16 clusters: one table entry per cycle position (+ the grey
-  // of -1), made once per call instead of a QColor per vertex.
-  std::array<QRgb, 17> normal, dimmed;
-  for (int k = -1; k < 16; ++k) {
-    const QColor c = clusterColour(k);
-    normal[size_t(k + 1)] = c.rgb();
-    dimmed[size_t(k + 1)] = c.darker(260).rgb();  // the others, when one cluster is highlighted
+std::vector<QRgb> labelColours(const std::vector<int>& labels, const std::vector<QColor>& palette, int highlighted,
+                               const std::vector<int>& only) {
+  // One entry per cluster (+ the grey of -1), made once per call instead of a QColor per vertex.
+  const size_t k = palette.size();
+  std::vector<QRgb> normal(k + 1), dimmed(k + 1);
+  normal[0] = featureColour(-1).rgb();
+  dimmed[0] = featureColour(-1).darker(260).rgb();
+  for (size_t c = 0; c < k; ++c) {
+    normal[c + 1] = palette[c].rgb();
+    dimmed[c + 1] = palette[c].darker(260).rgb();  // the others, when one cluster is highlighted
   }
   auto colourOf = [&](int label) {
-    const size_t slot = label < 0 ? 0 : size_t(label % 16) + 1;
+    const size_t slot = label < 0 || size_t(label) >= k ? 0 : size_t(label) + 1;
     return highlighted >= -1 && label != highlighted ? dimmed[slot] : normal[slot];
   };
   const size_t n = only.empty() ? labels.size() : only.size();

@@ -127,7 +127,7 @@ void ClusterPanel::refresh() {
   for (int k = 0; k < rig.featureCount(); ++k) {
     const auto& def = extendedFeaturePoints()[size_t(rig.correspondences[size_t(k)].feature)];
     QPixmap swatch(14, 14);
-    swatch.fill(clusterColour(k));
+    swatch.fill(clusterColour(rig, k));
     legend_->addItem(new QListWidgetItem(QIcon(swatch), tr("%1 %2 — %n vertices", nullptr, counts[size_t(k)])
                                                             .arg(QString::fromUtf8(def.mpeg4Id), QString::fromUtf8(def.label))));
   }

@@ -75,7 +75,7 @@ void CorrespondencePanel::refresh() {
     QTableWidgetItem* status = set(3, k >= 0 ? tr("assigned") : (major ? tr("unassigned") : tr("optional")));
     const QBrush warn = (k < 0 && major) ? QBrush(QColor(200, 60, 50)) : QBrush();
     status->setForeground(warn);
-    id->setBackground(k >= 0 ? QBrush(clusterColour(k).lighter(130)) : QBrush());
+    id->setBackground(k >= 0 ? QBrush(featureColour(f)) : QBrush());
   }
   table_->resizeColumnsToContents();
 }

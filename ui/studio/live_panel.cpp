@@ -4,6 +4,7 @@
 
 #include <QCheckBox>
 #include <QComboBox>
+#include <QDir>
 #include <QDoubleSpinBox>
 #include <QEvent>
 #include <QFileDialog>
@@ -37,14 +38,17 @@ LivePanel::LivePanel(QWidget* parent) : QWidget(parent) {
   source_->setObjectName("liveSourceCombo");
   sourceRow->addWidget(sourceLabel_);
   sourceRow->addWidget(source_, 1);
+  loop_ = new QCheckBox(this);
+  loop_->setObjectName("liveLoopCheck");
+  loop_->setChecked(true);
+  sourceRow->addWidget(loop_);
   layout->addLayout(sourceRow);
 
   auto* buttons = new QHBoxLayout;
   start_ = new QPushButton(this);
   start_->setObjectName("liveStartButton");
-  start_->setShortcut(QKeySequence(Qt::Key_F5));
   calibrate_ = new QPushButton(this);
-  calibrate_->setShortcut(QKeySequence(Qt::Key_F6));
+  calibrate_->setObjectName("liveCalibrateButton");
   redetect_ = new QPushButton(this);
   buttons->addWidget(start_);
   buttons->addWidget(calibrate_);
@@ -84,7 +88,6 @@ LivePanel::LivePanel(QWidget* parent) : QWidget(parent) {
   record_ = new QPushButton(this);
   record_->setObjectName("liveRecordButton");
   record_->setCheckable(true);
-  record_->setShortcut(QKeySequence(Qt::Key_F7));
   play_ = new QPushButton(this);
   play_->setObjectName("livePlayButton");
   saveTake_ = new QPushButton(this);
@@ -97,8 +100,17 @@ LivePanel::LivePanel(QWidget* parent) : QWidget(parent) {
 
   readout_ = new QLabel(this);
   readout_->setObjectName("liveReadout");
-  readout_->setWordWrap(true);
+  // Two fixed lines (LiveWorkspace breaks them), never wrapped mid-figure, and never the
+  // reason the dock is wide: the label takes the width it is given.
+  readout_->setWordWrap(false);
+  readout_->setSizePolicy(QSizePolicy::Ignored, QSizePolicy::Preferred);
+  readout_->setMinimumHeight(2 * readout_->fontMetrics().lineSpacing());
   layout->addWidget(readout_);
+  status_ = new QLabel(this);
+  status_->setObjectName("liveStatusLabel");
+  status_->setSizePolicy(QSizePolicy::Ignored, QSizePolicy::Preferred);
+  status_->setVisible(false);
+  layout->addWidget(status_);
 
   connect(start_, &QPushButton::clicked, this, [this] { running_ ? emit stopRequested() : emit startRequested(); });
   connect(calibrate_, &QPushButton::clicked, this, &LivePanel::calibrateRequested);
@@ -121,9 +133,11 @@ LivePanel::LivePanel(QWidget* parent) : QWidget(parent) {
       const QString f = QFileDialog::getOpenFileName(this, tr("Open Video"), QSettings().value("live/lastDir").toString(),
                                                      tr("Videos (*.avi *.mp4 *.mkv *.mov *.webm);;All files (*)"));
       if (!f.isEmpty()) filePath_ = f, QSettings().setValue("live/lastDir", QFileInfo(f).absolutePath());
+      showChosenFile();
     } else if (kind == LiveSourceKind::ImageSequence) {
       const QString d = QFileDialog::getExistingDirectory(this, tr("Image Folder"), QSettings().value("live/lastDir").toString());
       if (!d.isEmpty()) filePath_ = d, QSettings().setValue("live/lastDir", d);
+      showChosenFile();
     }
   });
   retranslateUi();
@@ -152,6 +166,22 @@ void LivePanel::rebuildSources() {
   source_->addItem(tr("Image sequence (folder)…"));
   source_->setItemData(source_->count() - 1, int(LiveSourceKind::ImageSequence), kKindRole);
   source_->setCurrentIndex(keep >= 0 && keep < source_->count() ? keep : 0);
+  showChosenFile();
+}
+
+void LivePanel::showChosenFile() {
+  const auto kind = LiveSourceKind(source_->currentData(kKindRole).toInt());
+  const bool file = kind == LiveSourceKind::VideoFile || kind == LiveSourceKind::ImageSequence;
+  for (int i = 0; i < source_->count(); ++i) {
+    const auto k = LiveSourceKind(source_->itemData(i, kKindRole).toInt());
+    if (k == LiveSourceKind::VideoFile)
+      source_->setItemText(i, file && k == kind && !filePath_.isEmpty() ? tr("Video: %1").arg(QFileInfo(filePath_).fileName())
+                                                                        : tr("Video file…"));
+    else if (k == LiveSourceKind::ImageSequence)
+      source_->setItemText(i, file && k == kind && !filePath_.isEmpty() ? tr("Images: %1").arg(QFileInfo(filePath_).fileName())
+                                                                        : tr("Image sequence (folder)…"));
+  }
+  source_->setToolTip(file ? QDir::toNativeSeparators(filePath_) : QString());
 }
 
 LiveSourceChoice LivePanel::sourceChoice() const {
@@ -159,6 +189,7 @@ LiveSourceChoice LivePanel::sourceChoice() const {
   c.kind = LiveSourceKind(source_->currentData(kKindRole).toInt());
   c.cameraDevice = source_->currentData(kDeviceRole).toInt();
   c.path = filePath_;
+  c.loop = loop_->isChecked();
   return c;
 }
 
@@ -169,6 +200,8 @@ void LivePanel::setSourceChoice(const LiveSourceChoice& c) {
       break;
     }
   filePath_ = c.path;
+  loop_->setChecked(c.loop);
+  showChosenFile();
 }
 
 CloneSettings LivePanel::settings() const {
@@ -187,6 +220,7 @@ void LivePanel::setRunning(bool running) {
   calibrate_->setEnabled(running);
   redetect_->setEnabled(running);
   source_->setEnabled(!running);
+  loop_->setEnabled(!running);
 }
 
 void LivePanel::setRecording(bool on) {
@@ -196,8 +230,17 @@ void LivePanel::setRecording(bool on) {
 
 void LivePanel::setReadout(const QString& text) { readout_->setText(text); }
 
+void LivePanel::setStatus(const QString& text, const QColor& colour) {
+  status_->setText(text);
+  status_->setStyleSheet(colour.isValid() ? QStringLiteral("QLabel { color: %1; font-weight: bold; }").arg(colour.name())
+                                          : QString());
+  status_->setVisible(!text.isEmpty());
+}
+
 void LivePanel::retranslateUi() {
   sourceLabel_->setText(tr("Source:"));
+  loop_->setText(tr("Loop"));
+  loop_->setToolTip(tr("Start a video file or image folder over at its end (without re-calibrating)"));
   rebuildSources();
   setRunning(running_);
   calibrate_->setText(tr("Calibrate (F6)"));

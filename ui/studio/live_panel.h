@@ -29,6 +29,13 @@ class LivePanel : public QWidget {
   void setRunning(bool running);
   void setRecording(bool on);
   void setReadout(const QString& text);
+  // The line under the take buttons: "● REC 0:03.2 · 97 frames" (red), playback progress, the
+  // file playing. Empty hides it.
+  void setStatus(const QString& text, const QColor& colour = QColor());
+  QLabel* statusLabel() const { return status_; }
+  QLabel* readoutLabel() const { return readout_; }
+  QPushButton* calibrateButton() const { return calibrate_; }
+  QPushButton* playButton() const { return play_; }
   QPushButton* startButton() const { return start_; }
   QPushButton* recordButton() const { return record_; }
 
@@ -49,10 +56,12 @@ class LivePanel : public QWidget {
  private:
   void retranslateUi();
   void rebuildSources();
+  void showChosenFile();  // the picked file's name in the source picker
 
   LiveSourceView* view_;
   QLabel* sourceLabel_;
   QComboBox* source_;
+  QCheckBox* loop_;
   QString filePath_;
   QPushButton* start_;
   QPushButton* calibrate_;
@@ -70,6 +79,7 @@ class LivePanel : public QWidget {
   QPushButton* saveTake_;
   QPushButton* loadTake_;
   QLabel* readout_;
+  QLabel* status_;
   bool running_ = false;
 };
 

@@ -11,6 +11,7 @@
 #include "core/rig/seed_correspondences.h"
 #include "core/rig/update_rig.h"
 #include "ui/render/vtk_synthetic_renderer.h"
+#include "ui/studio/paced_file_source.h"
 
 #include <QFileInfo>
 #include <QFutureWatcher>
@@ -147,7 +148,8 @@ LiveSession::LiveSession(QObject* parent) : QObject(parent) {
       return;
     }
     if (!pipeline_->finished()) return;
-    if (choice_.loop && choice_.kind != LiveSourceKind::Camera && mesh_) {
+    // Files loop inside their PacedFileSource; only the scripted demo starts over here.
+    if (choice_.loop && choice_.kind == LiveSourceKind::Synthetic && mesh_) {
       const Rig rig = retargeter_->rig();
       start(choice_, rig, mesh_);  // start over (files, demo)
     } else {
@@ -158,6 +160,21 @@ LiveSession::LiveSession(QObject* parent) : QObject(parent) {
 }
 
 LiveSession::~LiveSession() { stop(); }
+
+int LiveSession::fileLoops() const { return paced_ ? paced_->loops() : 0; }
+
+QString LiveSession::sourceName() const {
+  switch (choice_.kind) {
+    case LiveSourceKind::Camera:
+      return tr("Camera /dev/video%1").arg(choice_.cameraDevice);
+    case LiveSourceKind::VideoFile:
+    case LiveSourceKind::ImageSequence:
+      return QFileInfo(choice_.path).fileName();
+    case LiveSourceKind::Synthetic:
+      break;
+  }
+  return tr("Synthetic demo");
+}
 
 QStringList LiveSession::cameraNames() {
   QStringList out;
@@ -170,9 +187,22 @@ std::unique_ptr<FrameSource> LiveSession::makeSource(const LiveSourceChoice& c) 
     case LiveSourceKind::Camera:
       return std::make_unique<CameraSource>(c.cameraDevice);
     case LiveSourceKind::VideoFile:
-      return std::make_unique<VideoFileSource>(c.path.toStdString());
-    case LiveSourceKind::ImageSequence:
-      return std::make_unique<ImageSequenceSource>(c.path.toStdString());
+    case LiveSourceKind::ImageSequence: {
+      if (c.path.isEmpty())
+        throw FrameSourceError(c.kind == LiveSourceKind::VideoFile ? tr("No video file chosen: pick \"Video file…\" in Source.").toStdString()
+                                                                   : tr("No image folder chosen: pick \"Image sequence (folder)…\" in Source.").toStdString());
+      // Played at the file's own rate; a loop re-opens the file inside the source, so the
+      // pipeline (and the neutral calibration) keeps running.
+      const std::string path = c.path.toStdString();
+      const bool video = c.kind == LiveSourceKind::VideoFile;
+      PacedFileSource::Opener open = [path, video]() -> std::unique_ptr<FrameSource> {
+        if (video) return std::make_unique<VideoFileSource>(path);
+        return std::make_unique<ImageSequenceSource>(path);
+      };
+      auto paced = std::make_unique<PacedFileSource>(std::move(open), c.loop, QFileInfo(c.path).fileName().toStdString());
+      paced_ = paced.get();
+      return paced;
+    }
     case LiveSourceKind::Synthetic:
       break;
   }
@@ -253,6 +283,7 @@ void LiveSession::stop() {
   }
   delete demo_;
   demo_ = nullptr;
+  paced_ = nullptr;  // owned by the pipeline, gone with it
   std::lock_guard<std::mutex> lock(pendingMutex_);
   pending_.reset();
 }

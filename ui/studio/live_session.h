@@ -34,6 +34,7 @@ struct LiveSourceChoice {
 };
 
 class DemoProducer;
+class PacedFileSource;
 
 class LiveSession : public QObject {
   Q_OBJECT
@@ -76,6 +77,11 @@ class LiveSession : public QObject {
   double latencyMs() const { return latencyMs_; }
   long framesShown() const { return shown_; }
 
+  // Passes of a looping file completed so far (0 for other sources).
+  int fileLoops() const;
+  // What is playing, for people: "movie.avi", "Camera /dev/video0", "Synthetic demo".
+  QString sourceName() const;
+
   static QStringList cameraNames();  // "/dev/video0", ... (empty when there is none)
 
  signals:
@@ -96,6 +102,7 @@ class LiveSession : public QObject {
 
   std::unique_ptr<ClonePipeline> pipeline_;
   DemoProducer* demo_ = nullptr;  // renders the synthetic demo on the GUI thread
+  PacedFileSource* paced_ = nullptr;  // the running file source (owned by the pipeline), for its loop count
   std::shared_ptr<const Retargeter> retargeter_;
   std::shared_ptr<const AvatarMesh> mesh_;
   CloneSettings settings_;

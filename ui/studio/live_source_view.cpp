@@ -29,13 +29,21 @@ void LiveSourceView::setFrame(std::shared_ptr<const ClonedFrame> f) {
   update();
 }
 
+void LiveSourceView::clear(const QString& note) {
+  frame_.reset();
+  image_ = QImage();
+  note_ = note;
+  update();
+}
+
 void LiveSourceView::paintEvent(QPaintEvent*) {
   QPainter p(this);
   p.fillRect(rect(), QColor(24, 26, 30));
   p.setRenderHint(QPainter::Antialiasing);
   if (image_.isNull()) {
     p.setPen(QColor(180, 180, 180));
-    p.drawText(rect(), Qt::AlignCenter, tr("No live input.\nPick a source and press Start."));
+    p.drawText(rect(), Qt::AlignCenter,
+               (note_.isEmpty() ? QString() : note_ + "\n\n") + tr("No live input.\nPick a source and press Start (F5)."));
     return;
   }
   // Fit the frame, keep its aspect ratio.

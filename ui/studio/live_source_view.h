@@ -15,6 +15,9 @@ class LiveSourceView : public QWidget {
  public:
   explicit LiveSourceView(QWidget* parent = nullptr);
   void setFrame(std::shared_ptr<const ClonedFrame> f);
+  // Back to the "no live input" card with `note` under it (after Stop, at the end of a file):
+  // a frozen last frame looked like a live view that had hung.
+  void clear(const QString& note = QString());
   void setMirrored(bool on) { mirrored_ = on; update(); }
   QSize sizeHint() const override { return {400, 300}; }
   const QImage& image() const { return image_; }
@@ -26,6 +29,7 @@ class LiveSourceView : public QWidget {
   std::shared_ptr<const ClonedFrame> frame_;
   QImage image_;
   bool mirrored_ = false;
+  QString note_;
 };
 
 // cv::Mat BGR (CV_8UC3) → QImage (deep copy, RGB888).

@@ -5,13 +5,17 @@
 #include "ui/studio/live_source_view.h"
 #include "ui/studio/rig_document.h"
 #include "ui/studio/rig_view.h"
+#include "ui/studio/studio_files.h"
 
+#include <QAction>
+#include <QDateTime>
 #include <QDockWidget>
 #include <QEvent>
 #include <QFileDialog>
 #include <QFileInfo>
 #include <QMainWindow>
 #include <QPushButton>
+#include <QSettings>
 
 namespace fc::ui {
 
@@ -22,9 +26,33 @@ LiveWorkspace::LiveWorkspace(QMainWindow* window, RigView* view, RigDocument* do
   dock_ = new QDockWidget(window);
   dock_->setObjectName("liveDock");
   dock_->setWidget(panel_);
-  dock_->setWindowTitle(tr("Live"));
   window->addDockWidget(Qt::RightDockWidgetArea, dock_);
   window->installEventFilter(this);
+
+  auto action = [&](const char* name, Qt::Key key, QPushButton* button) {
+    auto* a = new QAction(window);
+    a->setObjectName(name);
+    a->setShortcut(QKeySequence(key));
+    a->setShortcutContext(Qt::WindowShortcut);
+    window->addAction(a);  // heard while the dock is hidden behind another tab
+    connect(a, &QAction::triggered, this, [this, button] {
+      if (!button->isEnabled()) {
+        emit message(tr("%1 works while live: press Start (F5) first.").arg(button->text()), 4000);
+        return;
+      }
+      dock_->show();
+      dock_->raise();
+      button->click();
+    });
+    return a;
+  };
+  startAct_ = action("liveStartAction", Qt::Key_F5, panel_->startButton());
+  calibrateAct_ = action("liveCalibrateAction", Qt::Key_F6, panel_->calibrateButton());
+  recordAct_ = action("liveRecordAction", Qt::Key_F7, panel_->recordButton());
+  retranslate();
+
+  statusTick_.setInterval(100);
+  connect(&statusTick_, &QTimer::timeout, this, &LiveWorkspace::updateStatusLine);
 
   connect(panel_, &LivePanel::startRequested, this, &LiveWorkspace::start);
   connect(panel_, &LivePanel::stopRequested, this, &LiveWorkspace::stop);
@@ -36,7 +64,14 @@ LiveWorkspace::LiveWorkspace(QMainWindow* window, RigView* view, RigDocument* do
   connect(panel_, &LivePanel::settingsChanged, this, [this] { session_->setSettings(panel_->settings()); });
   connect(panel_, &LivePanel::recordToggled, this, [this](bool on) {
     session_->setRecording(on);
-    if (!on) emit message(tr("Recorded %n frames", nullptr, int(session_->take().frames.size())), 4000);
+    if (on) {
+      recordClock_.start();
+      if (!session_->running())
+        emit message(tr("Recording starts with the first live frame: press Start (F5)."), 4000);
+    } else {
+      emit message(tr("Recorded %n frames", nullptr, int(session_->take().frames.size())), 4000);
+    }
+    updateStatusLine();
   });
   connect(panel_, &LivePanel::playTakeRequested, this, [this] {
     if (session_->take().empty()) {
@@ -44,77 +79,149 @@ LiveWorkspace::LiveWorkspace(QMainWindow* window, RigView* view, RigDocument* do
       return;
     }
     panel_->setRunning(false);
-    view_->setMarkersVisible(false);
-    session_->playTake();
+    panel_->setRecording(false);
+    session_->setRecording(false);
+    if (!session_->playTake()) return;
+    playbackTotal_ = int(session_->take().frames.size());
+    playbackShown_ = 0;
+    emit liveChanged(true);
+    updateStatusLine();
   });
   connect(panel_, &LivePanel::saveTakeRequested, this, &LiveWorkspace::saveTake);
   connect(panel_, &LivePanel::loadTakeRequested, this, &LiveWorkspace::loadTake);
   connect(session_, &LiveSession::frameReady, this, &LiveWorkspace::onFrame);
   connect(session_, &LiveSession::failed, this, [this](const QString& m) {
-    panel_->setRunning(session_->running());
+    if (!session_->running() && !session_->playing()) backToAuthoring(tr("Live stopped."));
     emit errorOccurred(m);
   });
   connect(session_, &LiveSession::finished, this, [this] {
-    panel_->setRunning(false);
-    emit message(tr("The source ended."), 4000);
+    const bool wasPlayback = playbackTotal_ > 0;
+    backToAuthoring(wasPlayback ? tr("The take ended.") : tr("%1 ended.").arg(session_->sourceName()));
+    emit message(wasPlayback ? tr("The take ended (%n frames).", nullptr, playbackShown_)
+                             : tr("%1 ended.").arg(session_->sourceName()), 4000);
   });
   connect(session_, &LiveSession::statsChanged, this, [this] {
     emit statsText(tr("%1 fps · %2 ms latency").arg(session_->fps(), 0, 'f', 1).arg(session_->latencyMs(), 0, 'f', 0));
   });
   connect(doc_, &RigDocument::rigChanged, this, [this] {
-    if (session_->running() && doc_->hasAvatar()) session_->setRig(doc_->rig(), doc_->meshPtr());
+    if (session_->running() && doc_->hasAvatar() && doc_->rig().featureCount() > 0)
+      session_->setRig(doc_->rig(), doc_->meshPtr());
   });
   connect(doc_, &RigDocument::avatarChanged, this, [this] {
-    if (session_->running()) start();  // the new avatar is driven from its first frame
+    if (session_->running() || session_->playing()) {
+      // The new avatar is driven from its first frame — if its rig can drive anything.
+      if (doc_->rig().featureCount() > 0) start();
+      else stop(), start();  // stops, and says why Live cannot run on it
+    }
   });
 }
 
 LiveWorkspace::~LiveWorkspace() { session_->stop(); }
 
 bool LiveWorkspace::eventFilter(QObject* o, QEvent* e) {
-  if (e->type() == QEvent::LanguageChange) dock_->setWindowTitle(tr("Live"));
+  if (e->type() == QEvent::LanguageChange) retranslate();
   return QObject::eventFilter(o, e);
+}
+
+void LiveWorkspace::retranslate() {
+  dock_->setWindowTitle(tr("Live"));
+  startAct_->setText(tr("&Start / Stop Live"));
+  calibrateAct_->setText(tr("&Calibrate Neutral Face"));
+  recordAct_->setText(tr("&Record Take"));
 }
 
 bool LiveWorkspace::start() {
   if (!doc_->hasAvatar()) return false;
+  if (doc_->rig().featureCount() == 0) {
+    // An avatar without landmarks has no rig yet: say what to do instead of the RBF's
+    // "no centres" error box.
+    const QString why = tr("Live needs feature points on the avatar. In the Correspondences dock select a point, "
+                           "then click where it sits on the face; assign the 12 major points, then press Start (F5).");
+    panel_->sourceView()->clear(tr("This avatar has no feature points yet."));
+    panel_->setRunning(false);
+    emit message(why, 10000);
+    return false;
+  }
   session_->setSettings(panel_->settings());
   const bool ok = session_->start(panel_->sourceChoice(), doc_->rig(), doc_->meshPtr());
   panel_->setRunning(ok);
   if (ok) {
-    view_->setMarkersVisible(false);
+    playbackTotal_ = 0;
+    if (session_->recording()) recordClock_.start();
+    emit liveChanged(true);
     dock_->raise();
-    emit message(tr("Live: looking for a face…"), 3000);
+    statusTick_.start();
+    emit message(tr("Live (%1): looking for a face…").arg(session_->sourceName()), 3000);
   }
+  updateStatusLine();
   return ok;
 }
 
 void LiveWorkspace::stop() {
   session_->stop();
   session_->stopPlayback();
-  panel_->setRunning(false);
+  backToAuthoring(tr("Stopped."));
+}
+
+void LiveWorkspace::backToAuthoring(const QString& note) {
+  statusTick_.stop();
+  playbackTotal_ = 0;
+  panel_->setRunning(session_->running());
   panel_->setRecording(false);
   session_->setRecording(false);
+  panel_->sourceView()->clear(note);
+  panel_->setReadout(QString());
   view_->showRest();
   view_->setAvatarTransform(Eigen::Affine3d::Identity());
-  view_->setMarkersVisible(true);
+  emit liveChanged(false);
   emit statsText(QString());
+  updateStatusLine();
+}
+
+void LiveWorkspace::updateStatusLine() {
+  const int frames = int(session_->take().frames.size());
+  if (session_->playing() && playbackTotal_ > 0) {
+    panel_->setStatus(tr("▶ Playing take: frame %1 of %2").arg(playbackShown_).arg(playbackTotal_), QColor(40, 140, 60));
+  } else if (session_->recording()) {
+    const qint64 ms = recordClock_.isValid() ? recordClock_.elapsed() : 0;
+    panel_->setStatus(tr("● REC %1:%2 · %n frames", nullptr, frames)
+                          .arg(ms / 60000)
+                          .arg(QString::number((ms % 60000) / 1000.0, 'f', 1).rightJustified(4, '0')),
+                      QColor(210, 30, 30));
+  } else if (session_->running()) {
+    const int loops = session_->fileLoops();
+    panel_->setStatus(loops > 0 ? tr("Live: %1 · pass %2").arg(session_->sourceName()).arg(loops + 1)
+                                : tr("Live: %1").arg(session_->sourceName()));
+  } else {
+    panel_->setStatus(frames > 0 ? tr("Take in memory: %n frames (Play Take, Save Take…)", nullptr, frames) : QString());
+  }
 }
 
 void LiveWorkspace::onFrame(const std::shared_ptr<const ClonedFrame>& f) {
+  if (session_->playing()) ++playbackShown_;
   if (!f->image.empty()) panel_->sourceView()->setFrame(f);
   if (f->positions.rows() > 0) view_->showDeformed(f->positions);
   view_->setAvatarTransform(f->avatarTransform);
   const EulerDeg e = f->pose.euler();
-  panel_->setReadout(tr("Frame %1 · %2 · yaw %3° pitch %4° roll %5° · t = (%6, %7, %8) mm")
-                         .arg(f->index)
-                         .arg(QString::fromUtf8(toString(f->status)))
+  panel_->setReadout(tr("Frame %1 · %2").arg(f->index).arg(QString::fromUtf8(toString(f->status))) + "\n" +
+                     tr("yaw %1° pitch %2° roll %3° · t (%4, %5, %6) mm")
                          .arg(e.yaw, 0, 'f', 1)
                          .arg(e.pitch, 0, 'f', 1)
                          .arg(e.roll, 0, 'f', 1)
                          .arg(f->pose.translation.x(), 0, 'f', 0)
                          .arg(f->pose.translation.y(), 0, 'f', 0)
                          .arg(f->pose.translation.z(), 0, 'f', 0));
+  if (session_->playing()) updateStatusLine();
+}
+
+QString LiveWorkspace::suggestedTakeName() {
+  return QStringLiteral("take-%1.take.json").arg(QDateTime::currentDateTime().toString("yyyyMMdd-HHmmss"));
+}
+
+QString LiveWorkspace::withTakeSuffix(const QString& path) {
+  if (path.isEmpty() || path.endsWith(".take.json", Qt::CaseInsensitive)) return path;
+  if (path.endsWith(".json", Qt::CaseInsensitive)) return path.chopped(5) + ".take.json";
+  return path + ".take.json";
 }
 
 void LiveWorkspace::saveTake() {
@@ -122,8 +229,11 @@ void LiveWorkspace::saveTake() {
     emit message(tr("Nothing recorded yet."), 3000);
     return;
   }
-  const QString path = QFileDialog::getSaveFileName(window_, tr("Save Take"), QString(), tr("Takes (*.take.json *.json)"));
+  const QString dir = studioFileFolder("takes");
+  const QString path = withTakeSuffix(QFileDialog::getSaveFileName(window_, tr("Save Take"), dir + "/" + suggestedTakeName(),
+                                                                   tr("Takes (*.take.json)")));
   if (path.isEmpty()) return;
+  rememberStudioFileFolder("takes", path);
   try {
     writeTake(session_->take(), path);
     emit message(tr("Saved take %1").arg(QFileInfo(path).fileName()), 4000);
@@ -133,11 +243,14 @@ void LiveWorkspace::saveTake() {
 }
 
 void LiveWorkspace::loadTake() {
-  const QString path = QFileDialog::getOpenFileName(window_, tr("Load Take"), QString(), tr("Takes (*.take.json *.json)"));
+  const QString path = QFileDialog::getOpenFileName(window_, tr("Load Take"), studioFileFolder("takes"),
+                                                    tr("Takes (*.take.json *.json)"));
   if (path.isEmpty()) return;
+  rememberStudioFileFolder("takes", path);
   try {
     session_->setTake(readTake(path));
     emit message(tr("Loaded take %1 (%n frames)", nullptr, int(session_->take().frames.size())).arg(QFileInfo(path).fileName()), 4000);
+    updateStatusLine();
   } catch (const std::exception& e) {
     emit errorOccurred(QString::fromStdString(e.what()));
   }

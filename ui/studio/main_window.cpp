@@ -16,6 +16,8 @@
 #include "ui/studio/language.h"
 #include "ui/studio/live_workspace.h"
 #include "ui/studio/recent_files.h"
+#include "ui/studio/shortcuts_dialog.h"
+#include "ui/studio/studio_files.h"
 
 #include <QAction>
 #include <QActionGroup>
@@ -35,7 +37,9 @@
 #include <QMessageBox>
 #include <QMimeData>
 #include <QSettings>
+#include <QScrollArea>
 #include <QStatusBar>
+#include <QTimer>
 #include <QUndoStack>
 #include <QtConcurrent/QtConcurrentRun>
 
@@ -116,6 +120,7 @@ AvatarLoadResult loadRigInBackground(const QString& rigPath, const LoadControl& 
                        .arg(QString::fromStdString(meshPath.filename().string())), -1);
     r.mesh = std::make_shared<AvatarMesh>(loadRigMesh(*rig, rigPath.toStdString()));
     rig->mesh.path = std::filesystem::absolute(meshPath).string();  // the document keeps absolute paths
+    rig->mesh.absolutePath.clear();
     r.path = QString::fromStdString(rig->mesh.path);
     r.rig = rig;
     QElapsedTimer v;
@@ -146,6 +151,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   connect(workspace_->document()->undoStack(), &QUndoStack::cleanChanged, this,
           [this](bool clean) { setWindowModified(!clean); });
   live_ = new LiveWorkspace(this, view_, workspace_->document());
+  connect(live_, &LiveWorkspace::liveChanged, workspace_, &RigWorkspace::setLive);
   for (QDockWidget* d : workspace_->docks())
     if (d->objectName() == "widthDock") tabifyDockWidget(d, live_->dock());
   connect(live_, &LiveWorkspace::message, this, [this](const QString& m, int ms) { statusBar()->showMessage(m, ms); });
@@ -170,6 +176,17 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   connect(autosave_, &RigAutosave::written, this, [this](const QString&, double ms) {
     statusBar()->showMessage(tr("Autosaved (%1 ms)").arg(ms, 0, 'f', 0), 2000);
   });
+
+  // Every dock scrolls its panel instead of insisting on its width, so the docks can give
+  // way to the 3D view in a small window (keepViewWide).
+  for (QDockWidget* d : findChildren<QDockWidget*>()) {
+    auto* scroll = new QScrollArea(d);
+    scroll->setObjectName(d->objectName() + "Scroll");
+    scroll->setFrameShape(QFrame::NoFrame);
+    scroll->setWidgetResizable(true);
+    scroll->setWidget(d->widget());
+    d->setWidget(scroll);
+  }
 
   createActions();
   createMenus();
@@ -232,13 +249,20 @@ void MainWindow::createActions() {
   exportAct_ = new QAction(this);
   exportAct_->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_E));
   connect(exportAct_, &QAction::triggered, this, [this] {
-    const QString path = QFileDialog::getSaveFileName(this, tr("Export Configuration"), QString(), tr("Rig configuration (*.json)"));
-    if (!path.isEmpty()) exportConfiguration(path);
+    const QString suggestion =
+        avatar_ ? suggestedFileFor(QString::fromStdString(avatar_->sourcePath.string()), "configurations", ".config.json") : QString();
+    QString path = QFileDialog::getSaveFileName(this, tr("Export Configuration (a copy; the open rig stays as it is)"),
+                                                suggestion, tr("Rig configuration (*.config.json *.json)"));
+    if (path.isEmpty()) return;
+    if (!path.endsWith(".json", Qt::CaseInsensitive)) path += ".config.json";
+    rememberStudioFileFolder("configurations", path);
+    exportConfiguration(path);
   });
   importAct_ = new QAction(this);
   importAct_->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_I));
   connect(importAct_, &QAction::triggered, this, [this] {
-    const QString path = QFileDialog::getOpenFileName(this, tr("Import Configuration"), QString(), tr("Rig configuration (*.json)"));
+    const QString path = QFileDialog::getOpenFileName(this, tr("Import Configuration"), studioFileFolder("configurations"),
+                                                      tr("Rig configuration (*.config.json *.json)"));
     if (!path.isEmpty()) importConfiguration(path);
   });
   undoAct_ = workspace_->document()->undoStack()->createUndoAction(this);
@@ -246,7 +270,12 @@ void MainWindow::createActions() {
   undoAct_->setShortcut(QKeySequence::Undo);
   redoAct_ = workspace_->document()->undoStack()->createRedoAction(this);
   redoAct_->setObjectName("redoAction");
-  redoAct_->setShortcuts({QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_Z), QKeySequence::Redo});
+  // The platform's Redo keys plus Ctrl+Y, each once: the same key twice on one action is an
+  // "ambiguous shortcut" and does nothing.
+  QList<QKeySequence> redoKeys = QKeySequence::keyBindings(QKeySequence::Redo);
+  for (const QKeySequence& k : {QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_Z), QKeySequence(Qt::CTRL | Qt::Key_Y)})
+    if (!redoKeys.contains(k)) redoKeys << k;
+  redoAct_->setShortcuts(redoKeys);
 
   resetCameraAct_ = new QAction(this);
   resetCameraAct_->setObjectName("resetCameraAction");
@@ -257,6 +286,14 @@ void MainWindow::createActions() {
   wireframeAct_->setShortcut(QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_W));
   connect(wireframeAct_, &QAction::toggled, view_, &AvatarView::setWireframe);
 
+  shortcutsAct_ = new QAction(this);
+  shortcutsAct_->setObjectName("shortcutsAction");
+  shortcutsAct_->setShortcut(QKeySequence::HelpContents);
+  connect(shortcutsAct_, &QAction::triggered, this, [this] {
+    auto* d = new ShortcutsDialog(this);
+    d->setAttribute(Qt::WA_DeleteOnClose);
+    d->open();
+  });
   aboutAct_ = new QAction(this);
   connect(aboutAct_, &QAction::triggered, this, [this] {
     QMessageBox::about(this, tr("About Face Cloner Studio"),
@@ -303,7 +340,11 @@ void MainWindow::createMenus() {
   autosaveMenu_->setObjectName("autosaveMenu");
   connect(autosaveMenu_, &QMenu::aboutToShow, this, &MainWindow::rebuildAutosaveMenu);
 
+  liveMenu_ = menuBar()->addMenu(QString());
+  liveMenu_->addActions(live_->actions());
+
   helpMenu_ = menuBar()->addMenu(QString());
+  helpMenu_->addAction(shortcutsAct_);
   helpMenu_->addAction(aboutAct_);
   rebuildRecentMenu();
   rebuildLanguageMenu();
@@ -326,10 +367,14 @@ void MainWindow::retranslateUi() {
   newRigAct_->setStatusTip(tr("Start a rig again from the avatar's landmarks"));
   openRigAct_->setText(tr("Open R&ig…"));
   saveRigAct_->setText(tr("&Save Rig"));
+  saveRigAct_->setStatusTip(tr("Save the rig you are editing (its file becomes this window's document; reopen it with Open Rig)"));
   saveRigAsAct_->setText(tr("Save Rig &As…"));
+  saveRigAsAct_->setStatusTip(saveRigAct_->statusTip());
   exportAct_->setText(tr("&Export Configuration…"));
-  exportAct_->setStatusTip(tr("Write the correspondences, clusters and widths to a file"));
+  exportAct_->setStatusTip(tr("Write a copy of the correspondences, clusters and widths, to import onto another copy of this "
+                              "avatar; the open rig and its file name stay as they are"));
   importAct_->setText(tr("&Import Configuration…"));
+  importAct_->setStatusTip(tr("Apply an exported configuration to this avatar (one undo step); the avatar stays"));
   editMenu_->setTitle(tr("&Edit"));
   undoAct_->setText(tr("&Undo"));
   redoAct_->setText(tr("&Redo"));
@@ -342,6 +387,8 @@ void MainWindow::retranslateUi() {
   autosaveMenu_->setToolTipsVisible(true);
   helpMenu_->setTitle(tr("&Help"));
   aboutAct_->setText(tr("&About Face Cloner Studio"));
+  shortcutsAct_->setText(tr("&Keyboard Shortcuts"));
+  liveMenu_->setTitle(tr("&Live"));
   rebuildLanguageMenu();
   rebuildAutosaveMenu();
   updateStatus();
@@ -499,13 +546,20 @@ void MainWindow::newRig() {
   if (!avatar_ || !maybeSave()) return;
   workspace_->document()->setAvatar(avatar_, QString::fromStdString(avatar_->sourcePath.string()));
   retranslateUi();
+  const int placed = workspace_->document()->rig().featureCount();
+  statusBar()->showMessage(placed > 0 ? tr("New rig: %n feature point(s) placed from the avatar's landmarks.", nullptr, placed)
+                                      : tr("New rig: this avatar has no landmarks, so no point is placed yet — "
+                                           "select a point in Correspondences and click the face."),
+                           10000);
 }
 
 bool MainWindow::saveRig(const QString& path) {
   RigDocument* doc = workspace_->document();
   if (!doc->hasAvatar()) return false;
   Rig r = doc->rig();
-  r.mesh.path = rigMeshPathFor(doc->mesh().sourcePath, path.toStdString());  // relative when possible
+  // Both: relative (rig and mesh moved together) and absolute (the rig alone moved).
+  r.mesh.path = rigMeshPathFor(doc->mesh().sourcePath, path.toStdString());
+  r.mesh.absolutePath = std::filesystem::absolute(doc->mesh().sourcePath).lexically_normal().string();
   QString backupError;
   if (!backupExistingFile(path, &backupError)) {
     showError(tr("Save Rig"), tr("Could not save %1: %2. The file was not changed.").arg(QFileInfo(path).fileName(), backupError),
@@ -529,10 +583,12 @@ bool MainWindow::saveRig(const QString& path) {
 bool MainWindow::saveRigDialog() {
   QString suggestion = workspace_->document()->rigPath();
   if (suggestion.isEmpty() && avatar_)
-    suggestion = QString::fromStdString(avatar_->sourcePath.parent_path().string() + "/" +
-                                        avatar_->sourcePath.stem().string() + ".rig.json");
-  const QString path = QFileDialog::getSaveFileName(this, tr("Save Rig"), suggestion, tr("Rigs (*.json)"));
-  return !path.isEmpty() && saveRig(path);
+    suggestion = suggestedFileFor(QString::fromStdString(avatar_->sourcePath.string()), "rigs", ".rig.json");
+  QString path = QFileDialog::getSaveFileName(this, tr("Save Rig"), suggestion, tr("Rigs (*.rig.json *.json)"));
+  if (path.isEmpty()) return false;
+  if (!path.endsWith(".json", Qt::CaseInsensitive)) path += ".rig.json";
+  rememberStudioFileFolder("rigs", path);
+  return saveRig(path);
 }
 
 bool MainWindow::exportConfiguration(const QString& path) {
@@ -545,7 +601,9 @@ bool MainWindow::exportConfiguration(const QString& path) {
     return false;
   }
   try {
-    writeRig(doc->rig(), path.toStdString());  // absolute mesh path: the file stands on its own
+    Rig r = doc->rig();
+    r.mesh.absolutePath = std::filesystem::absolute(doc->mesh().sourcePath).lexically_normal().string();
+    writeRig(r, path.toStdString());  // absolute mesh path: the file stands on its own
   } catch (const std::exception& e) {
     showError(tr("Export Configuration"), QString::fromUtf8(e.what()), "rigSaveErrorBox");
     return false;
@@ -647,6 +705,30 @@ void MainWindow::closeEvent(QCloseEvent* e) {
   s.setValue("window/state", saveState());
   autosave_->finish();  // a clean close: nothing left to recover
   e->accept();
+}
+
+void MainWindow::resizeEvent(QResizeEvent* e) {
+  QMainWindow::resizeEvent(e);
+  QTimer::singleShot(0, this, &MainWindow::keepViewWide);  // once the new layout has settled
+}
+
+void MainWindow::keepViewWide() {
+  // The view keeps at least half the width: when the docks take more, each side gets its
+  // share of the other half (left ≈ 45 %, right ≈ 55 %: the right holds the Live preview).
+  if (view_->width() * 2 >= width()) return;
+  QList<QDockWidget*> left, right;
+  for (QDockWidget* d : findChildren<QDockWidget*>()) {
+    if (!d->isVisible() || d->isFloating()) continue;
+    const Qt::DockWidgetArea a = dockWidgetArea(d);
+    if (a == Qt::LeftDockWidgetArea) left << d;
+    else if (a == Qt::RightDockWidgetArea) right << d;
+  }
+  const int budget = width() / 2 - 12;
+  QList<QDockWidget*> docks;
+  QList<int> sizes;
+  for (QDockWidget* d : left) docks << d, sizes << (right.isEmpty() ? budget : budget * 45 / 100);
+  for (QDockWidget* d : right) docks << d, sizes << (left.isEmpty() ? budget : budget * 55 / 100);
+  if (!docks.isEmpty()) resizeDocks(docks, sizes, Qt::Horizontal);
 }
 
 void MainWindow::changeEvent(QEvent* e) {

@@ -73,6 +73,7 @@ class MainWindow : public QMainWindow {
  protected:
   void closeEvent(QCloseEvent* e) override;
   void changeEvent(QEvent* e) override;
+  void resizeEvent(QResizeEvent* e) override;
   void dragEnterEvent(QDragEnterEvent* e) override;
   void dropEvent(QDropEvent* e) override;
 
@@ -85,6 +86,7 @@ class MainWindow : public QMainWindow {
   void onLoadFinished(const AvatarLoadResult& r);
   void rebuildAutosaveMenu();
   void updateStatus();
+  void keepViewWide();
   static bool isMeshFile(const QString& path);
   bool maybeSave();                    // ask before losing rig edits; false = cancelled
   void showError(const QString& title, const QString& text, const char* objectName);
@@ -126,6 +128,8 @@ class MainWindow : public QMainWindow {
   QAction* resetCameraAct_ = nullptr;
   QAction* wireframeAct_ = nullptr;
   QAction* aboutAct_ = nullptr;
+  QAction* shortcutsAct_ = nullptr;
+  QMenu* liveMenu_ = nullptr;
   QLabel* meshLabel_ = nullptr;
 };
 

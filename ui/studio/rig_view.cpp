@@ -1,11 +1,16 @@
 #include "ui/studio/rig_view.h"
 
+#include "ui/studio/cluster_colours.h"
+
 #include <QMouseEvent>
 
 #include <vtkActor.h>
 #include <vtkBillboardTextActor3D.h>
 #include <vtkCellPicker.h>
 #include <vtkIdList.h>
+#include <vtkLookupTable.h>
+#include <vtkScalarBarActor.h>
+#include <vtkTextActor.h>
 #include <vtkPointData.h>
 #include <vtkPolyData.h>
 #include <vtkPolyDataMapper.h>
@@ -24,6 +29,57 @@ RigView::RigView(QWidget* parent) : AvatarView(parent) {
   labelLayer_->SetActiveCamera(renderer()->GetActiveCamera());
   renderWindow()->SetNumberOfLayers(2);
   renderWindow()->AddRenderer(labelLayer_);
+
+  noteActor_ = vtkSmartPointer<vtkTextActor>::New();
+  noteActor_->GetTextProperty()->SetFontSize(15);
+  noteActor_->GetTextProperty()->SetShadow(true);
+  noteActor_->GetTextProperty()->SetVerticalJustificationToTop();
+  noteActor_->GetPositionCoordinate()->SetCoordinateSystemToNormalizedViewport();
+  noteActor_->GetPositionCoordinate()->SetValue(0.015, 0.975);
+  noteActor_->PickableOff();
+  noteActor_->SetVisibility(false);
+  labelLayer_->AddActor2D(noteActor_);
+
+  // The heat map's scale, sampled from the same heatColour() the vertices use.
+  vtkNew<vtkLookupTable> lut;
+  lut->SetNumberOfTableValues(64);
+  lut->SetRange(0, 1);
+  for (int i = 0; i < 64; ++i) {
+    const QRgb c = heatColour(i / 63.0);
+    lut->SetTableValue(i, qRed(c) / 255.0, qGreen(c) / 255.0, qBlue(c) / 255.0, 1);
+  }
+  lut->Build();
+  heatLegend_ = vtkSmartPointer<vtkScalarBarActor>::New();
+  heatLegend_->SetLookupTable(lut);
+  heatLegend_->SetNumberOfLabels(3);
+  heatLegend_->SetLabelFormat("%.1f");
+  heatLegend_->SetOrientationToVertical();
+  heatLegend_->SetPosition(0.90, 0.08);
+  heatLegend_->SetWidth(0.08);
+  heatLegend_->SetHeight(0.45);
+  heatLegend_->SetBarRatio(0.35);
+  heatLegend_->UnconstrainedFontSizeOn();
+  heatLegend_->GetLabelTextProperty()->SetFontSize(13);
+  heatLegend_->GetTitleTextProperty()->SetFontSize(13);
+  heatLegend_->PickableOff();
+  heatLegend_->SetVisibility(false);
+  labelLayer_->AddActor2D(heatLegend_);
+}
+
+void RigView::setNote(const QString& text, const QColor& colour) {
+  if (text == note_ && noteActor_->GetVisibility() == !text.isEmpty()) return;
+  note_ = text;
+  noteActor_->SetInput(text.toUtf8().constData());
+  noteActor_->GetTextProperty()->SetColor(colour.redF(), colour.greenF(), colour.blueF());
+  noteActor_->SetVisibility(!text.isEmpty());
+  requestRender();
+}
+
+void RigView::setHeatLegendVisible(bool on, const QString& title) {
+  heatLegendOn_ = on;
+  heatLegend_->SetTitle(title.toUtf8().constData());
+  heatLegend_->SetVisibility(on);
+  requestRender();
 }
 RigView::~RigView() = default;
 

@@ -13,7 +13,9 @@
 
 class vtkActor;
 class vtkBillboardTextActor3D;
+class vtkScalarBarActor;
 class vtkSphereSource;
+class vtkTextActor;
 
 namespace fc::ui {
 
@@ -38,6 +40,13 @@ class RigView : public AvatarView {
   // Move the markers to where their vertices are now (after a deformation): no new actors.
   void moveFeatureMarkers();
   void setMarkersVisible(bool on);
+  bool markersVisible() const { return markersVisible_; }
+  // Text in the view's top-left corner (guidance, the points still to place); empty hides it.
+  void setNote(const QString& text, const QColor& colour = QColor(255, 255, 255));
+  QString note() const { return note_; }
+  // The influence heat map's colour scale (0 = does not move … 1 = moves with the point).
+  void setHeatLegendVisible(bool on, const QString& title = QString());
+  bool heatLegendVisible() const { return heatLegendOn_; }
   // One colour per drawn point (vertex displayedVertices()[i] in a preview, vertex i
   // otherwise); empty = show the texture (or clay).
   void setVertexColours(const std::vector<QRgb>& colours);
@@ -81,6 +90,10 @@ class RigView : public AvatarView {
   std::vector<vtkSmartPointer<vtkActor>> markerActors_;
   std::vector<vtkSmartPointer<vtkSphereSource>> markerSpheres_;
   std::vector<vtkSmartPointer<vtkBillboardTextActor3D>> labelActors_;
+  vtkSmartPointer<vtkTextActor> noteActor_;
+  vtkSmartPointer<vtkScalarBarActor> heatLegend_;
+  QString note_;
+  bool heatLegendOn_ = false;
 
   QPoint pressPos_;
   bool pressed_ = false;

@@ -8,6 +8,7 @@
 #include "ui/studio/rig_document.h"
 #include "ui/studio/rig_view.h"
 #include "ui/studio/width_panel.h"
+#include "ui/studio/width_reach.h"
 
 #include <QDockWidget>
 #include <QFutureWatcher>
@@ -130,14 +131,19 @@ void RigWorkspace::rebuildDeformer() {
   if (adopted && adopted->vertexCount() == doc_->mesh().vertexCount() && adoptedFor_ == rig) {
     deformer_ = std::move(adopted);  // made by the loader's worker: nothing to do here
     adoptedFor_ = Rig();
+    updateReachWarning();
     return;
   }
   adoptedFor_ = Rig();
-  if (rig.featureCount() == 0 || int(rig.widths.size()) != rig.featureCount()) return;
+  if (rig.featureCount() == 0 || int(rig.widths.size()) != rig.featureCount()) {
+    updateReachWarning();
+    return;
+  }
   QString error;
   if (doc_->mesh().vertexCount() <= kBackgroundDeformerVertices) {
     deformer_ = makeDeformer(doc_->rest(), rig, &error);
     if (!error.isEmpty()) emit message(error);
+    updateReachWarning();
     return;
   }
   // N × K Gaussian weights take seconds at millions of vertices: on a worker, with the rest
@@ -156,6 +162,7 @@ void RigWorkspace::rebuildDeformer() {
     preparing_ = false;
     deformer_ = r.deformer;
     if (!r.error.isEmpty()) emit message(r.error);
+    updateReachWarning();
     updateColours();  // the influence heat map reads the weights
     emit deformerReady();
   });
@@ -213,28 +220,92 @@ void RigWorkspace::updateMarkers() {
     FeatureMarker m;
     m.feature = c.feature;
     m.vertex = c.vertex;
-    m.colour = clusterColour(k);
+    m.colour = featureColour(c.feature);
     m.label = QString::fromUtf8(extendedFeaturePoints()[size_t(c.feature)].mpeg4Id);
     m.selected = c.feature == selectedFeature_;
     markers.push_back(m);
   }
   view_->setFeatureMarkers(markers);
+  view_->setMarkersVisible(!live_);
+  updateNote();
+}
+
+void RigWorkspace::setLive(bool live) {
+  if (live == live_) return;
+  live_ = live;
+  updateMarkers();
+  updateColours();
+}
+
+void RigWorkspace::updateNote() {
+  if (live_ || !doc_->hasAvatar()) {
+    view_->setNote(QString());
+    return;
+  }
+  const Rig& rig = doc_->rig();
+  if (rig.featureCount() == 0) {
+    view_->setNote(tr("This avatar has no feature points yet.\n"
+                      "Select a point in the Correspondences list, then click where it sits on the face.\n"
+                      "Place the 12 major points (Mirror to Other Side places the partner); then Live can drive it."),
+                   QColor(255, 214, 90));
+    return;
+  }
+  QStringList missing;
+  for (int f = 0; f < kMajorFeatureCount; ++f)
+    if (doc_->correspondenceOf(f) < 0) missing << QString::fromUtf8(extendedFeaturePoints()[size_t(f)].mpeg4Id);
+  QString text = missing.isEmpty() ? QString() : tr("Not placed yet: %1").arg(missing.join(QStringLiteral("  ")));
+  if (clusters_->colourBy() == ClusterPanel::Influence && (selectedFeature_ < 0 || doc_->correspondenceOf(selectedFeature_) < 0))
+    text += (text.isEmpty() ? QString() : QStringLiteral("\n")) + tr("Select a feature point or cluster to see its influence.");
+  view_->setNote(text, missing.isEmpty() ? QColor(255, 255, 255) : QColor(255, 120, 105));
+}
+
+void RigWorkspace::updateReachWarning() {
+  if (!deformer_ || deformer_->vertexCount() != doc_->mesh().vertexCount()) {
+    widths_->setReachWarning(QString());
+    return;
+  }
+  const Rig& rig = doc_->rig();
+  QStringList far;
+  for (const ClusterReach& r : clusterReach(*deformer_, rig))
+    if (r.reach > kReachWarning) {
+      const auto& def = extendedFeaturePoints()[size_t(rig.correspondences[size_t(r.cluster)].feature)];
+      far << tr("%1 (%2) moves vertices %3 % of the face away")
+                 .arg(QString::fromUtf8(def.mpeg4Id), QString::fromUtf8(def.label))
+                 .arg(int(std::lround(100 * r.reach)));
+    }
+  widths_->setReachWarning(far.isEmpty() ? QString()
+                                         : tr("Too wide: %1. Narrow these widths (or choose another rule) so each point "
+                                              "moves only its own region.").arg(far.join("; ")));
 }
 
 void RigWorkspace::updateColours() {
   if (!doc_->hasAvatar()) return;
   const Rig& rig = doc_->rig();
   const int k = selectedFeature_ >= 0 ? doc_->correspondenceOf(selectedFeature_) : -1;
+  updateNote();
+  const bool heat = !live_ && clusters_->colourBy() == ClusterPanel::Influence && k >= 0;
+  view_->setHeatLegendVisible(heat, heat ? tr("Moves with\n%1").arg(QString::fromUtf8(
+                                               extendedFeaturePoints()[size_t(rig.correspondences[size_t(k)].feature)].mpeg4Id))
+                                         : QString());
+  if (live_) {
+    view_->setVertexColours({});
+    return;
+  }
   switch (clusters_->colourBy()) {
     case ClusterPanel::Texture:
       view_->setVertexColours({});
       break;
     case ClusterPanel::Clusters:
       // Only the drawn points' colours: a preview draws far fewer points than the mesh has.
-      view_->setVertexColours(labelColours(rig.labels(), k >= 0 ? k : -2, view_->displayedVertices()));
+      view_->setVertexColours(labelColours(rig.labels(), clusterPalette(rig), k >= 0 ? k : -2, view_->displayedVertices()));
       break;
     case ClusterPanel::Influence: {
-      // Column k of W: how far each vertex moves per unit displacement of feature k.
+      // Column k of W: how far each vertex moves per unit displacement of feature k. With
+      // nothing selected there is no column to show: the texture, and a note saying so.
+      if (k < 0) {
+        view_->setVertexColours({});
+        break;
+      }
       const std::vector<int>& drawn = view_->displayedVertices();
       const size_t n = drawn.empty() ? size_t(doc_->mesh().vertexCount()) : drawn.size();
       std::vector<QRgb> c(n, heatColour(0));

@@ -45,6 +45,12 @@ class RigWorkspace : public QObject {
   bool isPreparingDeformer() const { return preparing_; }
   double lastDeformMs() const { return lastDeformMs_; }  // deformation + normals + upload of the last drag step
 
+  // While the view shows the live avatar: no markers, no notes, the texture (a cluster or
+  // heat-map colouring is for authoring and must not tint the driven avatar). Off again:
+  // all of it back as it was.
+  void setLive(bool live);
+  bool isLive() const { return live_; }
+
   void selectFeature(int feature);
   int selectedFeature() const { return selectedFeature_; }
   // Test pose: feature displaced by `world` from its rest position (what a marker drag does).
@@ -61,6 +67,8 @@ class RigWorkspace : public QObject {
   void onClusterSelected(int k);
   void updateColours();
   void updateMarkers();
+  void updateNote();
+  void updateReachWarning();
   void rebuildDeformer();
   void applyPose();
   void retranslateDocks();
@@ -72,6 +80,7 @@ class RigWorkspace : public QObject {
   WidthPanel* widths_;
   QList<QDockWidget*> docks_;
   int selectedFeature_ = -1;
+  bool live_ = false;
   std::shared_ptr<const RbfDeformer> deformer_;
   std::shared_ptr<const RbfDeformer> adopted_;
   Rig adoptedFor_;

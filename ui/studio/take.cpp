@@ -5,6 +5,9 @@
 
 #include <nlohmann/json.hpp>
 
+#include <cstdio>
+#include <cstdlib>
+
 #include <cmath>
 #include <stdexcept>
 
@@ -23,10 +26,22 @@ TakeFrame takeFrameFrom(const ClonedFrame& f) {
 
 namespace {
 
+// A float widened to double prints as 0.10000000149011612; its own 7-9 significant digits
+// read back to the same float and keep a take's lines short.
+double shortest(float v) {
+  char buf[32];
+  for (int digits = 6; digits <= 9; ++digits) {
+    std::snprintf(buf, sizeof buf, "%.*g", digits, double(v));
+    if (std::strtof(buf, nullptr) == v) break;
+  }
+  return std::strtod(buf, nullptr);
+}
+double shortest(double v) { return v; }
+
 template <typename M>
 nlohmann::json rows(const M& m) {
   nlohmann::json a = nlohmann::json::array();
-  for (Eigen::Index i = 0; i < m.rows(); ++i) a.push_back({m(i, 0), m(i, 1), m(i, 2)});
+  for (Eigen::Index i = 0; i < m.rows(); ++i) a.push_back({shortest(m(i, 0)), shortest(m(i, 1)), shortest(m(i, 2))});
   return a;
 }
 
@@ -48,7 +63,11 @@ void writeTake(const Take& take, const QString& path) {
   j["version"] = 1;
   j["mesh_hash"] = take.meshHash;
   j["features"] = take.featureCount;
-  nlohmann::json frames = nlohmann::json::array();
+  // One line per frame (a 123-frame take was 24,000 lines of one number each).
+  std::string text = j.dump();
+  text.pop_back();  // the closing brace: the frames follow
+  text += ",\n\"frames\": [";
+  bool first = true;
   for (const TakeFrame& f : take.frames) {
     nlohmann::json o;
     o["t"] = f.timeSec;
@@ -62,13 +81,13 @@ void writeTake(const Take& take, const QString& path) {
     o["avatar_transform"] = m;
     o["displacements"] = rows(f.displacements);
     o["dv"] = rows(f.dv);
-    frames.push_back(o);
+    text += (first ? "\n" : ",\n") + o.dump();
+    first = false;
   }
-  j["frames"] = frames;
+  text += "\n]}\n";
   // Atomic (the old take survives a failed write); QSaveFile, not core's helper: see file_backup.cpp.
   QSaveFile out(path);
   if (!out.open(QIODevice::WriteOnly)) throw std::runtime_error(path.toStdString() + ": " + out.errorString().toStdString());
-  const std::string text = j.dump(1);
   out.write(text.data(), qint64(text.size()));
   if (!out.commit()) throw std::runtime_error(path.toStdString() + ": " + out.errorString().toStdString());
 }

@@ -44,6 +44,12 @@ WidthPanel::WidthPanel(RigDocument* doc, QWidget* parent) : QWidget(parent), doc
   table_->verticalHeader()->setVisible(false);
   table_->horizontalHeader()->setStretchLastSection(true);
   layout->addWidget(table_, 1);
+  reach_ = new QLabel(this);
+  reach_->setObjectName("widthReachWarning");
+  reach_->setWordWrap(true);
+  reach_->setStyleSheet("QLabel { color: #b8322a; }");
+  reach_->setVisible(false);
+  layout->addWidget(reach_);
 
   manualLabel_ = new QLabel(this);
   layout->addWidget(manualLabel_);
@@ -101,6 +107,11 @@ void WidthPanel::selectCluster(int k) {
   else table_->selectRow(k);
 }
 
+void WidthPanel::setReachWarning(const QString& text) {
+  reach_->setText(text);
+  reach_->setVisible(!text.isEmpty());
+}
+
 bool WidthPanel::testPoseOn() const { return testPose_->isChecked(); }
 
 double WidthPanel::diagonal() const {
@@ -137,7 +148,7 @@ void WidthPanel::refresh() {
         item->setText(text);
         return item;
       };
-      set(0, QString::fromUtf8(def.mpeg4Id))->setBackground(clusterColour(k).lighter(130));
+      set(0, QString::fromUtf8(def.mpeg4Id))->setBackground(clusterColour(rig, k));
       const bool haveWidth = k < int(rig.widths.size()) || rig.overrides.count(k);
       set(1, haveWidth ? QString::number(rig.effectiveSigma(k), 'g', 4) : QStringLiteral("—"));
       set(2, haveWidth ? QString::fromUtf8(widthRuleName(rig.effectiveRule(k))) : QString());

@@ -23,6 +23,9 @@ class WidthPanel : public QWidget {
   void selectCluster(int k);
   bool testPoseOn() const;
   QSlider* slider() const { return slider_; }
+  // A warning under the table (width_reach.h); empty hides it.
+  void setReachWarning(const QString& text);
+  QLabel* reachWarning() const { return reach_; }
 
   // Slider ↔ σ mapping: logarithmic between 1% and 100% of the mesh's bounding-box diagonal.
   double sliderToSigma(int value) const;
@@ -45,6 +48,7 @@ class WidthPanel : public QWidget {
   QLabel* ruleLabel_;
   QComboBox* rule_;
   QTableWidget* table_;
+  QLabel* reach_;
   QLabel* manualLabel_;
   QSlider* slider_;
   QDoubleSpinBox* sigma_;
