@@ -25,6 +25,10 @@ endforeach()
 if(TARGET fc_autorig)
   target_compile_definitions(facecloner PRIVATE FC_HAVE_AUTORIG=1)
 endif()
+# `clone --vmc` streams through core/export when it is built.
+if(TARGET fc_export)
+  target_compile_definitions(facecloner PRIVATE FC_HAVE_EXPORT=1)
+endif()
 # Optional VTK-backed pieces (synthetic renderer) live in ui/ and are linked when built.
 if(TARGET fc_render)
   target_link_libraries(facecloner PRIVATE fc_render)

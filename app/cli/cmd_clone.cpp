@@ -15,6 +15,9 @@
 #include "core/clone/soak.h"
 #include "core/clone/population_soak.h"
 #include "core/clone/video_frame_source.h"
+#ifdef FC_HAVE_EXPORT
+#include "core/export/vmc_stream.h"
+#endif
 #include "core/synth/scripted_scene.h"
 #include "core/mesh/builtin_avatars.h"
 #include "core/mesh/load_avatar_mesh.h"
@@ -73,11 +76,19 @@ const char* kCloneUsage =
     "                  an uninterrupted run's.\n"
     "  --stop-after N  stop after N frames as if interrupted (for testing --resume).\n"
     "A source that fails part-way (truncated video, camera gone) ends the run with an error;\n"
-    "the frames before it are written and anim.json's summary names the error.\n";
+    "the frames before it are written and anim.json's summary names the error.\n\n"
+    "Live streaming (VMC protocol, OSC over UDP: VSeeFace, Warudo, VNyan, EVMC4U):\n"
+    "  --vmc HOST:PORT  send every frame's head rotation and ARKit blendshape weights there\n"
+    "                   (default port 39539); never slows the run: a frame the network\n"
+    "                   cannot take in time is dropped from the stream, not from the run.\n"
+    "  --vmc-names arkit|vrm  ARKit's 52 names (default; 'perfect sync') or VRM 0 presets\n"
+    "  --vmc-no-bundle  one UDP packet per message, for receivers that cannot take bundles\n"
+    "The ARKit weights use the calibration beside the rig (facecloner export calibrate).\n";
 
 const char* kBenchUsage =
     "usage: facecloner bench [--frames N] [--repeats R] [--big-rig-levels L] [--accuracy]\n"
-    "                        [--tracker chm|features] [--no-landmark-fusion] [--no-landmark-check]\n\n"
+    "                        [--tracker chm|features] [--no-landmark-fusion] [--no-landmark-check]\n"
+    "                        [--vmc HOST:PORT]\n\n"
     "Render a 640x480 synthetic sequence of the default avatar (head motion + expressions),\n"
     "then run the whole cloning pipeline on it (pose + features + parameters + deformation) and\n"
     "print JSON figures: fps, per-stage ms, capture-to-output latency; deformation time of a\n"
@@ -88,7 +99,9 @@ const char* kBenchUsage =
     "VTK renderer and an X display (xvfb-run -a facecloner bench). --no-landmark-fusion runs\n"
     "the feature stage with LK alone (AnalyserOptions::fusion off), to see what the landmark\n"
     "network's pass per frame costs; --no-landmark-check runs the head tracker without its\n"
-    "landmark check (core/track/landmark_check.h), to see what the check costs.\n";
+    "landmark check (core/track/landmark_check.h), to see what the check costs. --vmc HOST:PORT\n"
+    "runs the default-rig pipeline a second time streaming every frame over VMC (facecloner\n"
+    "clone --vmc): pipeline_default_rig_vmc against pipeline_default_rig is what streaming costs.\n";
 
 // The built-in avatar rigged with the constant width rule: the default (Mahalanobis-length)
 // widths overshoot on this 16-point face (a 7 mm brow raise moved vertices by metres in our
@@ -195,8 +208,8 @@ void clearPreviousOutput(const fs::path& out) {
 int runClone(const std::vector<std::string>& argv) {
   Args a(argv,
          {"--out", "--rig", "--anim", "--meshes", "--tracker", "--gain", "--calibration", "--min-cutoff", "--beta",
-          "--stop-after"},
-         {"--no-smoothing", "--mirror", "--posed", "--resume"});
+          "--stop-after", "--vmc", "--vmc-names"},
+         {"--no-smoothing", "--mirror", "--posed", "--resume", "--vmc-no-bundle"});
   if (a.positional().size() != 1) throw UsageError("expected one video, image folder or camera[:N]");
   const auto outArg = a.value("--out");
   if (!outArg) throw UsageError("--out DIR is required");
@@ -220,6 +233,27 @@ int runClone(const std::vector<std::string>& argv) {
   const int calibration = int(a.number("--calibration", 10));
   const nlohmann::json options = outputOptions(a, sourceSpec, meshes, tracker, s, calibration);
   const nlohmann::json inputs = inputFingerprints(sourceSpec, a.value("--rig"));
+#ifdef FC_HAVE_EXPORT
+  std::unique_ptr<VmcSender> vmc;
+  ArkitCalibration arkit;
+  if (auto target = a.value("--vmc")) {
+    VmcSettings vs;
+    try {
+      vs = parseVmcTarget(*target);
+    } catch (const std::invalid_argument& e) {
+      throw UsageError(e.what());
+    }
+    const std::string names = a.valueOr("--vmc-names", "arkit");
+    if (names != "arkit" && names != "vrm") throw UsageError("--vmc-names must be arkit or vrm");
+    vs.names = names == "vrm" ? VmcShapeNames::VrmPresets : VmcShapeNames::Arkit;
+    vs.bundle = !a.has("--vmc-no-bundle");
+    if (auto rp = a.value("--rig"); rp && fs::exists(arkitCalibrationPathFor(*rp)))
+      arkit = readArkitCalibration(arkitCalibrationPathFor(*rp));
+    vmc = std::make_unique<VmcSender>(vs);  // a host that does not resolve fails here, before the run
+  }
+#else
+  if (a.value("--vmc")) throw UsageError("--vmc: built without core/export");
+#endif
 
   // --resume: the manifest says how many frames are already on disk, for which options.
   const fs::path progressPath = out / "progress.json";
@@ -286,6 +320,9 @@ int runClone(const std::vector<std::string>& argv) {
   AvatarMesh outMesh = mesh;
   while (auto f = pipeline.next(std::chrono::milliseconds(60000))) {
     rec.add(*f);
+#ifdef FC_HAVE_EXPORT
+    if (vmc) vmc->post(vmcFrameFrom(*f, arkit));
+#endif
     fig.add(f->timing);
     ++statusCount[toString(f->status)];
     // The tracker, filter and calibration state of frame k depends on every frame before it
@@ -365,7 +402,7 @@ nlohmann::json evaluationJson(const EvaluationResult& r) {
 #endif
 
 int runBench(const std::vector<std::string>& argv) {
-  Args a(argv, {"--frames", "--repeats", "--big-rig-levels", "--tracker"},
+  Args a(argv, {"--frames", "--repeats", "--big-rig-levels", "--tracker", "--vmc"},
          {"--accuracy", "--no-landmark-fusion", "--no-landmark-check"});
 #ifndef FC_HAVE_RENDER
   (void)a;
@@ -404,6 +441,9 @@ int runBench(const std::vector<std::string>& argv) {
   out["tracker"] = tracker;
   out["landmark_fusion"] = fusion;
   out["hardware_threads"] = std::thread::hardware_concurrency();
+#ifdef FC_HAVE_EXPORT
+  std::unique_ptr<VmcSender> streaming;  // set for the --vmc run: each frame is also streamed
+#endif
   auto runPipeline = [&](std::shared_ptr<const Retargeter> r) {
     PipelineOptions po;
     po.analyser.fusion.enabled = fusion;
@@ -420,6 +460,9 @@ int runBench(const std::vector<std::string>& argv) {
       fig.add(f->timing);
       ++n;
       tracking += f->status == CloneStatus::Tracking;
+#ifdef FC_HAVE_EXPORT
+      if (streaming) streaming->post(vmcFrameFrom(*f));
+#endif
     }
     p.stop();
     const double wall = std::chrono::duration<double>(Clock::now() - t0).count();
@@ -451,6 +494,22 @@ int runBench(const std::vector<std::string>& argv) {
     return j;
   };
   out["pipeline_default_rig"] = runRepeated(std::make_shared<Retargeter>(rig, mesh));
+#ifdef FC_HAVE_EXPORT
+  // The same pipeline again, streaming every frame over VMC (to a receiver or to nobody):
+  // what streaming costs is the difference of the two runs' CPU time per frame.
+  if (auto target = a.value("--vmc")) {
+    try {
+      streaming = std::make_unique<VmcSender>(parseVmcTarget(*target));
+    } catch (const std::invalid_argument& e) {
+      throw UsageError(e.what());
+    }
+    out["pipeline_default_rig_vmc"] = runRepeated(std::make_shared<Retargeter>(rig, mesh));
+    const VmcStats st = streaming->stats();
+    out["vmc"] = {{"target", *target}, {"posted", st.posted}, {"sent", st.sent}, {"dropped", st.dropped},
+                  {"errors", st.errors}, {"last_error", st.lastError}};
+    streaming.reset();
+  }
+#endif
 
   // Deformation of a large rig: the default avatar Loop-subdivided (original vertices keep
   // their indices, so the correspondences carry over).

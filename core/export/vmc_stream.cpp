@@ -30,6 +30,14 @@ VmcSettings parseVmcTarget(const std::string& target) {
   return s;
 }
 
+VmcFrame vmcFrameFrom(const ClonedFrame& f, const ArkitCalibration& calibration) {
+  VmcFrame v;
+  v.timeSec = f.timeSec;
+  v.headRotation = Eigen::Quaterniond(f.avatarTransform.rotation());
+  v.weights = arkitWeights(f.dv, calibration);
+  return v;
+}
+
 std::vector<std::pair<std::string, float>> vmcBlendValues(const ArkitWeights& w, VmcShapeNames names) {
   std::vector<std::pair<std::string, float>> v;
   if (names == VmcShapeNames::Arkit) {

@@ -16,6 +16,7 @@
 // a sender thread sends it. A frame replaced before it was sent is counted as dropped, so a
 // slow network costs frames of the stream, never frames of the pipeline; UDP to a receiver
 // that is not running simply goes nowhere.
+#include "core/clone/clone_pipeline.h"
 #include "core/export/arkit_shapes.h"
 
 #include <Eigen/Geometry>
@@ -49,6 +50,9 @@ struct VmcFrame {
   Eigen::Quaterniond headRotation = Eigen::Quaterniond::Identity();  // mesh frame, relative to neutral
   ArkitWeights weights{};
 };
+
+// What one cloned frame streams: its time, the avatar's head rotation, ARKit weights of its δv.
+VmcFrame vmcFrameFrom(const ClonedFrame& f, const ArkitCalibration& calibration = {});
 
 // The (name, value) pairs one frame sends: the 52 ARKit weights, or the VRM 0 presets made
 // from them (A jawOpen, I stretch, U pucker, E smile·(1−jaw) half, O funnel, Blink_L/R,

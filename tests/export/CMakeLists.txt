@@ -1,7 +1,8 @@
 # tests/export: takes out to other tools (issue 18). The readers are independent of the
 # writers: tinygltf for the .glb, hand-written PC2/BVH/CSV parsers; the ARKit mapping on the
 # expression ground truth of core/synth.
-fc_add_gtest(fc_export_tests SOURCES take_export_test.cpp arkit_shapes_test.cpp LIBS fc_export fc_synth TinyGLTF::TinyGLTF)
+fc_add_gtest(fc_export_tests SOURCES take_export_test.cpp arkit_shapes_test.cpp vmc_stream_test.cpp
+  LIBS fc_export fc_synth TinyGLTF::TinyGLTF PkgConfig::LIBLO)
 
 # The same files in Blender (skips when blender is missing; scripts/test.sh installs it).
 fc_add_gtest(fc_export_blender_tests SOURCES blender_import_test.cpp LIBS fc_export fc_synth)
