@@ -7,8 +7,15 @@ if(TARGET facecloner-studio)
   target_link_libraries(fc_screen_grab PRIVATE Qt6::Widgets Qt6::Test)
   list(APPEND FC_INSTALL_TEST_ARGS $<TARGET_FILE:fc_screen_grab>)
 endif()
-add_test(NAME install.prefix COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_install.sh ${FC_INSTALL_TEST_ARGS})
-add_test(NAME install.bash_completion
-  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_completion.sh ${PROJECT_BINARY_DIR}/packaging/completion/facecloner)
-set_tests_properties(install.prefix install.bash_completion PROPERTIES LABELS install TIMEOUT 180
-  ENVIRONMENT "QT_QPA_PLATFORM=xcb;QT_XCB_GL_INTEGRATION=xcb_glx")
+# They run the commands a subset build (FC_CORE_MODULES) may lack: rig init, and for the
+# completion rig, detect, track, clone, evaluate-pose.
+if(TARGET fc_rig)
+  add_test(NAME install.prefix COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_install.sh ${FC_INSTALL_TEST_ARGS})
+  set_tests_properties(install.prefix PROPERTIES LABELS install TIMEOUT 180
+    ENVIRONMENT "QT_QPA_PLATFORM=xcb;QT_XCB_GL_INTEGRATION=xcb_glx")
+endif()
+if(TARGET fc_rig AND TARGET fc_detect AND TARGET fc_track AND TARGET fc_clone)
+  add_test(NAME install.bash_completion
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_completion.sh ${PROJECT_BINARY_DIR}/packaging/completion/facecloner)
+  set_tests_properties(install.bash_completion PROPERTIES LABELS install TIMEOUT 60)
+endif()
