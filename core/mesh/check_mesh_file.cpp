@@ -330,6 +330,13 @@ std::string offProblem(std::istream& in, Bytes fileBytes) {
     long long tokens = 0;
     while (fs >> tok) ++tokens;
     if (corners < 0 || corners > tokens) return "face " + std::to_string(f) + " declares " + std::to_string(corners) + " corners";
+    // Only with colours (C) does OpenMesh take the rest of a face line as a line; otherwise it
+    // reads the next number as the next face's corner count, and "0 0 1222…2" became a face
+    // of 4 billion corners read from a failed stream (hangs growing to gigabytes; found by
+    // scripts/fuzz-campaign.sh, fuzz_mesh_off, three seeds).
+    if (magic.find('C') == std::string::npos && tokens > corners)
+      return "face " + std::to_string(f) + " has numbers after its " + std::to_string(corners) +
+             " corners (face colours need a COFF file)";
     if (!numbersOnly(line, std::size_t(corners) + 1, std::size_t(corners) + 1, std::max(nv, corners + 1)))
       return "face " + std::to_string(f) + " is not a corner count and that many vertex indices";
     ++f;
