@@ -558,8 +558,8 @@ const char* kSoakUsage =
     "faces in core's software renderer, motions occluder70, yaw60, shake_fast, combined and\n"
     "lighting resampled to --case-frames (300) each, black frames (--loss-frames 10 every\n"
     "--loss-every 150) and lighting jumps (x0.5 / x1.6 for 20 frames every 100). Prints the frames\n"
-    "reported tracked while > 10 degrees wrong (silent failures) and RSS after 5 cases and at the\n"
-    "end. Exit 1 on any silent failure or RSS growth above 5 %.\n";
+    "reported tracked while > 10 degrees wrong (silent failures) and the RSS peak after the first\n"
+    "face's 5 cases against the peak over them. Exit 1 on any silent failure or growth above 5 %.\n";
 
 // `soak --population`: the generalised tracker over the population's faces (population_soak.h).
 int runPopulationSoakCommand(const Args& a) {
@@ -599,15 +599,17 @@ int runPopulationSoakCommand(const Args& a) {
                             {"silent_failures", r.silentFailures}, {"black_frames", r.blackFrames},
                             {"black_frames_lost", r.blackFramesLost}, {"rss_start_bytes", r.rssStart},
                             {"rss_after_warmup_bytes", r.rssAfterWarmup}, {"rss_end_bytes", r.rssEnd},
-                            {"rss_max_bytes", r.rssMax}, {"rss_growth", r.rssGrowth()}, {"cases", cases}};
+                            {"rss_max_bytes", r.rssMax}, {"rss_warmup_max_bytes", r.rssWarmupMax},
+                            {"rss_max_after_warmup_bytes", r.rssMaxAfterWarmup}, {"rss_growth", r.rssGrowth()},
+                            {"cases", cases}};
   if (auto path = a.value("--json")) std::ofstream(*path) << j.dump(1) << "\n";
   std::printf("frames %ld in %.0f s (%.1f fps) over %zu cases; lost %ld; tracked while > %.0f° wrong: %ld; "
-              "black frames reported lost %ld of %ld; RSS start %.1f MB, after %d cases %.1f MB, end %.1f MB "
-              "(%+.1f %%), max %.1f MB\n",
+              "black frames reported lost %ld of %ld; RSS start %.1f MB, end %.1f MB, peak over the first %d cases "
+              "%.1f MB, peak after them %.1f MB (%+.1f %%)\n",
               r.frames, r.seconds, r.seconds > 0 ? double(r.frames) / r.seconds : 0.0, r.cases.size(), r.lost,
               o.silentErrorDeg, r.silentFailures, r.blackFramesLost, r.blackFrames, r.rssStart / 1048576.0,
-              o.warmupCases, r.rssAfterWarmup / 1048576.0, r.rssEnd / 1048576.0, 100 * r.rssGrowth(),
-              r.rssMax / 1048576.0);
+              r.rssEnd / 1048576.0, o.warmupCases, r.rssWarmupMax / 1048576.0, r.rssMaxAfterWarmup / 1048576.0,
+              100 * r.rssGrowth());
   return r.silentFailures == 0 && r.rssGrowth() <= 0.05 ? kExitOk : kExitFailure;
 }
 

@@ -100,6 +100,8 @@ PopulationSoakReport runPopulationSoak(const std::vector<PopulationFace>& faces,
       r.blackFramesLost += c.blackFramesLost;
       r.rssMax = std::max(r.rssMax, c.rssAfter);
       if (long(r.cases.size()) + 1 == o.warmupCases) r.rssAfterWarmup = c.rssAfter;
+      if (long(r.cases.size()) < o.warmupCases) r.rssWarmupMax = std::max(r.rssWarmupMax, c.rssAfter);
+      else r.rssMaxAfterWarmup = std::max(r.rssMaxAfterWarmup, c.rssAfter);
       r.cases.push_back(c);
       r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
       if (progress) progress(r);

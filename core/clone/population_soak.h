@@ -40,10 +40,16 @@ struct PopulationSoakCase {
 struct PopulationSoakReport {
   long frames = 0, lost = 0, silentFailures = 0, blackFrames = 0, blackFramesLost = 0;
   double seconds = 0;
-  long rssStart = 0, rssAfterWarmup = 0, rssEnd = 0, rssMax = 0;  // bytes
+  // Bytes. RSS swings by ≈ 10 MB from case to case (a face's mesh, renderer and pyramids come
+  // and go), so growth compares peaks, not two single readings: the largest RSS after any
+  // warm-up case against the largest after any later case. A leak raises the later peak.
+  long rssStart = 0, rssAfterWarmup = 0, rssEnd = 0, rssMax = 0;
+  long rssWarmupMax = 0, rssMaxAfterWarmup = 0;
   std::vector<PopulationSoakCase> cases;
-  // (end − after warm-up) / after warm-up: the "within 5 %".
-  double rssGrowth() const { return rssAfterWarmup > 0 ? double(rssEnd - rssAfterWarmup) / double(rssAfterWarmup) : 0; }
+  // The "within 5 %" (0 until a case after the warm-up has run).
+  double rssGrowth() const {
+    return rssWarmupMax > 0 && rssMaxAfterWarmup > 0 ? double(rssMaxAfterWarmup - rssWarmupMax) / double(rssWarmupMax) : 0;
+  }
 };
 
 // Cycles faces × motions until o.frames frames; `progress` is called after every case.
