@@ -38,3 +38,6 @@ target_link_libraries(fc_take_file_test PRIVATE fc_studio Qt6::Test)
 target_compile_definitions(fc_take_file_test PRIVATE FC_TAKE_CORPUS_DIR="${PROJECT_SOURCE_DIR}/tests/fuzz/corpus/fuzz_take")
 add_test(NAME fc_take_file_test COMMAND fc_take_file_test)
 set_tests_properties(fc_take_file_test PROPERTIES TIMEOUT 60 ENVIRONMENT "QT_QPA_PLATFORM=offscreen")
+# Takes out of the studio (issue 18): File ▸ Export Take As…, Live ▸ Stream to VMC Receiver.
+fc_add_gui_test(fc_studio_take_export_test take_export_test.cpp gui_test_util.cpp)
+target_link_libraries(fc_studio_take_export_test PRIVATE PkgConfig::LIBLO)

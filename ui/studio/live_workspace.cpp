@@ -6,6 +6,7 @@
 #include "ui/studio/rig_document.h"
 #include "ui/studio/rig_view.h"
 #include "ui/studio/studio_files.h"
+#include "ui/studio/take_export_actions.h"
 
 #include <QAction>
 #include <QDateTime>
@@ -46,6 +47,9 @@ LiveWorkspace::LiveWorkspace(QMainWindow* window, RigView* view, RigDocument* do
     });
     return a;
   };
+  exporter_ = new TakeExportActions(window, session_, doc_);
+  connect(exporter_, &TakeExportActions::message, this, &LiveWorkspace::message);
+  connect(exporter_, &TakeExportActions::errorOccurred, this, &LiveWorkspace::errorOccurred);
   startAct_ = action("liveStartAction", Qt::Key_F5, panel_->startButton());
   calibrateAct_ = action("liveCalibrateAction", Qt::Key_F6, panel_->calibrateButton());
   recordAct_ = action("liveRecordAction", Qt::Key_F7, panel_->recordButton());
@@ -90,6 +94,9 @@ LiveWorkspace::LiveWorkspace(QMainWindow* window, RigView* view, RigDocument* do
   connect(panel_, &LivePanel::saveTakeRequested, this, &LiveWorkspace::saveTake);
   connect(panel_, &LivePanel::loadTakeRequested, this, &LiveWorkspace::loadTake);
   connect(session_, &LiveSession::frameReady, this, &LiveWorkspace::onFrame);
+  // Streams what the view shows (the newest frame; frames the GUI skipped are not sent).
+  connect(session_, &LiveSession::frameReady, exporter_,
+          [this](const std::shared_ptr<const ClonedFrame>& f) { exporter_->onFrame(*f); });
   connect(session_, &LiveSession::failed, this, [this](const QString& m) {
     if (!session_->running() && !session_->playing()) backToAuthoring(tr("Live stopped."));
     emit errorOccurred(m);
@@ -128,6 +135,7 @@ void LiveWorkspace::retranslate() {
   startAct_->setText(tr("&Start / Stop Live"));
   calibrateAct_->setText(tr("&Calibrate Neutral Face"));
   recordAct_->setText(tr("&Record Take"));
+  exporter_->retranslate();
 }
 
 bool LiveWorkspace::start() {

@@ -21,6 +21,7 @@ namespace fc::ui {
 
 class LivePanel;
 class LiveSession;
+class TakeExportActions;
 class RigDocument;
 class RigView;
 
@@ -33,6 +34,8 @@ class LiveWorkspace : public QObject {
   LiveSession* session() const { return session_; }
   LivePanel* panel() const { return panel_; }
   QDockWidget* dock() const { return dock_; }
+  // File ▸ Export Take As… and Live ▸ Stream to VMC Receiver (take_export_actions.h).
+  TakeExportActions* exporter() const { return exporter_; }
   bool start();  // with the panel's source choice
   void stop();
   // Start/Stop (F5), Calibrate (F6), Record (F7): window actions, so the keys work wherever
@@ -64,6 +67,7 @@ class LiveWorkspace : public QObject {
   RigDocument* doc_;
   LiveSession* session_;
   LivePanel* panel_;
+  TakeExportActions* exporter_;
   QDockWidget* dock_;
   QAction* startAct_;
   QAction* calibrateAct_;

@@ -15,6 +15,7 @@
 #include "ui/studio/rig_workspace.h"
 #include "ui/studio/language.h"
 #include "ui/studio/live_workspace.h"
+#include "ui/studio/take_export_actions.h"
 #include "ui/studio/recent_files.h"
 #include "ui/studio/shortcuts_dialog.h"
 #include "ui/studio/studio_files.h"
@@ -319,6 +320,7 @@ void MainWindow::createMenus() {
   fileMenu_->addSeparator();
   fileMenu_->addAction(exportAct_);
   fileMenu_->addAction(importAct_);
+  fileMenu_->addAction(live_->exporter()->exportAction());
   fileMenu_->addSeparator();
   fileMenu_->addAction(quitAct_);
 
@@ -342,6 +344,9 @@ void MainWindow::createMenus() {
 
   liveMenu_ = menuBar()->addMenu(QString());
   liveMenu_->addActions(live_->actions());
+  liveMenu_->addSeparator();
+  liveMenu_->addAction(live_->exporter()->streamAction());
+  liveMenu_->addAction(live_->exporter()->receiverAction());
 
   helpMenu_ = menuBar()->addMenu(QString());
   helpMenu_->addAction(shortcutsAct_);
