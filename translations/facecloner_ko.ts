@@ -872,4 +872,103 @@ Discard deletes the autosave. Later asks again at the next start.</source>
         <translation>포즈 초기화(&amp;P)</translation>
     </message>
 </context>
+<context>
+    <name>fc::ui::TakeExportActions</name>
+    <message>
+        <source>Export Take As…</source>
+        <translation>테이크 내보내기…</translation>
+    </message>
+    <message>
+        <source>Write the take for Blender, Unity, Unreal: glTF (.glb), PC2 point cache, BVH or ARKit CSV</source>
+        <translation>Blender, Unity, Unreal용으로 테이크 저장: glTF(.glb), PC2 포인트 캐시, BVH 또는 ARKit CSV</translation>
+    </message>
+    <message>
+        <source>Stream to VMC Receiver</source>
+        <translation>VMC 수신기로 스트리밍</translation>
+    </message>
+    <message>
+        <source>Send the head and ARKit blendshapes of every frame over the VMC protocol (OSC/UDP)</source>
+        <translation>매 프레임의 머리와 ARKit 블렌드셰이프를 VMC 프로토콜(OSC/UDP)로 보냅니다</translation>
+    </message>
+    <message>
+        <source>VMC Receiver…</source>
+        <translation>VMC 수신기…</translation>
+    </message>
+    <message>
+        <source>VMC → %1</source>
+        <translation>VMC → %1</translation>
+    </message>
+    <message>
+        <source>Nothing recorded yet: record a take (F7) or load one first.</source>
+        <translation>아직 녹화된 것이 없습니다: 먼저 테이크를 녹화(F7)하거나 불러오세요.</translation>
+    </message>
+    <message>
+        <source>glTF 2.0 binary, morph targets + animation (*.glb)</source>
+        <translation>glTF 2.0 바이너리, 모프 타깃 + 애니메이션 (*.glb)</translation>
+    </message>
+    <message>
+        <source>PC2 point cache + rest OBJ (*.pc2)</source>
+        <translation>PC2 포인트 캐시 + 기본 OBJ (*.pc2)</translation>
+    </message>
+    <message>
+        <source>BVH head motion (*.bvh)</source>
+        <translation>BVH 머리 움직임 (*.bvh)</translation>
+    </message>
+    <message>
+        <source>ARKit blendshapes, Live Link Face CSV (*.csv)</source>
+        <translation>ARKit 블렌드셰이프, Live Link Face CSV (*.csv)</translation>
+    </message>
+    <message>
+        <source>Export Take As</source>
+        <translation>테이크 내보내기</translation>
+    </message>
+    <message>
+        <source>Exporting %1…</source>
+        <translation>%1 내보내는 중…</translation>
+    </message>
+    <message>
+        <source>Cancel</source>
+        <translation>취소</translation>
+    </message>
+    <message>
+        <source>Exported %1</source>
+        <translation>%1 내보냄</translation>
+    </message>
+    <message>
+        <source>Export cancelled: nothing written.</source>
+        <translation>내보내기 취소됨: 아무것도 쓰지 않았습니다.</translation>
+    </message>
+    <message>
+        <source>Export failed: %1</source>
+        <translation>내보내기 실패: %1</translation>
+    </message>
+    <message>
+        <source>VMC streaming stopped (%1 frames sent, %2 dropped)</source>
+        <translation>VMC 스트리밍 중지됨 (%1 프레임 전송, %2 누락)</translation>
+    </message>
+    <message>
+        <source>Cannot stream to %1: %2</source>
+        <translation>%1(으)로 스트리밍할 수 없음: %2</translation>
+    </message>
+    <message>
+        <source>Streaming to the VMC receiver at %1</source>
+        <translation>%1의 VMC 수신기로 스트리밍 중</translation>
+    </message>
+    <message>
+        <source>VMC Receiver</source>
+        <translation>VMC 수신기</translation>
+    </message>
+    <message>
+        <source>Host and port of the receiver (VSeeFace, Warudo, VNyan…; default port 39539):</source>
+        <translation>수신기의 호스트와 포트 (VSeeFace, Warudo, VNyan…; 기본 포트 39539):</translation>
+    </message>
+    <message>
+        <source>%1: the name must end in .glb, .pc2, .bvh or .csv</source>
+        <translation>%1: 이름은 .glb, .pc2, .bvh 또는 .csv로 끝나야 합니다</translation>
+    </message>
+    <message>
+        <source>No avatar is open.</source>
+        <translation>열린 아바타가 없습니다.</translation>
+    </message>
+</context>
 </TS>
