@@ -32,7 +32,7 @@ namespace fc {
 struct AutoPlaceOptions {
   int imageSize = 512;              // square renders of the views, pixels
   int facingImageSize = 256;        // ... of the six axis renders (the detector runs at 128 px)
-  double faceFraction = 0.45;       // face box height / image height in the views
+  double faceFraction = 0.35;       // face box height / image height in the views (chosen on training faces)
   std::vector<EulerDeg> views = {{0, 0, 0}, {-20, 0, 0}, {20, 0, 0}, {0, -10, 0}, {0, 10, 0}};
   // Search the six axis facings; off: the mesh's +Z with +Y up (or `orientation`).
   bool findFacing = true;

@@ -8,22 +8,22 @@ namespace fc {
 // vertex's projection. Test faces were not used.
 const std::vector<Eigen::Vector2d>& autoPlacePointOffsets() {
   static const std::vector<Eigen::Vector2d> offsets = {
-      {-0.0114, -0.0253},  // eyebrow_outer_right (80 views)
-      {-0.0197, -0.0844},  // eyebrow_inner_right (80 views)
-      {0.0267, -0.0812},  // eyebrow_inner_left (80 views)
-      {0.0079, -0.0179},  // eyebrow_outer_left (80 views)
-      {-0.0360, -0.0166},  // eye_outer_corner_right (80 views)
-      {0.0169, -0.0140},  // eye_inner_corner_right (80 views)
-      {-0.0147, -0.0103},  // eye_inner_corner_left (80 views)
-      {0.0349, -0.0109},  // eye_outer_corner_left (80 views)
-      {-0.0062, -0.0046},  // mouth_corner_right (80 views)
-      {0.0019, -0.0026},  // upper_lip_outer_mid (80 views)
-      {0.0142, -0.0055},  // mouth_corner_left (80 views)
-      {0.0024, 0.0215},  // lower_lip_outer_mid (80 views)
-      {0.0167, -0.0214},  // upper_eyelid_right (80 views)
-      {-0.0191, -0.0179},  // upper_eyelid_left (80 views)
-      {0.0429, -0.0053},  // lower_eyelid_right (80 views)
-      {-0.0433, -0.0018},  // lower_eyelid_left (80 views)
+      {-0.0082, -0.0291},  // eyebrow_outer_right (80 views)
+      {-0.0179, -0.0804},  // eyebrow_inner_right (80 views)
+      {0.0241, -0.0786},  // eyebrow_inner_left (80 views)
+      {0.0069, -0.0251},  // eyebrow_outer_left (80 views)
+      {-0.0340, -0.0170},  // eye_outer_corner_right (80 views)
+      {0.0187, -0.0137},  // eye_inner_corner_right (80 views)
+      {-0.0151, -0.0107},  // eye_inner_corner_left (80 views)
+      {0.0352, -0.0135},  // eye_outer_corner_left (80 views)
+      {-0.0050, -0.0051},  // mouth_corner_right (80 views)
+      {0.0001, -0.0049},  // upper_lip_outer_mid (80 views)
+      {0.0118, -0.0058},  // mouth_corner_left (80 views)
+      {0.0010, 0.0206},  // lower_lip_outer_mid (80 views)
+      {0.0194, -0.0220},  // upper_eyelid_right (80 views)
+      {-0.0197, -0.0196},  // upper_eyelid_left (80 views)
+      {0.0454, -0.0047},  // lower_eyelid_right (80 views)
+      {-0.0440, -0.0027},  // lower_eyelid_left (80 views)
   };
   return offsets;
 }

@@ -105,7 +105,7 @@ TEST(AutoPlace, PopulationTestFacesAndTheirRemeshedCopies) {
   }
   const double share = double(within) / double(total);
   RecordProperty("within_0_05_iod", std::to_string(share));
-  // Measured 231/256 = 90.2 % (docs/autorig.md); the goal of 95 % is not reached.
+  // Measured 233/256 = 91.0 % (docs/autorig.md); the goal of 95 % is not reached.
   EXPECT_GE(share, 0.87);
   EXPECT_EQ(unflagged, 0) << "a point beyond 0.15 IOD not flagged low-confidence";
   EXPECT_LT(worst, 0.25);

@@ -2,7 +2,7 @@
 // and in total (train or test split). The tool behind docs/autorig.md and the choice of
 // AutoPlaceOptions (on the training faces only). Not a test: prints figures.
 //   fc_autorig_report [--split train|test|all] [--remesh N] [--face-fraction F] [--image-size S]
-//                     [--low C] [--points]
+//                     [--low C] [--points] [--calibrate [--then-score]] [--no-offsets] [--plus-z]
 #include "tests/autorig/autorig_eval.h"
 #include "tests/autorig/remeshed_copy.h"
 
@@ -20,7 +20,7 @@ using namespace fc;
 int main(int argc, char** argv) {
   std::string split = "train";
   int remesh = 2;
-  bool points = false, calibrate = false;
+  bool points = false, calibrate = false, thenScore = false;
   AutoPlaceOptions opt;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
@@ -35,6 +35,7 @@ int main(int argc, char** argv) {
     else if (a == "--front-only") opt.views = {{0, 0, 0}};
     else if (a == "--points") points = true;
     else if (a == "--calibrate") calibrate = true;
+    else if (a == "--then-score") thenScore = true;  // with --calibrate: score with the new offsets
     else if (a == "--no-offsets") opt.useDefaultOffsets = false;
     else if (a == "--plus-z") opt.orientation = MeshOrientation{};
     else {
@@ -66,10 +67,13 @@ int main(int argc, char** argv) {
         }
       }
     }
-    for (size_t k = 0; k < nf; ++k)
+    opt.pointOffsets.clear();
+    for (size_t k = 0; k < nf; ++k) {
+      opt.pointOffsets.push_back(count[k] ? Eigen::Vector2d(sum[k] / count[k]) : Eigen::Vector2d::Zero());
       std::printf("      {%.4f, %.4f},  // %s (%d views)\n", count[k] ? sum[k].x() / count[k] : 0.0,
                   count[k] ? sum[k].y() / count[k] : 0.0, extendedFeaturePoints()[k].name, count[k]);
-    return 0;
+    }
+    if (!thenScore) return 0;
   }
   int within = 0, total = 0, unflagged = 0, unassigned = 0, low = 0;
   double worst = 0, sum = 0;

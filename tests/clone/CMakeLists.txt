@@ -16,6 +16,11 @@ if(TARGET fc_render)
   target_include_directories(clone_report PRIVATE ${PROJECT_SOURCE_DIR})
   target_link_libraries(clone_report PRIVATE fc_clone fc_render)
   vtk_module_autoinit(TARGETS clone_report MODULES ${VTK_LIBRARIES})
+  # --auto-rig: the rig's points placed by core/autorig instead of landmarks.json (issue 19).
+  if(TARGET fc_autorig)
+    target_link_libraries(clone_report PRIVATE fc_autorig)
+    target_compile_definitions(clone_report PRIVATE FC_HAVE_AUTORIG=1)
+  endif()
 endif()
 
 # `facecloner clone` end to end: interrupted, killed, resumed, on a truncated video.

@@ -7,6 +7,9 @@
 #include "core/clone/clone_pipeline.h"
 #include "core/clone/video_frame_source.h"
 #include "core/synth/mouth_cavity.h"
+#ifdef FC_HAVE_AUTORIG
+#include "core/autorig/auto_place.h"
+#endif
 
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
@@ -65,7 +68,7 @@ int sideBySide(int argc, char** argv) {
 // from the landmarks.json beside it), --cavity adds the mouth cavity to the standard cases.
 int main(int argc, char** argv) {
   if (argc > 3 && std::string(argv[1]) == "side") return sideBySide(argc, argv);
-  bool truth = true, noPrior = false, frames = false, field = false, withCavity = false;
+  bool truth = true, noPrior = false, frames = false, field = false, withCavity = false, autoRig = false;
   std::string facePath;
   std::set<std::string> only;
   for (int i = 1; i < argc; ++i) {
@@ -78,6 +81,7 @@ int main(int argc, char** argv) {
     else if (a == "--cavity") withCavity = true;
     else if (a == "--face" && i + 1 < argc) facePath = argv[++i];
     else if (a == "--case" && i + 1 < argc) only.insert(argv[++i]);
+    else if (a == "--auto-rig") autoRig = true;
     else {
       std::cerr << "unknown argument " << a << "\nusage: clone_report [truth|chm] [--case NAME]... [--no-prior] [--frames]"
                    " [--field] [--cavity] [--face MESH]\n"
@@ -87,7 +91,25 @@ int main(int argc, char** argv) {
   }
   const auto path = facePath.empty() ? builtinAvatarPath() : std::filesystem::path(facePath);
   AvatarMesh mesh = loadAvatarMesh(path);
-  Rig rig = makeRig(mesh, path.string(), seedCorrespondences(mesh.vertexCount(), landmarksPathFor(path)), WidthRule::Constant);
+  // --auto-rig: the correspondences placed by core/autorig (issue 19), to compare with landmarks.json's.
+  std::vector<Correspondence> corr;
+  if (autoRig) {
+#ifdef FC_HAVE_AUTORIG
+    const AutoPlacement placed = autoPlaceCorrespondences(mesh);
+    // FC_AUTORIG_DROP_LOW=1: leave out the points flagged low-confidence (as an artist who
+    // removed them instead of checking them would).
+    const bool dropLow = std::getenv("FC_AUTORIG_DROP_LOW") && std::atoi(std::getenv("FC_AUTORIG_DROP_LOW"));
+    for (const PlacedPoint& p : placed.points)
+      if (p.vertex >= 0 && !(dropLow && p.lowConfidence)) corr.push_back({p.feature, p.vertex});
+    std::cout << "auto-placed rig: " << corr.size() << " points\n";
+#else
+    std::cerr << "--auto-rig: built without core/autorig\n";
+    return 2;
+#endif
+  } else {
+    corr = seedCorrespondences(mesh.vertexCount(), landmarksPathFor(path));
+  }
+  Rig rig = makeRig(mesh, path.string(), corr, WidthRule::Constant);
   VtkSyntheticRenderer renderer(withCavity ? MouthCavity().addTo(mesh) : mesh);
   for (const auto& c : field ? fieldEvaluationCases() : standardEvaluationCases()) {
     if (!only.empty() && !only.count(c.name)) continue;
