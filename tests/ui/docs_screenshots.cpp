@@ -13,6 +13,7 @@
 #include <QApplication>
 #include <QDir>
 #include <QDockWidget>
+#include <QUndoStack>
 #include <QSignalSpy>
 #include <QTest>
 
@@ -53,5 +54,26 @@ int main(int argc, char** argv) {
   ws->setTestDisplacement(findFeaturePoint("8.4").value(), Eigen::Vector3d(-10, 9, 2));
   ws->setTestDisplacement(findFeaturePoint("8.3").value(), Eigen::Vector3d(10, 9, 2));
   shot("studio-rig-test-pose.png");
+  ws->resetPose();
+
+  // A width that makes the brow pull the chin: the heat map, its legend, the warning.
+  ws->clusterPanel()->setColourBy(ClusterPanel::Influence);
+  const int brow = findFeaturePoint("4.6").value();
+  ws->selectFeature(brow);
+  ws->document()->setWidthOverride(ws->document()->correspondenceOf(brow), ws->document()->mesh().bounds().diagonal().norm() * 0.6);
+  shot("studio-rig-width-warning.png");
+  ws->document()->undoStack()->undo();
+  ws->clusterPanel()->setColourBy(ClusterPanel::Texture);
+
+  // A small window: the docks give way, the view keeps half the width.
+  w.resize(1024, 700);
+  QTest::qWait(500);
+  shot("studio-small-window.png");
+  w.resize(1500, 900);
+
+  // An avatar without landmarks: what to do, in the view.
+  w.openAvatar(QString::fromStdString(builtinAvatarPath("suzanne").string()));
+  if (!loaded.wait(30000)) return 1;
+  shot("studio-no-landmarks.png");
   return 0;
 }

@@ -28,6 +28,8 @@ ClusterPanel::ClusterPanel(RigDocument* doc, QWidget* parent) : QWidget(parent),
   colourLabel_ = new QLabel(this);
   colourBy_ = new QComboBox(this);
   colourBy_->setObjectName("colourByCombo");
+  colourBy_->setSizeAdjustPolicy(QComboBox::AdjustToMinimumContentsLengthWithIcon);
+  colourBy_->setMinimumContentsLength(8);
   colourBy_->addItems({QString(), QString(), QString()});
   colourRow->addWidget(colourLabel_);
   colourRow->addWidget(colourBy_, 1);

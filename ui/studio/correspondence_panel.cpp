@@ -26,7 +26,11 @@ CorrespondencePanel::CorrespondencePanel(RigDocument* doc, QWidget* parent) : QW
   table_->setSelectionMode(QAbstractItemView::SingleSelection);
   table_->setEditTriggers(QAbstractItemView::NoEditTriggers);
   table_->verticalHeader()->setVisible(false);
-  table_->horizontalHeader()->setStretchLastSection(true);
+  table_->setWordWrap(false);  // a narrow dock elides the name (its tooltip has it whole)
+  // One column takes the slack (no gap after a refresh, no scrolling in a narrow dock); the
+  // others fit their contents.
+  for (int c = 0; c < 4; ++c)
+    table_->horizontalHeader()->setSectionResizeMode(c, c == 1 ? QHeaderView::Stretch : QHeaderView::ResizeToContents);
   layout->addWidget(table_);
   auto* buttons = new QHBoxLayout;
   mirror_ = new QPushButton(this);
@@ -69,7 +73,7 @@ void CorrespondencePanel::refresh() {
       return item;
     };
     QTableWidgetItem* id = set(0, QString::fromUtf8(defs[size_t(f)].mpeg4Id));
-    set(1, QString::fromUtf8(defs[size_t(f)].label));
+    set(1, QString::fromUtf8(defs[size_t(f)].label))->setToolTip(QString::fromUtf8(defs[size_t(f)].label));
     set(2, k >= 0 ? QString::number(doc_->rig().correspondences[size_t(k)].vertex) : QStringLiteral("—"));
     const bool major = f < kMajorFeatureCount;
     QTableWidgetItem* status = set(3, k >= 0 ? tr("assigned") : (major ? tr("unassigned") : tr("optional")));
@@ -77,7 +81,6 @@ void CorrespondencePanel::refresh() {
     status->setForeground(warn);
     id->setBackground(k >= 0 ? QBrush(featureColour(f)) : QBrush());
   }
-  table_->resizeColumnsToContents();
 }
 
 void CorrespondencePanel::retranslateUi() {

@@ -36,6 +36,8 @@ LivePanel::LivePanel(QWidget* parent) : QWidget(parent) {
   sourceLabel_ = new QLabel(this);
   source_ = new QComboBox(this);
   source_->setObjectName("liveSourceCombo");
+  source_->setSizeAdjustPolicy(QComboBox::AdjustToMinimumContentsLengthWithIcon);
+  source_->setMinimumContentsLength(10);
   sourceRow->addWidget(sourceLabel_);
   sourceRow->addWidget(source_, 1);
   loop_ = new QCheckBox(this);
@@ -84,7 +86,7 @@ LivePanel::LivePanel(QWidget* parent) : QWidget(parent) {
   form->addWidget(mirror_, 4, 0, 1, 2);
   layout->addLayout(form);
 
-  auto* takes = new QHBoxLayout;
+  auto* takes = new QGridLayout;  // two by two: the dock stays narrow enough for a small window
   record_ = new QPushButton(this);
   record_->setObjectName("liveRecordButton");
   record_->setCheckable(true);
@@ -92,10 +94,10 @@ LivePanel::LivePanel(QWidget* parent) : QWidget(parent) {
   play_->setObjectName("livePlayButton");
   saveTake_ = new QPushButton(this);
   loadTake_ = new QPushButton(this);
-  takes->addWidget(record_);
-  takes->addWidget(play_);
-  takes->addWidget(saveTake_);
-  takes->addWidget(loadTake_);
+  takes->addWidget(record_, 0, 0);
+  takes->addWidget(play_, 0, 1);
+  takes->addWidget(saveTake_, 1, 0);
+  takes->addWidget(loadTake_, 1, 1);
   layout->addLayout(takes);
 
   readout_ = new QLabel(this);

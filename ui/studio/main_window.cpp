@@ -245,7 +245,7 @@ void MainWindow::createActions() {
     p.isEmpty() ? saveRigDialog() : saveRig(p);
   });
   saveRigAsAct_ = new QAction(this);
-  saveRigAsAct_->setShortcut(QKeySequence::SaveAs);
+  saveRigAsAct_->setShortcut(QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_S));  // QKeySequence::SaveAs is empty on plain X11
   connect(saveRigAsAct_, &QAction::triggered, this, &MainWindow::saveRigDialog);
   exportAct_ = new QAction(this);
   exportAct_->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_E));
@@ -719,7 +719,7 @@ void MainWindow::resizeEvent(QResizeEvent* e) {
 
 void MainWindow::keepViewWide() {
   // The view keeps at least half the width: when the docks take more, each side gets its
-  // share of the other half (left ≈ 45 %, right ≈ 55 %: the right holds the Live preview).
+  // share of the other half (left ≈ 40 %, right ≈ 60 %: the right holds the Live preview).
   if (view_->width() * 2 >= width()) return;
   QList<QDockWidget*> left, right;
   for (QDockWidget* d : findChildren<QDockWidget*>()) {
@@ -731,8 +731,8 @@ void MainWindow::keepViewWide() {
   const int budget = width() / 2 - 12;
   QList<QDockWidget*> docks;
   QList<int> sizes;
-  for (QDockWidget* d : left) docks << d, sizes << (right.isEmpty() ? budget : budget * 45 / 100);
-  for (QDockWidget* d : right) docks << d, sizes << (left.isEmpty() ? budget : budget * 55 / 100);
+  for (QDockWidget* d : left) docks << d, sizes << (right.isEmpty() ? budget : budget * 40 / 100);
+  for (QDockWidget* d : right) docks << d, sizes << (left.isEmpty() ? budget : budget * 60 / 100);
   if (!docks.isEmpty()) resizeDocks(docks, sizes, Qt::Horizontal);
 }
 

@@ -54,10 +54,10 @@ RigView::RigView(QWidget* parent) : AvatarView(parent) {
   heatLegend_->SetNumberOfLabels(3);
   heatLegend_->SetLabelFormat("%.1f");
   heatLegend_->SetOrientationToVertical();
-  heatLegend_->SetPosition(0.90, 0.08);
-  heatLegend_->SetWidth(0.08);
+  heatLegend_->SetPosition(0.83, 0.08);  // room on the right for its title
+  heatLegend_->SetWidth(0.12);
   heatLegend_->SetHeight(0.45);
-  heatLegend_->SetBarRatio(0.35);
+  heatLegend_->SetBarRatio(0.25);
   heatLegend_->UnconstrainedFontSizeOn();
   heatLegend_->GetLabelTextProperty()->SetFontSize(13);
   heatLegend_->GetTitleTextProperty()->SetFontSize(13);

@@ -284,7 +284,7 @@ void RigWorkspace::updateColours() {
   const int k = selectedFeature_ >= 0 ? doc_->correspondenceOf(selectedFeature_) : -1;
   updateNote();
   const bool heat = !live_ && clusters_->colourBy() == ClusterPanel::Influence && k >= 0;
-  view_->setHeatLegendVisible(heat, heat ? tr("Moves with\n%1").arg(QString::fromUtf8(
+  view_->setHeatLegendVisible(heat, heat ? tr("Moves with %1").arg(QString::fromUtf8(
                                                extendedFeaturePoints()[size_t(rig.correspondences[size_t(k)].feature)].mpeg4Id))
                                          : QString());
   if (live_) {

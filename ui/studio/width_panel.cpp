@@ -31,6 +31,8 @@ WidthPanel::WidthPanel(RigDocument* doc, QWidget* parent) : QWidget(parent), doc
   ruleLabel_ = new QLabel(this);
   rule_ = new QComboBox(this);
   rule_->setObjectName("widthRuleCombo");
+  rule_->setSizeAdjustPolicy(QComboBox::AdjustToMinimumContentsLengthWithIcon);
+  rule_->setMinimumContentsLength(8);
   for (WidthRule r : computedWidthRules()) rule_->addItem(QString::fromUtf8(widthRuleName(r)), int(r));
   ruleRow->addWidget(ruleLabel_);
   ruleRow->addWidget(rule_, 1);
@@ -42,7 +44,10 @@ WidthPanel::WidthPanel(RigDocument* doc, QWidget* parent) : QWidget(parent), doc
   table_->setSelectionMode(QAbstractItemView::SingleSelection);
   table_->setEditTriggers(QAbstractItemView::NoEditTriggers);
   table_->verticalHeader()->setVisible(false);
-  table_->horizontalHeader()->setStretchLastSection(true);
+  // One column takes the slack (no gap after a refresh, no scrolling in a narrow dock); the
+  // others fit their contents.
+  for (int c = 0; c < 3; ++c)
+    table_->horizontalHeader()->setSectionResizeMode(c, c == 2 ? QHeaderView::Stretch : QHeaderView::ResizeToContents);
   layout->addWidget(table_, 1);
   reach_ = new QLabel(this);
   reach_->setObjectName("widthReachWarning");
@@ -165,7 +170,6 @@ void WidthPanel::refresh() {
     slider_->setValue(sigmaToSlider(rig.effectiveSigma(k)));
     sigma_->setValue(rig.effectiveSigma(k));
   }
-  table_->resizeColumnsToContents();
 }
 
 void WidthPanel::retranslateUi() {
@@ -174,7 +178,8 @@ void WidthPanel::retranslateUi() {
   table_->setHorizontalHeaderLabels({tr("Cluster"), tr("σ"), tr("Rule")});
   manualLabel_->setText(tr("Manual width of the selected cluster:"));
   useRule_->setText(tr("Use &Rule Value"));
-  testPose_->setText(tr("&Test pose: drag a feature marker to deform the mesh"));
+  testPose_->setText(tr("&Test pose (drag a marker)"));
+  testPose_->setToolTip(tr("Drag a feature marker in the view to deform the mesh through the rig"));
   resetPose_->setText(tr("Reset &Pose"));
   refresh();
 }
