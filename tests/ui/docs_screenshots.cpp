@@ -41,6 +41,8 @@ int main(int argc, char** argv) {
   };
   shot("studio-rig-correspondences.png");
 
+  for (QDockWidget* d : ws->docks())
+    if (d->objectName() == "clusterDock") d->raise();
   ws->clusterPanel()->setColourBy(ClusterPanel::Clusters);
   ws->selectFeature(findFeaturePoint("8.4").value());
   shot("studio-rig-clusters.png");
