@@ -10,6 +10,7 @@ add_library(fc_studio STATIC
   rig_workspace.cpp
   cluster_colours.cpp
   correspondence_panel.cpp
+  auto_place_control.cpp
   cluster_panel.cpp
   width_panel.cpp
   take.cpp
@@ -31,7 +32,7 @@ add_library(fc_studio STATIC
 set_target_properties(fc_studio PROPERTIES AUTOMOC ON)
 target_include_directories(fc_studio PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_definitions(fc_studio PRIVATE FC_VERSION="${PROJECT_VERSION}")
-target_link_libraries(fc_studio PUBLIC fc_vtkqt fc_mesh fc_rig fc_features fc_clone fc_export fc_render Qt6::Widgets Qt6::Concurrent
+target_link_libraries(fc_studio PUBLIC fc_vtkqt fc_mesh fc_rig fc_autorig fc_features fc_clone fc_export fc_render Qt6::Widgets Qt6::Concurrent
   VTK::CommonCore VTK::CommonDataModel VTK::RenderingCore VTK::RenderingOpenGL2 VTK::RenderingAnnotation VTK::IOImage VTK::FiltersCore)
 vtk_module_autoinit(TARGETS fc_studio MODULES ${VTK_LIBRARIES})
 

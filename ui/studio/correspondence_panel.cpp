@@ -1,6 +1,7 @@
 #include "ui/studio/correspondence_panel.h"
 
 #include "core/features/feature_points.h"
+#include "ui/studio/auto_place_control.h"
 #include "ui/studio/cluster_colours.h"
 #include "ui/studio/rig_document.h"
 
@@ -49,6 +50,8 @@ CorrespondencePanel::CorrespondencePanel(RigDocument* doc, QWidget* parent) : QW
     if (selectedFeature() >= 0) doc_->clearFeature(selectedFeature());
   });
   connect(doc_, &RigDocument::rigChanged, this, &CorrespondencePanel::refresh);
+  // Auto-placement (issue 19) annotates the status column: made after refresh's connection.
+  layout->addWidget(new AutoPlaceControl(doc_, table_, 3, this));
   retranslateUi();
 }
 

@@ -254,6 +254,17 @@ void RigDocument::setClustering(const KMeansOptions& options) {
 
 void RigDocument::importRig(const Rig& rig, const QString& text) { apply(rig, text, false); }
 
+void RigDocument::setCorrespondences(std::vector<Correspondence> correspondences, const QString& text) {
+  if (!mesh_) return;
+  std::sort(correspondences.begin(), correspondences.end(),
+            [](const Correspondence& a, const Correspondence& b) { return a.feature < b.feature; });
+  Rig r = rig_;
+  r.correspondences = std::move(correspondences);
+  r.overrides.clear();
+  applyRecommendedSettings(r, *rest_);
+  apply(r, text, true);
+}
+
 void RigDocument::reassignVertices(const std::vector<int>& vertices, int cluster) {
   if (!mesh_ || cluster < -1 || cluster >= rig_.featureCount() || vertices.empty()) return;
   std::vector<int> labels = rig_.labels();

@@ -67,6 +67,10 @@ class RigDocument : public QObject {
   void setClustering(const KMeansOptions& options);  // re-runs K-means with progress, cancellable
   void reassignVertices(const std::vector<int>& vertices, int cluster);  // brush; widths follow
   void importRig(const Rig& rig, const QString& text);  // one undo step, no reclustering
+  // Every correspondence at once (auto-placement): one undo step; the recommended widths and
+  // region of influence follow the new eye distance, manual widths are dropped (they were
+  // keyed by the old cluster order); reclusters.
+  void setCorrespondences(std::vector<Correspondence> correspondences, const QString& text);
   void cancelWork() { cancel_ = true; }
 
   // Used by the undo commands: replace the rig without a new history entry.
