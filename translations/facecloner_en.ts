@@ -2,6 +2,57 @@
 <!DOCTYPE TS>
 <TS version="2.1" language="en_US">
 <context>
+    <name>fc::ui::AutoPlaceControl</name>
+    <message>
+        <source>Placing the feature points…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Cancel</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Auto-placement cancelled.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Auto-placement failed: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Placed %1 of %2 points (facing %3); %4 to check.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Auto-place feature points</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>auto %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Low confidence: check this point</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Placed automatically</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Auto-placement could not place it: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Auto-place</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Render the avatar from several views, find the face and its landmarks, and assign every feature point it is sure of (one undo step)</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
     <name>fc::ui::AvatarLoader</name>
     <message>
         <source>Reading %1…</source>

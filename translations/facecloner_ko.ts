@@ -2,6 +2,57 @@
 <!DOCTYPE TS>
 <TS version="2.1" language="ko_KR">
 <context>
+    <name>fc::ui::AutoPlaceControl</name>
+    <message>
+        <source>Placing the feature points…</source>
+        <translation>특징점을 배치하는 중…</translation>
+    </message>
+    <message>
+        <source>Cancel</source>
+        <translation>취소</translation>
+    </message>
+    <message>
+        <source>Auto-placement cancelled.</source>
+        <translation>자동 배치를 취소했습니다.</translation>
+    </message>
+    <message>
+        <source>Auto-placement failed: %1</source>
+        <translation>자동 배치 실패: %1</translation>
+    </message>
+    <message>
+        <source>Placed %1 of %2 points (facing %3); %4 to check.</source>
+        <translation>점 %2개 중 %1개를 배치했습니다(정면 %3). 확인할 점 %4개.</translation>
+    </message>
+    <message>
+        <source>Auto-place feature points</source>
+        <translation>특징점 자동 배치</translation>
+    </message>
+    <message>
+        <source>auto %1</source>
+        <translation>자동 %1</translation>
+    </message>
+    <message>
+        <source>Low confidence: check this point</source>
+        <translation>신뢰도 낮음: 이 점을 확인하세요</translation>
+    </message>
+    <message>
+        <source>Placed automatically</source>
+        <translation>자동으로 배치됨</translation>
+    </message>
+    <message>
+        <source>Auto-placement could not place it: %1</source>
+        <translation>자동 배치가 이 점을 배치하지 못했습니다: %1</translation>
+    </message>
+    <message>
+        <source>&amp;Auto-place</source>
+        <translation>자동 배치(&amp;A)</translation>
+    </message>
+    <message>
+        <source>Render the avatar from several views, find the face and its landmarks, and assign every feature point it is sure of (one undo step)</source>
+        <translation>아바타를 여러 방향에서 렌더링하고 얼굴과 랜드마크를 찾아, 확실한 특징점을 모두 지정합니다(실행 취소 한 번)</translation>
+    </message>
+</context>
+<context>
     <name>fc::ui::AvatarLoader</name>
     <message>
         <source>Reading %1…</source>
