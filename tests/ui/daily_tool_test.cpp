@@ -229,6 +229,48 @@ class DailyToolTest : public QObject {
     live()->panel()->setSourceChoice(LiveSourceChoice{});
   }
 
+  // 10. Outer brows in a take recorded from the kphotoalbum clip (as in the issue). Still
+  // identical: on this clip only 4.6/4.5 are (the inner brows differ in every frame). The code
+  // path that makes two rows equal: FaceAnalyser's residual-motion removal subtracts the eye
+  // corners' mean from every row, also from rows expressionDisplacements() left at zero because
+  // face.headPoint() found no head point for them, so both outer brows read -residual. Left to
+  // the expression work (core/clone); expected to fail until then.
+  void takeOfTheKphotoalbumClipKeepsTheOuterBrowsApart() {
+    const QString movie = QStringLiteral(FC_TEST_DATA_DIR "/external/kphotoalbum/movie.avi");
+    if (!QFile::exists(movie)) QSKIP("tests/data/external/kphotoalbum/movie.avi missing (scripts/fetch-test-data.sh)");
+    LiveSourceChoice c;
+    c.kind = LiveSourceKind::VideoFile;
+    c.path = movie;
+    c.loop = true;
+    live()->panel()->setSourceChoice(c);
+    errors_.clear();
+    live()->session()->setRecording(true);
+    QVERIFY(live()->start());
+    QTest::qWait(6000);
+    const Take take = live()->session()->take();
+    live()->stop();
+    live()->panel()->setSourceChoice(LiveSourceChoice{});
+    QVERIFY2(errors_.isEmpty(), qPrintable(errors_.join("; ")));
+    const int a = doc()->correspondenceOf(findFeaturePoint("4.6").value());
+    const int b = doc()->correspondenceOf(findFeaturePoint("4.5").value());
+    int nonZero = 0, same = 0;
+    for (const TakeFrame& f : take.frames) {
+      if (f.displacements.rows() <= std::max(a, b)) continue;
+      if (f.displacements.row(a).isZero() && f.displacements.row(b).isZero()) continue;
+      ++nonZero;
+      same += (f.displacements.row(a) - f.displacements.row(b)).cwiseAbs().maxCoeff() < 1e-6f;
+    }
+    int innerSame = 0;
+    const int ia = findFeaturePoint("4.2").value(), ib = findFeaturePoint("4.1").value();
+    for (const TakeFrame& f : take.frames) innerSame += (f.dv.row(ia) - f.dv.row(ib)).cwiseAbs().maxCoeff() < 1e-9;
+    qInfo("movie.avi take: %zu frames, %d with brow motion, %d with 4.6 == 4.5, %d with 4.2 == 4.1 (dv)", take.frames.size(),
+          nonZero, same, innerSame);
+    QVERIFY(nonZero > 0);
+    QVERIFY(innerSame == 0);
+    QEXPECT_FAIL("", "outer brows unmeasured on movie.avi, both get the residual (issue 20 item 10)", Continue);
+    QVERIFY2(same < nonZero, "the two outer brows are not one number");
+  }
+
   // 2. F5 / F6 / F7 as typed, one Redo with two keys, and the Help list.
   void shortcutsDoWhatTheButtonsSay() {
     // The Live dock behind another tab: the keys still work.
