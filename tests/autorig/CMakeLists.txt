@@ -6,6 +6,10 @@ target_link_libraries(fc_autorig_report PRIVATE fc_autorig fc_synth fc_mesh fc_r
 fc_add_gtest(fc_autorig_tests
   SOURCES auto_place_test.cpp
   LIBS fc_autorig fc_synth fc_mesh fc_rig)
+# The auto-placed rig in the clone evaluation (needs core/clone).
+if(TARGET fc_clone)
+  fc_add_gtest(fc_autorig_clone_tests SOURCES auto_rig_clone_test.cpp LIBS fc_autorig fc_clone)
+endif()
 
 # The CLI end to end (needs the facecloner executable from app/).
 if(TARGET facecloner)
