@@ -192,6 +192,8 @@ class DailyToolTest : public QObject {
     QVERIFY2(errors_.isEmpty(), qPrintable(errors_.join("; ")));
     QVERIFY(panel->statusLabel()->isVisible());
     QVERIFY2(panel->statusLabel()->text().contains("REC"), qPrintable(panel->statusLabel()->text()));
+    const QString stats = w_->findChild<QLabel*>("liveStatsLabel")->text();
+    QVERIFY2(stats.contains("fps") && stats.contains("latency"), qPrintable("status bar: " + stats));
     const Take take = live()->session()->take();
     live()->stop();
     QVERIFY(!frames.empty());
@@ -397,6 +399,20 @@ class DailyToolTest : public QObject {
     doc()->clearWidthOverride(k);
     QApplication::processEvents();
     QVERIFY(widths->reachWarning()->isHidden());
+    // The Widths table fills its width after a rule change (it left a gap).
+    auto* rule = widths->findChild<QComboBox*>("widthRuleCombo");
+    auto* table = widths->findChild<QTableWidget*>("widthTable");
+    const WidthRule before = doc()->rig().widthRule;
+    for (int i = 0; i < rule->count(); ++i)
+      if (WidthRule(rule->itemData(i).toInt()) != before) {
+        doc()->setWidthRule(WidthRule(rule->itemData(i).toInt()));
+        break;
+      }
+    QApplication::processEvents();
+    int columns = 0;
+    for (int c = 0; c < table->columnCount(); ++c) columns += table->columnWidth(c);
+    QVERIFY2(columns >= table->viewport()->width() - 2, qPrintable(QStringLiteral("%1 of %2 px").arg(columns).arg(table->viewport()->width())));
+    doc()->setWidthRule(before);
     clusters->setColourBy(ClusterPanel::Texture);
   }
 
