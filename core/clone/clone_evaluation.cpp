@@ -284,6 +284,7 @@ EvaluationResult evaluateCloning(SyntheticRenderer& renderer, const Rig& rig, co
       }
       if (100 * truth.norm() < 0.5) cross.push_back(100 * got.norm());
     }
+    if (opt.onMeasuredFrame) opt.onMeasuredFrame(f->index, a.dv, active);
     if (!opt.poseFromTruth) {
       for (size_t k = crossBefore; k < cross.size(); ++k) d.crossTalkPct += cross[k] / double(cross.size() - crossBefore);
       r.perFrame.push_back(d);

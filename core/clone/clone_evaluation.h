@@ -10,6 +10,7 @@
 #include "core/clone/known_expressions.h"
 #include "core/synth/synthetic_renderer.h"
 
+#include <functional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -50,6 +51,10 @@ struct EvaluationOptions {
   bool smoothing = false;           // measure the raw parameters unless asked
   double sensorNoiseGrey = 0;       // Gaussian noise (σ, grey levels) added to every frame, as a camera would
   AnalyserOptions analyser;
+  // Called for every measured frame with its index, the measured δv and the case's active
+  // expressions ("smile", "jaw_open+smile", "" when none), for measurements made on δv
+  // downstream (core/export's ARKit weights).
+  std::function<void(int frame, const FeatureTable& dv, const std::string& active)> onMeasuredFrame;
 };
 
 // One measured frame of a tracker run, the tracker's pose against the truth as what matters

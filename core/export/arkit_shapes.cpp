@@ -189,7 +189,7 @@ ArkitWeights arkitWeights(const FeatureTable& dv, const ArkitCalibration& calibr
 }
 
 ArkitCalibration calibrateArkit(const std::vector<FeatureTable>& neutralFrames,
-                                const std::vector<FeatureTable>& motionFrames, float minRange) {
+                                const std::vector<FeatureTable>& motionFrames, float minRange, float maxGain) {
   ArkitCalibration c;
   for (const auto& f : neutralFrames) {
     FeatureTable clean = f.unaryExpr([](double v) { return std::isfinite(v) ? v : 0.0; });
@@ -203,7 +203,8 @@ ArkitCalibration calibrateArkit(const std::vector<FeatureTable>& neutralFrames,
     const ArkitWeights w = arkitRawWeights(f, c);
     for (int s = 0; s < kArkitShapeCount; ++s) largest[size_t(s)] = std::max(largest[size_t(s)], w[size_t(s)]);
   }
-  for (int s = 0; s < kArkitShapeCount; ++s) c.range[size_t(s)] = largest[size_t(s)] >= minRange ? largest[size_t(s)] : 0.0f;
+  for (int s = 0; s < kArkitShapeCount; ++s)
+    c.range[size_t(s)] = largest[size_t(s)] >= minRange ? std::max(largest[size_t(s)], 1.0f / maxGain) : 0.0f;
   return c;
 }
 

@@ -54,9 +54,11 @@ ArkitWeights arkitWeights(const FeatureTable& dv, const ArkitCalibration& calibr
 
 // Neutral: the mean δv of the neutral frames. Range: per shape the largest raw weight over the
 // motion frames; shapes the user never made (below minRange) keep range 1 (the patterns'
-// own amplitude), so noise on them is not blown up to full weight.
+// own amplitude), and no shape is amplified more than maxGain times, so what reached a shape
+// only as cross-talk during the take is not blown up to full weight.
 ArkitCalibration calibrateArkit(const std::vector<FeatureTable>& neutralFrames,
-                                const std::vector<FeatureTable>& motionFrames, float minRange = 0.2f);
+                                const std::vector<FeatureTable>& motionFrames, float minRange = 0.2f,
+                                float maxGain = 2.0f);
 
 nlohmann::json arkitCalibrationToJson(const ArkitCalibration& c);
 ArkitCalibration arkitCalibrationFromJson(const nlohmann::json& j);  // throws std::runtime_error naming the field

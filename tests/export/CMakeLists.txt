@@ -8,3 +8,9 @@ fc_add_gtest(fc_export_tests SOURCES take_export_test.cpp arkit_shapes_test.cpp 
 fc_add_gtest(fc_export_blender_tests SOURCES blender_import_test.cpp LIBS fc_export fc_synth)
 target_compile_definitions(fc_export_blender_tests PRIVATE
   FC_BLENDER_CHECK_SCRIPT="${CMAKE_CURRENT_SOURCE_DIR}/blender_check.py")
+
+# The ARKit mapping on tracked δv of a rendered test face (fc_render: an X display).
+if(TARGET fc_render)
+  fc_add_gtest(fc_export_render_tests SOURCES arkit_tracked_test.cpp LIBS fc_export fc_render fc_synth)
+  vtk_module_autoinit(TARGETS fc_export_render_tests MODULES ${VTK_LIBRARIES})
+endif()

@@ -72,6 +72,7 @@ TEST(VmcStream, LibloServerReceivesBonesBlendsAndApplyInProtocolOrder) {
         std::lock_guard<std::mutex> l(r.m);
         return !r.paths.empty() && r.paths.back() == "/VMC/Ext/Blend/Apply";
       });
+      waitFor([&] { return sender.stats().sent == 1; });  // counted after the last packet left
       EXPECT_EQ(sender.stats().sent, 1);
     }
     lo_server_thread_stop(st);
