@@ -264,7 +264,8 @@ class DailyToolTest : public QObject {
     }
     int innerSame = 0;
     const int ia = findFeaturePoint("4.2").value(), ib = findFeaturePoint("4.1").value();
-    for (const TakeFrame& f : take.frames) innerSame += (f.dv.row(ia) - f.dv.row(ib)).cwiseAbs().maxCoeff() < 1e-9;
+    for (const TakeFrame& f : take.frames)  // frames where the inner brows moved at all
+      innerSame += !(f.dv.row(ia).isZero() && f.dv.row(ib).isZero()) && (f.dv.row(ia) - f.dv.row(ib)).cwiseAbs().maxCoeff() < 1e-9;
     qInfo("movie.avi take: %zu frames, %d with brow motion, %d with 4.6 == 4.5, %d with 4.2 == 4.1 (dv)", take.frames.size(),
           nonZero, same, innerSame);
     QVERIFY(nonZero > 0);

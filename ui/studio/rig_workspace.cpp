@@ -265,17 +265,32 @@ void RigWorkspace::updateReachWarning() {
     return;
   }
   const Rig& rig = doc_->rig();
-  QStringList far;
-  for (const ClusterReach& r : clusterReach(*deformer_, rig))
-    if (r.reach > kReachWarning) {
-      const auto& def = extendedFeaturePoints()[size_t(rig.correspondences[size_t(r.cluster)].feature)];
-      far << tr("%1 (%2) moves vertices %3 % of the face away")
-                 .arg(QString::fromUtf8(def.mpeg4Id), QString::fromUtf8(def.label))
-                 .arg(int(std::lround(100 * r.reach)));
-    }
-  widths_->setReachWarning(far.isEmpty() ? QString()
-                                         : tr("Too wide: %1. Narrow these widths (or choose another rule) so each point "
-                                              "moves only its own region.").arg(far.join("; ")));
+  auto textFor = [this](const std::vector<ClusterReach>& reach, const Rig& rig) {
+    QStringList far;
+    for (const ClusterReach& r : reach)
+      if (r.reach > kReachWarning && r.cluster < rig.featureCount()) {
+        const auto& def = extendedFeaturePoints()[size_t(rig.correspondences[size_t(r.cluster)].feature)];
+        far << tr("%1 (%2) moves vertices %3 % of the face away")
+                   .arg(QString::fromUtf8(def.mpeg4Id), QString::fromUtf8(def.label))
+                   .arg(int(std::lround(100 * r.reach)));
+      }
+    return far.isEmpty() ? QString()
+                         : tr("Too wide: %1. Narrow these widths (or choose another rule) so each point "
+                              "moves only its own region.").arg(far.join("; "));
+  };
+  if (doc_->mesh().vertexCount() <= kBackgroundDeformerVertices) {
+    widths_->setReachWarning(textFor(clusterReach(*deformer_, rig), rig));  // ≈ 1 ms per 10k vertices
+    return;
+  }
+  // One pass over N × K weights: on a worker for big meshes, like the weights themselves.
+  const quint64 generation = deformerGeneration_;
+  auto* watcher = new QFutureWatcher<std::vector<ClusterReach>>(this);
+  connect(watcher, &QFutureWatcher<std::vector<ClusterReach>>::finished, this, [this, watcher, generation, rig, textFor] {
+    const auto reach = watcher->result();
+    watcher->deleteLater();
+    if (generation == deformerGeneration_) widths_->setReachWarning(textFor(reach, rig));
+  });
+  watcher->setFuture(QtConcurrent::run([d = deformer_, rig] { return clusterReach(*d, rig); }));
 }
 
 void RigWorkspace::updateColours() {
