@@ -97,11 +97,18 @@ std::vector<Correspondence> autoCorrespondences(const AvatarMesh& mesh, bool eye
   AutoPlaceOptions o;
   o.eyelids = eyelids;
   const AutoPlacement p = autoPlaceCorrespondences(mesh, o);
-  std::cerr << "auto-placement: facing " << p.orientation.facingName() << " (detector score " << std::fixed
-            << std::setprecision(2) << p.facingScore << "; axis views";
+  std::cerr << std::fixed << std::setprecision(2);
+  if (!p.error.empty()) {
+    std::cerr << "auto-placement: detector scores of the axis views:";
+    for (const auto& [name, score] : p.facingScores) std::cerr << " " << name << " " << score;
+    std::cerr << "\n";
+    std::cerr.unsetf(std::ios::floatfield);
+    throw std::runtime_error("auto-placement: " + p.error);
+  }
+  std::cerr << "auto-placement: facing " << p.orientation.facingName() << " (detector score " << p.facingScore
+            << "; axis views";
   for (const auto& [name, score] : p.facingScores) std::cerr << " " << name << " " << score;
   std::cerr << "), face found in " << p.viewsWithFace << " views\n";
-  if (!p.error.empty()) throw std::runtime_error("auto-placement: " + p.error);
   for (const PlacedPoint& pt : p.points) {
     const auto& def = extendedFeaturePoints()[size_t(pt.feature)];
     char line[200];

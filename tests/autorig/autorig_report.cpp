@@ -13,6 +13,7 @@
 #include <chrono>
 #include <cstdio>
 #include <cstring>
+#include <sstream>
 #include <string>
 
 using namespace fc;
@@ -33,6 +34,15 @@ int main(int argc, char** argv) {
     else if (a == "--inlier") opt.combine.inlierIod = std::stod(next());
     else if (a == "--spread") opt.combine.maxSpreadIod = std::stod(next());
     else if (a == "--front-only") opt.views = {{0, 0, 0}};
+    else if (a == "--views") {  // "yaw,pitch;yaw,pitch;..." in degrees
+      opt.views.clear();
+      std::stringstream ss(next());
+      std::string item;
+      while (std::getline(ss, item, ';')) {
+        const auto c = item.find(',');
+        opt.views.push_back({std::stod(item.substr(0, c)), std::stod(item.substr(c + 1)), 0});
+      }
+    }
     else if (a == "--points") points = true;
     else if (a == "--calibrate") calibrate = true;
     else if (a == "--then-score") thenScore = true;  // with --calibrate: score with the new offsets

@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <fstream>
 
 namespace fc {
 namespace {
@@ -41,6 +42,17 @@ TEST(RigInitAuto, AMeshWithoutLandmarksGetsAnAutoPlacedRig) {
                                                       "' --auto -o '" + rig + "'");
   EXPECT_EQ(forced.code, 0) << forced.output;
   EXPECT_NE(forced.output.find("auto-placement: facing"), std::string::npos);
+  // A mesh with no face: a clear error (exit 1), no rig.
+  const fs::path octa = dir / "octahedron.obj";
+  {
+    std::ofstream o(octa);
+    o << "v 1 0 0\nv -1 0 0\nv 0 1 0\nv 0 -1 0\nv 0 0 1\nv 0 0 -1\n"
+         "f 1 3 5\nf 3 2 5\nf 2 4 5\nf 4 1 5\nf 3 1 6\nf 2 3 6\nf 4 2 6\nf 1 4 6\n";
+  }
+  const auto none = test::runCli(FC_FACECLONER, "rig init '" + octa.string() + "' -o '" + (dir / "o.json").string() + "'");
+  EXPECT_EQ(none.code, 1) << none.output;
+  EXPECT_NE(none.output.find("no face found in any of the six axis views"), std::string::npos) << none.output;
+  EXPECT_FALSE(fs::exists(dir / "o.json"));
   fs::remove_all(dir);
 }
 
