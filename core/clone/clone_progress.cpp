@@ -22,7 +22,14 @@ std::optional<CloneProgress> readCloneProgress(const std::filesystem::path& file
   if (!std::filesystem::exists(file)) return std::nullopt;
   std::ifstream in(file);
   const nlohmann::json j = nlohmann::json::parse(in, nullptr, /*allow_exceptions=*/false);
-  if (j.is_discarded() || !j.is_object() || j.value("version", 0) != 1 || !j.contains("complete_frames"))
+  // "version" is looked at only when it is an integer: json::value() throws a type_error for
+  // a string there, which escaped every caller (`clone --resume` died on a damaged manifest;
+  // found by fuzz_clone_progress).
+  const auto isVersion1 = [&j] {
+    const auto v = j.find("version");
+    return v != j.end() && v->is_number_integer() && v->get<long long>() == 1;
+  };
+  if (j.is_discarded() || !j.is_object() || !isVersion1() || !j.contains("complete_frames"))
     throw std::runtime_error(file.string() + " is not a clone progress file (version 1)");
   try {
     CloneProgress p;
