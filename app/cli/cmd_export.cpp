@@ -13,7 +13,9 @@
 #include "core/rig/seed_correspondences.h"
 #include "core/rig/update_rig.h"
 
+#include <cmath>
 #include <iostream>
+#include <sstream>
 
 namespace fc::cli {
 namespace {
@@ -24,7 +26,7 @@ const char* kExportUsage =
     "usage: facecloner export <take.json|anim.json> --format glb|pc2|bvh|arkit-csv -o FILE\n"
     "                         [--rig rig.json] [--arkit-calibration FILE]\n"
     "       facecloner export calibrate <take.json|anim.json> [--rig rig.json] [--neutral-frames N]\n"
-    "                         [-o FILE]\n\n"
+    "                         [--sequence jaw_open,smile,brow_raise,brow_down,pucker,blink] [-o FILE]\n\n"
     "Writes a recorded take (the studio's Save Take file, or anim.json of facecloner clone) for\n"
     "other tools, atomically:\n"
     "  glb        glTF 2.0 binary: the rest avatar with its texture, one morph target per moving\n"
@@ -41,7 +43,10 @@ const char* kExportUsage =
     "or --arkit-calibration FILE.\n\n"
     "calibrate: the user's range of motion for the ARKit weights. The take is a short 'make every\n"
     "face' recording: the first --neutral-frames (default 10) at rest, then every expression\n"
-    "once. Writes the calibration beside the rig (or -o FILE).\n";
+    "once. Writes the calibration beside the rig (or -o FILE). With --sequence the take is guided:\n"
+    "after the neutral frames the listed expressions in that order, in equal parts; each one's\n"
+    "held dv becomes the user's own pattern of the ARKit shapes it drives (better on tracked\n"
+    "faces: the tracker's bias on this face is then part of the pattern; docs/export.md).\n";
 
 struct Avatar {
   Rig rig;
@@ -72,7 +77,43 @@ int runCalibrate(const Args& a) {
                      std::to_string(take.frames.size()) + " frames");
   std::vector<FeatureTable> rest, motion;
   for (size_t i = 0; i < take.frames.size(); ++i) (int(i) < neutral ? rest : motion).push_back(take.frames[i].dv);
-  const ArkitCalibration c = calibrateArkit(rest, motion);
+  ArkitCalibration c;
+  if (auto seq = a.value("--sequence")) {
+    // Guided: the frames after the neutral ones are the listed expressions, one after the
+    // other in equal parts; each one's δv is the mean of its part's frames that move at least
+    // 80 % as much as the part's largest (the held expression, not the way in and out).
+    std::vector<std::string> names;
+    std::stringstream ss(*seq);
+    for (std::string n; std::getline(ss, n, ',');)
+      if (!n.empty()) names.push_back(n);
+    if (names.empty() || motion.size() < names.size() * 3)
+      throw UsageError("--sequence: name the expressions, with at least 3 frames each after the neutral ones");
+    const FeatureTable base = calibrateArkit(rest, {}).neutral;
+    std::vector<std::pair<std::string, FeatureTable>> peaks;
+    const size_t per = motion.size() / names.size();
+    for (size_t k = 0; k < names.size(); ++k) {
+      std::vector<const FeatureTable*> part;
+      double largest = 0;
+      for (size_t i = k * per; i < (k + 1) * per; ++i) {
+        part.push_back(&motion[i]);
+        largest = std::max(largest, (motion[i] - base).unaryExpr([](double v) { return std::isfinite(v) ? v : 0.0; }).norm());
+      }
+      FeatureTable sum = zeroFeatureTable();
+      int n = 0;
+      for (const FeatureTable* f : part) {
+        const FeatureTable d = (*f - base).unaryExpr([](double v) { return std::isfinite(v) ? v : 0.0; });
+        if (d.norm() >= 0.8 * largest) sum += *f, ++n;
+      }
+      peaks.emplace_back(names[k], sum / double(std::max(1, n)));
+    }
+    try {
+      c = calibrateArkitGuided(rest, peaks);
+    } catch (const std::invalid_argument& e) {
+      throw UsageError(e.what());
+    }
+  } else {
+    c = calibrateArkit(rest, motion);
+  }
   fs::path out;
   if (auto o = a.value("-o")) out = *o;
   else if (auto rp = a.value("--rig")) out = arkitCalibrationPathFor(*rp);
@@ -80,13 +121,14 @@ int runCalibrate(const Args& a) {
   writeArkitCalibration(c, out);
   int calibrated = 0;
   for (float r : c.range) calibrated += r > 0;
+  calibrated += int(c.patterns.size());
   std::cout << "calibration: " << neutral << " neutral frames, " << motion.size() << " motion frames, " << calibrated
-            << " shapes with their own range\nwritten: " << out.string() << "\n";
+            << " shapes calibrated (own range or own pattern)\nwritten: " << out.string() << "\n";
   return kExitOk;
 }
 
 int runExport(const std::vector<std::string>& argv) {
-  Args a(argv, {"--format", "-o", "--rig", "--arkit-calibration", "--neutral-frames"});
+  Args a(argv, {"--format", "-o", "--rig", "--arkit-calibration", "--neutral-frames", "--sequence"});
   if (!a.positional().empty() && a.positional()[0] == "calibrate") return runCalibrate(a);
   if (a.positional().size() != 1) throw UsageError("expected one take (take.json or anim.json)");
   const auto formatName = a.value("--format");

@@ -9,6 +9,9 @@
 #include <cmath>
 #include <cstring>
 #include <fstream>
+#include <functional>
+#include <map>
+#include <optional>
 #include <sstream>
 #include <stdexcept>
 
@@ -98,22 +101,29 @@ std::vector<ArkitPattern> makePatterns() {
 // least well, so shapes are told apart mostly by the image-plane motion.
 constexpr double kAxisWeight[3] = {1.0, 1.0, 0.5};
 
-// The fit's fixed parts: the patterns as columns of one matrix and its Gram matrix.
+// The fit's fixed parts: the patterns (the user's own where the calibration has them) as
+// columns of one matrix, and its Gram matrix.
 struct Fit {
   Eigen::MatrixXd B;    // (features·3) × shapes
   Eigen::MatrixXd BtB;  // shapes × shapes
-  Fit() {
+  explicit Fit(const std::map<int, FeatureTable>& own = {}) {
     const auto& ps = arkitPatterns();
-    const int rows = int(extendedFeaturePoints().size()) * 3;
-    B.resize(rows, Eigen::Index(ps.size()));
-    for (size_t s = 0; s < ps.size(); ++s)
-      for (int f = 0; f < int(extendedFeaturePoints().size()); ++f)
-        for (int c = 0; c < 3; ++c) B(3 * f + c, Eigen::Index(s)) = kAxisWeight[c] * ps[s].dv(f, c);
+    const int nf = int(extendedFeaturePoints().size());
+    B.resize(nf * 3, Eigen::Index(ps.size()));
+    for (size_t s = 0; s < ps.size(); ++s) {
+      const auto it = own.find(ps[s].shape);
+      const FeatureTable& p = it != own.end() ? it->second : ps[s].dv;
+      for (int f = 0; f < nf; ++f)
+        for (int c = 0; c < 3; ++c) B(3 * f + c, Eigen::Index(s)) = f < p.rows() ? kAxisWeight[c] * p(f, c) : 0.0;
+    }
     BtB = B.transpose() * B;
+    // A user pattern that is all zero (a point the take never moved) must not make the
+    // system singular: a tiny ridge keeps that shape at 0.
+    BtB.diagonal().array() += 1e-9;
   }
 };
 
-const Fit& fit() {
+const Fit& genericFit() {
   static const Fit f;
   return f;
 }
@@ -149,7 +159,9 @@ const std::vector<ArkitPattern>& arkitPatterns() {
 }
 
 ArkitWeights arkitRawWeights(const FeatureTable& dv, const ArkitCalibration& calibration) {
-  const Fit& F = fit();
+  std::optional<Fit> own;
+  if (!calibration.patterns.empty()) own.emplace(calibration.patterns);
+  const Fit& F = own ? *own : genericFit();
   const int nf = int(extendedFeaturePoints().size());
   Eigen::VectorXd d = Eigen::VectorXd::Zero(F.B.rows());
   for (int f = 0; f < nf && f < dv.rows(); ++f)
@@ -208,6 +220,66 @@ ArkitCalibration calibrateArkit(const std::vector<FeatureTable>& neutralFrames,
   return c;
 }
 
+const std::vector<std::string>& guidedExpressions() {
+  static const std::vector<std::string> e = {"jaw_open", "smile", "brow_raise", "brow_down", "pucker", "blink"};
+  return e;
+}
+
+ArkitCalibration calibrateArkitGuided(const std::vector<FeatureTable>& neutralFrames,
+                                      const std::vector<std::pair<std::string, FeatureTable>>& expressionPeaks) {
+  ArkitCalibration c = calibrateArkit(neutralFrames, {});
+  const auto& defs = extendedFeaturePoints();
+  auto has = [](const std::string& name, const char* part) { return name.find(part) != std::string::npos; };
+  // The rows of `peak` (neutral removed) on the points `take` picks, each scaled by its factor.
+  auto part = [&](const FeatureTable& peak, const std::function<double(const std::string&)>& take) {
+    FeatureTable p = zeroFeatureTable();
+    for (int f = 0; f < int(defs.size()) && f < peak.rows(); ++f) {
+      const double k = take(defs[size_t(f)].name);
+      if (k == 0) continue;
+      for (int a = 0; a < 3; ++a) {
+        const double v = peak(f, a) - c.neutral(f, a);
+        p(f, a) = std::isfinite(v) ? k * v : 0.0;
+      }
+    }
+    return p;
+  };
+  auto set = [&](const char* shape, FeatureTable p) { c.patterns[arkitShapeIndex(shape)] = std::move(p); };
+  // Everything the user's face did during an expression belongs to its pattern, the tracker's
+  // cross-talk on other points included (that is what makes it the user's own); a two-sided
+  // expression is split by side, the midline points shared.
+  const auto all = [](const std::string&) { return 1.0; };
+  const auto sideOf = [&](const char* side) {
+    return [&has, side](const std::string& n) {
+      if (has(n, side)) return 1.0;
+      return has(n, "_left") || has(n, "_right") ? 0.0 : 0.5;
+    };
+  };
+  for (const auto& [name, peak] : expressionPeaks) {
+    if (name == "jaw_open") set("jawOpen", part(peak, all));
+    else if (name == "pucker") set("mouthPucker", part(peak, all));
+    else if (name == "smile") {
+      set("mouthSmileLeft", part(peak, sideOf("_left")));
+      set("mouthSmileRight", part(peak, sideOf("_right")));
+    } else if (name == "brow_raise") {
+      // Three shapes share one expression: each brow point goes to its own shape, the rest of
+      // the face to the inner one (the brows' centre).
+      set("browInnerUp", part(peak, [&](const std::string& n) { return has(n, "eyebrow_outer") ? 0.0 : 1.0; }));
+      set("browOuterUpLeft", part(peak, [&](const std::string& n) { return n == "eyebrow_outer_left" ? 1.0 : 0.0; }));
+      set("browOuterUpRight", part(peak, [&](const std::string& n) { return n == "eyebrow_outer_right" ? 1.0 : 0.0; }));
+    } else if (name == "brow_down") {
+      set("browDownLeft", part(peak, sideOf("_left")));
+      set("browDownRight", part(peak, sideOf("_right")));
+    } else if (name == "blink") {
+      set("eyeBlinkLeft", part(peak, sideOf("_left")));
+      set("eyeBlinkRight", part(peak, sideOf("_right")));
+    } else {
+      throw std::invalid_argument("guided ARKit calibration: unknown expression '" + name + "'");
+    }
+  }
+  c.motionFrames = int(expressionPeaks.size());
+  return c;
+}
+
 nlohmann::json arkitCalibrationToJson(const ArkitCalibration& c) {
   nlohmann::json j;
   j["format"] = "facecloner-arkit-calibration";
@@ -223,6 +295,14 @@ nlohmann::json arkitCalibrationToJson(const ArkitCalibration& c) {
   for (int s = 0; s < kArkitShapeCount; ++s)
     if (c.range[size_t(s)] > 0) range[arkitShapeNames()[size_t(s)]] = c.range[size_t(s)];
   j["range"] = range;
+  nlohmann::json patterns = nlohmann::json::object();
+  for (const auto& [shape, p] : c.patterns) {
+    nlohmann::json rows = nlohmann::json::object();
+    for (int f = 0; f < int(defs.size()) && f < p.rows(); ++f)
+      if (!p.row(f).isZero()) rows[defs[size_t(f)].name] = {p(f, 0), p(f, 1), p(f, 2)};
+    patterns[arkitShapeNames()[size_t(shape)]] = rows;
+  }
+  if (!patterns.empty()) j["patterns"] = patterns;
   return j;
 }
 
@@ -247,6 +327,19 @@ ArkitCalibration arkitCalibrationFromJson(const nlohmann::json& j) {
       if (!(r > 0) || !std::isfinite(r)) throw std::runtime_error("field 'range." + name + "' must be positive");
       c.range[size_t(s)] = r;
     }
+    if (j.contains("patterns"))
+      for (const auto& [name, rows] : j.at("patterns").items()) {
+        const int s = arkitShapeIndex(name);
+        if (s < 0) throw std::runtime_error("field 'patterns." + name + "': not an ARKit shape");
+        FeatureTable p = zeroFeatureTable();
+        for (const auto& [point, v] : rows.items()) {
+          const auto f = findFeaturePoint(point);
+          if (!f || !v.is_array() || v.size() != 3)
+            throw std::runtime_error("field 'patterns." + name + "." + point + "' must be a feature point's [x, y, z]");
+          for (int k = 0; k < 3; ++k) p(*f, k) = v[size_t(k)].get<double>();
+        }
+        c.patterns[s] = p;
+      }
     return c;
   } catch (const nlohmann::json::exception& e) {
     throw std::runtime_error(e.what());

@@ -19,6 +19,7 @@
 
 #include <array>
 #include <filesystem>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -44,6 +45,9 @@ using ArkitWeights = std::array<float, kArkitShapeCount>;
 struct ArkitCalibration {
   FeatureTable neutral = zeroFeatureTable();   // subtracted from δv before the fit
   std::array<float, kArkitShapeCount> range{};  // raw weight that maps to 1 (0 = uncalibrated: 1)
+  // The user's own δv for a shape at weight 1 (guided calibration), replacing the generic
+  // pattern in the fit: the tracker's bias on this face is then part of the pattern.
+  std::map<int, FeatureTable> patterns;
   int neutralFrames = 0, motionFrames = 0;
 };
 
@@ -59,6 +63,20 @@ ArkitWeights arkitWeights(const FeatureTable& dv, const ArkitCalibration& calibr
 ArkitCalibration calibrateArkit(const std::vector<FeatureTable>& neutralFrames,
                                 const std::vector<FeatureTable>& motionFrames, float minRange = 0.2f,
                                 float maxGain = 2.0f);
+
+// The expressions a guided range-of-motion take asks for, in the words of core/synth's
+// expression field: jaw_open, smile, brow_raise, brow_down, pucker, blink.
+const std::vector<std::string>& guidedExpressions();
+// Guided calibration: the mean δv of the neutral frames, and for each expression the user made
+// on request its δv at full strength (e.g. the mean of its held frames). Each becomes the
+// user's pattern of the shapes it drives — the whole face's δv, the tracker's cross-talk on
+// other points included — split by side where ARKit has two (smile → the left points for
+// mouthSmileLeft, the right ones for mouthSmileRight, the midline shared; brow_down and blink
+// the same; brow_raise → each outer brow end for its browOuterUp, the rest for browInnerUp;
+// jaw_open → jawOpen; pucker → mouthPucker). Ranges stay 1. Throws std::invalid_argument for
+// an expression it does not know.
+ArkitCalibration calibrateArkitGuided(const std::vector<FeatureTable>& neutralFrames,
+                                      const std::vector<std::pair<std::string, FeatureTable>>& expressionPeaks);
 
 nlohmann::json arkitCalibrationToJson(const ArkitCalibration& c);
 ArkitCalibration arkitCalibrationFromJson(const nlohmann::json& j);  // throws std::runtime_error naming the field

@@ -126,6 +126,24 @@ TEST(ArkitShapes, ExpressionGroundTruthFiresTheRightShapesAndOthersStayUnderATen
               all.size(), worstRaw, worstCalibrated, weakestCalibrated);
 }
 
+TEST(ArkitShapes, GuidedCalibrationUsesTheUsersOwnPatternsAndRoundTrips) {
+  const auto all = faces();
+  const Face& f = all.front();
+  std::vector<std::pair<std::string, FeatureTable>> peaks;
+  for (const auto& n : guidedExpressions()) peaks.emplace_back(n, f.truth(n, 1.0));
+  const ArkitCalibration c = calibrateArkitGuided({zeroFeatureTable()}, peaks);
+  EXPECT_EQ(c.patterns.size(), 11u);  // jaw, pucker, 2 smile, 3 brow raise, 2 brow down, 2 blink
+  for (const auto& [name, want] : expected()) {
+    const Reading r = read(arkitWeights(f.truth(name, 0.7), c), want);
+    EXPECT_NEAR(r.fired, 0.7f, 0.02f) << name;
+    EXPECT_LT(r.other, 0.1f) << name << ": " << r.otherName;  // measured ≤ 0.059 (jaw → generic stretch)
+  }
+  const ArkitCalibration back = arkitCalibrationFromJson(arkitCalibrationToJson(c));
+  ASSERT_EQ(back.patterns.size(), c.patterns.size());
+  for (const auto& [shape, p] : c.patterns) EXPECT_TRUE(back.patterns.at(shape).isApprox(p, 1e-12)) << shape;
+  EXPECT_THROW(calibrateArkitGuided({}, {{"frown", zeroFeatureTable()}}), std::invalid_argument);
+}
+
 TEST(ArkitShapes, CalibrationRoundTripsThroughItsFileAndRefusesBadOnes) {
   ArkitCalibration c;
   c.neutral(3, 1) = 0.01;

@@ -3,8 +3,9 @@
 // as in the product (clone_evaluation, like tests/clone/population_expression_test.cpp). The
 // user's calibration is taken from one run (every expression at full strength: the "make
 // every face" take); the weights are then read on a second run with each expression at 70 %.
-// The right shapes fire; the cross-talk of the mouth shapes is far above the ground truth's
-// (tests/export/arkit_shapes_test.cpp) and is bounded here at its measured level.
+// Two calibrations: range only (generic patterns; the mouth's cross-talk is far above the
+// ground truth's and is bounded here at its measured level) and guided (the user's own
+// patterns from the same take, each expression's δv regressed on its prompt).
 #include "core/clone/clone_evaluation.h"
 #include "core/export/arkit_shapes.h"
 #include "core/mesh/load_avatar_mesh.h"
@@ -48,14 +49,29 @@ TEST(ArkitTracked, TestFaceFiresTheRightShapesCrossTalkAsMeasured) {
 
   // Run 1, the calibration take: the first frames at rest, then every face once.
   std::vector<FeatureTable> neutral, motion;
+  std::map<std::string, std::pair<FeatureTable, double>> heldSum;  // per expression made alone: Σ e·δv, Σ e²
   EvaluationOptions o;
   o.poseFromTruth = false;
   o.onMeasuredFrame = [&](int frame, const FeatureTable& dv, const std::string& active) {
     (active.empty() && frame < 12 ? neutral : motion).push_back(dv);
+    // The user's pattern of an expression: the slope of δv on the prompt's envelope over the
+    // frames it was made alone (ease-in and ease-out included), so it is the tracked face's
+    // average response over strengths 0..1, not only at the peak.
+    for (const auto& s : rom.expressions)
+      if (s.name == active && segmentEnvelope(s, frame) > 0) {
+        const double e = segmentEnvelope(s, frame);
+        auto& [sum, ee] = heldSum.try_emplace(active, zeroFeatureTable(), 0.0).first->second;
+        sum += e * dv;
+        ee += e * e;
+      }
   };
   evaluateCloning(renderer, rig, rom, o);
   ASSERT_GT(motion.size(), 100u);
-  const ArkitCalibration cal = calibrateArkit(neutral, motion);
+  const ArkitCalibration generic = calibrateArkit(neutral, motion);
+  std::vector<std::pair<std::string, FeatureTable>> peaks;
+  for (const auto& [name, sn] : heldSum) peaks.emplace_back(name, sn.first / sn.second);
+  ASSERT_EQ(peaks.size(), guidedExpressions().size());
+  const ArkitCalibration guided = calibrateArkitGuided(neutral, peaks);
 
   // Run 2: each expression alone at 70 %, read while it holds.
   EvaluationCase read = rom;
@@ -67,12 +83,18 @@ TEST(ArkitTracked, TestFaceFiresTheRightShapesCrossTalkAsMeasured) {
     start += 30;
   }
   read.motion = MotionScript("still", {MotionKey{}}, start + 3);
-  std::map<std::string, std::vector<ArkitWeights>> held;
+  std::map<std::string, std::vector<FeatureTable>> heldDv;
   o.onMeasuredFrame = [&](int frame, const FeatureTable& dv, const std::string&) {
     for (const auto& s : read.expressions)
-      if (segmentEnvelope(s, frame) >= 1.0) held[s.name].push_back(arkitWeights(dv, cal));
+      if (segmentEnvelope(s, frame) >= 1.0) heldDv[s.name].push_back(dv);
   };
   evaluateCloning(renderer, rig, read, o);
+  for (const bool useGuided : {false, true}) {
+  const ArkitCalibration& cal = useGuided ? guided : generic;
+  std::map<std::string, std::vector<ArkitWeights>> held;
+  for (const auto& [name, dvs] : heldDv)
+    for (const auto& dv : dvs) held[name].push_back(arkitWeights(dv, cal));
+  std::printf("%s calibration\n", useGuided ? "guided (the user's own patterns)" : "range only (generic patterns)");
 
   std::printf("%-11s %-26s %s\n", "expression", "right shapes (mean held)", "largest other (mean held)");
   float worstOther = 0, weakest = 1;
@@ -107,9 +129,14 @@ TEST(ArkitTracked, TestFaceFiresTheRightShapesCrossTalkAsMeasured) {
     // corner), and the generic patterns cannot tell that from another shape. A regression
     // guard at the measured level, not the issue's goal of 0.1 (docs/export.md).
     const bool mouth = name == "jaw_open" || name == "smile" || name == "pucker";
-    EXPECT_LT(other, mouth ? 0.75f : 0.2f) << name << ": " << otherName;
+    if (!useGuided) EXPECT_LT(other, mouth ? 0.75f : 0.2f) << name << ": " << otherName;
+    // With the user's own patterns the issue's goal of 0.1 holds for five of six; an open jaw
+    // read at 70 % still leaks 0.28 into the generic mouthStretchLeft (the tracked corners do
+    // not move in proportion to the jaw's strength).
+    else EXPECT_LT(other, name == "jaw_open" ? 0.35f : 0.1f) << name << ": " << otherName;
   }
   std::printf("tracked: weakest right shape %.2f, largest other %.3f\n", double(weakest), double(worstOther));
+  }
 }
 
 }  // namespace
