@@ -315,6 +315,22 @@
         <source>Load Take…</source>
         <translation type="unfinished"></translation>
     </message>
+    <message>
+        <source>Video: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Images: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Loop</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Start a video file or image folder over at its end (without re-calibrating)</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>fc::ui::LiveSession</name>
@@ -334,17 +350,33 @@
         <source>The take was recorded with %1 feature points; this rig has %2.</source>
         <translation type="unfinished"></translation>
     </message>
+    <message>
+        <source>Camera /dev/video%1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Synthetic demo</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>No video file chosen: pick &quot;Video file…&quot; in Source.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>No image folder chosen: pick &quot;Image sequence (folder)…&quot; in Source.</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>fc::ui::LiveSourceView</name>
     <message>
-        <source>No live input.
-Pick a source and press Start.</source>
+        <source>%1 · %2
+yaw %3°  pitch %4°  roll %5°</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>%1 · %2
-yaw %3°  pitch %4°  roll %5°</source>
+        <source>No live input.
+Pick a source and press Start (F5).</source>
         <translation type="unfinished"></translation>
     </message>
 </context>
@@ -370,19 +402,7 @@ yaw %3°  pitch %4°  roll %5°</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>The source ended.</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
         <source>%1 fps · %2 ms latency</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Live: looking for a face…</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Frame %1 · %2 · yaw %3° pitch %4° roll %5° · t = (%6, %7, %8) mm</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
@@ -411,6 +431,99 @@ yaw %3°  pitch %4°  roll %5°</source>
             <numerusform>Loaded take %1 (%n frame)</numerusform>
             <numerusform>Loaded take %1 (%n frames)</numerusform>
         </translation>
+    </message>
+    <message>
+        <source>%1 works while live: press Start (F5) first.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Recording starts with the first live frame: press Start (F5).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Live stopped.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The take ended.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 ended.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message numerus="yes">
+        <source>The take ended (%n frames).</source>
+        <translation type="unfinished">
+            <numerusform></numerusform>
+            <numerusform></numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>&amp;Start / Stop Live</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Calibrate Neutral Face</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Record Take</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Live needs feature points on the avatar. In the Correspondences dock select a point, then click where it sits on the face; assign the 12 major points, then press Start (F5).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>This avatar has no feature points yet.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Live (%1): looking for a face…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Stopped.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>▶ Playing take: frame %1 of %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message numerus="yes">
+        <source>● REC %1:%2 · %n frames</source>
+        <translation type="unfinished">
+            <numerusform></numerusform>
+            <numerusform></numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Live: %1 · pass %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Live: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message numerus="yes">
+        <source>Take in memory: %n frames (Play Take, Save Take…)</source>
+        <translation type="unfinished">
+            <numerusform></numerusform>
+            <numerusform></numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Frame %1 · %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>yaw %1° pitch %2° roll %3° · t (%4, %5, %6) mm</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Takes (*.take.json)</source>
+        <translation type="unfinished"></translation>
     </message>
 </context>
 <context>
@@ -564,10 +677,6 @@ yaw %3°  pitch %4°  roll %5°</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>Rig configuration (*.json)</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
         <source>Import Configuration</source>
         <translation type="unfinished"></translation>
     </message>
@@ -597,10 +706,6 @@ yaw %3°  pitch %4°  roll %5°</source>
     </message>
     <message>
         <source>&amp;Export Configuration…</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Write the correspondences, clusters and widths to a file</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
@@ -637,10 +742,6 @@ yaw %3°  pitch %4°  roll %5°</source>
     </message>
     <message>
         <source>Saved %1</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Rigs (*.json)</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
@@ -723,6 +824,61 @@ yaw %3°  pitch %4°  roll %5°</source>
     </message>
     <message>
         <source>Recovered the rig autosaved at %1; save it to keep it.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Preparing the deformation of %1…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Preparing the view of %1…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Export Configuration (a copy; the open rig stays as it is)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Rig configuration (*.config.json *.json)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Save the rig you are editing (its file becomes this window&apos;s document; reopen it with Open Rig)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Write a copy of the correspondences, clusters and widths, to import onto another copy of this avatar; the open rig and its file name stay as they are</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Apply an exported configuration to this avatar (one undo step); the avatar stays</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Keyboard Shortcuts</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Live</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message numerus="yes">
+        <source>New rig: %n feature point(s) placed from the avatar&apos;s landmarks.</source>
+        <translation type="unfinished">
+            <numerusform></numerusform>
+            <numerusform></numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>New rig: this avatar has no landmarks, so no point is placed yet — select a point in Correspondences and click the face.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Rigs (*.rig.json *.json)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source> · showing a %1-triangle preview of %2 triangles</source>
         <translation type="unfinished"></translation>
     </message>
 </context>
@@ -872,6 +1028,206 @@ Discard deletes the autosave. Later asks again at the next start.</source>
         <source>Vertex %1 — select a feature point in the list to assign it.</source>
         <translation type="unfinished"></translation>
     </message>
+    <message>
+        <source>This avatar has no feature points yet.
+Select a point in the Correspondences list, then click where it sits on the face.
+Place the 12 major points (Mirror to Other Side places the partner); then Live can drive it.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Not placed yet: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Select a feature point or cluster to see its influence.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 (%2) moves vertices %3 % of the face away</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Too wide: %1. Narrow these widths (or choose another rule) so each point moves only its own region.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Influence of %1: how far each vertex moves with it (scale: 0 = still, 1 = as far as the point).</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>fc::ui::ShortcutsDialog</name>
+    <message>
+        <source>Keyboard Shortcuts</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source> or </source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Orbit the camera</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Left drag</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Pan</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Middle drag, or Shift+left drag</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Zoom</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Wheel, or right drag</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Assign the selected feature point</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Click a vertex</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Move a feature point</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Drag its marker onto another vertex</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Paint the selected cluster (brush on)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Left drag; Alt+drag orbits</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Test pose (Widths dock)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Drag a marker</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Action</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Keys / mouse</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>fc::ui::TakeExportActions</name>
+    <message>
+        <source>Export Take As…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Write the take for Blender, Unity, Unreal: glTF (.glb), PC2 point cache, BVH or ARKit CSV</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Stream to VMC Receiver</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Send the head and ARKit blendshapes of every frame over the VMC protocol (OSC/UDP)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>VMC Receiver…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>VMC → %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: the name must end in .glb, .pc2, .bvh or .csv</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>No avatar is open.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Nothing recorded yet: record a take (F7) or load one first.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>glTF 2.0 binary, morph targets + animation (*.glb)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>PC2 point cache + rest OBJ (*.pc2)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>BVH head motion (*.bvh)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>ARKit blendshapes, Live Link Face CSV (*.csv)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Export Take As</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Exporting %1…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Cancel</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Exported %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Export cancelled: nothing written.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Export failed: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>VMC streaming stopped (%1 frames sent, %2 dropped)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Cannot stream to %1: %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Streaming to the VMC receiver at %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>VMC Receiver</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Host and port of the receiver (VSeeFace, Warudo, VNyan…; default port 39539):</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>fc::ui::WidthPanel</name>
@@ -904,11 +1260,15 @@ Discard deletes the autosave. Later asks again at the next start.</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>&amp;Test pose: drag a feature marker to deform the mesh</source>
+        <source>Reset &amp;Pose</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>Reset &amp;Pose</source>
+        <source>&amp;Test pose (drag a marker)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Drag a feature marker in the view to deform the mesh through the rig</source>
         <translation type="unfinished"></translation>
     </message>
 </context>

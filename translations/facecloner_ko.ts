@@ -313,6 +313,22 @@
         <source>Load Take…</source>
         <translation>테이크 불러오기…</translation>
     </message>
+    <message>
+        <source>Video: %1</source>
+        <translation>동영상: %1</translation>
+    </message>
+    <message>
+        <source>Images: %1</source>
+        <translation>이미지: %1</translation>
+    </message>
+    <message>
+        <source>Loop</source>
+        <translation>반복</translation>
+    </message>
+    <message>
+        <source>Start a video file or image folder over at its end (without re-calibrating)</source>
+        <translation>동영상 파일이나 이미지 폴더가 끝나면 처음부터 다시 재생합니다 (다시 보정하지 않음)</translation>
+    </message>
 </context>
 <context>
     <name>fc::ui::LiveSession</name>
@@ -332,20 +348,36 @@
         <source>The take was recorded with %1 feature points; this rig has %2.</source>
         <translation>테이크는 특징점 %1개로 녹화되었지만 이 리그에는 %2개가 있습니다.</translation>
     </message>
+    <message>
+        <source>Camera /dev/video%1</source>
+        <translation>카메라 /dev/video%1</translation>
+    </message>
+    <message>
+        <source>Synthetic demo</source>
+        <translation>합성 데모</translation>
+    </message>
+    <message>
+        <source>No video file chosen: pick &quot;Video file…&quot; in Source.</source>
+        <translation>동영상 파일을 고르지 않았습니다: 입력에서 &quot;동영상 파일…&quot;을 고르세요.</translation>
+    </message>
+    <message>
+        <source>No image folder chosen: pick &quot;Image sequence (folder)…&quot; in Source.</source>
+        <translation>이미지 폴더를 고르지 않았습니다: 입력에서 &quot;이미지 시퀀스 (폴더)…&quot;를 고르세요.</translation>
+    </message>
 </context>
 <context>
     <name>fc::ui::LiveSourceView</name>
-    <message>
-        <source>No live input.
-Pick a source and press Start.</source>
-        <translation>실시간 입력이 없습니다.
-입력을 고르고 시작을 누르세요.</translation>
-    </message>
     <message>
         <source>%1 · %2
 yaw %3°  pitch %4°  roll %5°</source>
         <translation>%1 · %2
 요 %3°  피치 %4°  롤 %5°</translation>
+    </message>
+    <message>
+        <source>No live input.
+Pick a source and press Start (F5).</source>
+        <translation>실시간 입력 없음.
+입력을 고른 뒤 시작(F5)을 누르세요.</translation>
     </message>
 </context>
 <context>
@@ -369,20 +401,8 @@ yaw %3°  pitch %4°  roll %5°</source>
         <translation>아직 녹화된 것이 없습니다: 실시간 중에 녹화를 누르거나 테이크를 불러오세요.</translation>
     </message>
     <message>
-        <source>The source ended.</source>
-        <translation>입력이 끝났습니다.</translation>
-    </message>
-    <message>
         <source>%1 fps · %2 ms latency</source>
         <translation>%1 fps · 지연 %2 ms</translation>
-    </message>
-    <message>
-        <source>Live: looking for a face…</source>
-        <translation>실시간: 얼굴을 찾는 중…</translation>
-    </message>
-    <message>
-        <source>Frame %1 · %2 · yaw %3° pitch %4° roll %5° · t = (%6, %7, %8) mm</source>
-        <translation>프레임 %1 · %2 · 요 %3° 피치 %4° 롤 %5° · t = (%6, %7, %8) mm</translation>
     </message>
     <message>
         <source>Nothing recorded yet.</source>
@@ -409,6 +429,96 @@ yaw %3°  pitch %4°  roll %5°</source>
         <translation>
             <numerusform>테이크 %1 불러옴 (프레임 %n개)</numerusform>
         </translation>
+    </message>
+    <message>
+        <source>%1 works while live: press Start (F5) first.</source>
+        <translation>%1은(는) 실시간 중에만 됩니다: 먼저 시작(F5)을 누르세요.</translation>
+    </message>
+    <message>
+        <source>Recording starts with the first live frame: press Start (F5).</source>
+        <translation>녹화는 첫 실시간 프레임부터 시작됩니다: 시작(F5)을 누르세요.</translation>
+    </message>
+    <message>
+        <source>Live stopped.</source>
+        <translation>실시간이 멈췄습니다.</translation>
+    </message>
+    <message>
+        <source>The take ended.</source>
+        <translation>테이크가 끝났습니다.</translation>
+    </message>
+    <message>
+        <source>%1 ended.</source>
+        <translation>%1이(가) 끝났습니다.</translation>
+    </message>
+    <message numerus="yes">
+        <source>The take ended (%n frames).</source>
+        <translation>
+            <numerusform>테이크가 끝났습니다 (프레임 %n개).</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>&amp;Start / Stop Live</source>
+        <translation>실시간 시작 / 중지(&amp;S)</translation>
+    </message>
+    <message>
+        <source>&amp;Calibrate Neutral Face</source>
+        <translation>무표정 얼굴 보정(&amp;C)</translation>
+    </message>
+    <message>
+        <source>&amp;Record Take</source>
+        <translation>테이크 녹화(&amp;R)</translation>
+    </message>
+    <message>
+        <source>Live needs feature points on the avatar. In the Correspondences dock select a point, then click where it sits on the face; assign the 12 major points, then press Start (F5).</source>
+        <translation>실시간에는 아바타의 특징점이 필요합니다. 대응점 창에서 점을 고른 뒤 얼굴에서 그 위치를 클릭하세요. 주요 점 12개를 지정한 뒤 시작(F5)을 누르세요.</translation>
+    </message>
+    <message>
+        <source>This avatar has no feature points yet.</source>
+        <translation>이 아바타에는 아직 특징점이 없습니다.</translation>
+    </message>
+    <message>
+        <source>Live (%1): looking for a face…</source>
+        <translation>실시간 (%1): 얼굴을 찾는 중…</translation>
+    </message>
+    <message>
+        <source>Stopped.</source>
+        <translation>중지됨.</translation>
+    </message>
+    <message>
+        <source>▶ Playing take: frame %1 of %2</source>
+        <translation>▶ 테이크 재생 중: 프레임 %2개 중 %1</translation>
+    </message>
+    <message numerus="yes">
+        <source>● REC %1:%2 · %n frames</source>
+        <translation>
+            <numerusform>● 녹화 %1:%2 · 프레임 %n개</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Live: %1 · pass %2</source>
+        <translation>실시간: %1 · %2회째</translation>
+    </message>
+    <message>
+        <source>Live: %1</source>
+        <translation>실시간: %1</translation>
+    </message>
+    <message numerus="yes">
+        <source>Take in memory: %n frames (Play Take, Save Take…)</source>
+        <translation>
+            <numerusform>메모리의 테이크: 프레임 %n개 (테이크 재생, 테이크 저장…)</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Frame %1 · %2</source>
+        <translation>프레임 %1 · %2</translation>
+    </message>
+    <message>
+        <source>yaw %1° pitch %2° roll %3° · t (%4, %5, %6) mm</source>
+        <translation>요 %1° 피치 %2° 롤 %3° · t (%4, %5, %6) mm</translation>
+    </message>
+    <message>
+        <source>Takes (*.take.json)</source>
+        <translation>테이크 (*.take.json)</translation>
     </message>
 </context>
 <context>
@@ -574,10 +684,6 @@ yaw %3°  pitch %4°  roll %5°</source>
         <translation>구성 내보내기</translation>
     </message>
     <message>
-        <source>Rig configuration (*.json)</source>
-        <translation>리그 구성 (*.json)</translation>
-    </message>
-    <message>
         <source>Import Configuration</source>
         <translation>구성 가져오기</translation>
     </message>
@@ -608,10 +714,6 @@ yaw %3°  pitch %4°  roll %5°</source>
     <message>
         <source>&amp;Export Configuration…</source>
         <translation>구성 내보내기(&amp;E)…</translation>
-    </message>
-    <message>
-        <source>Write the correspondences, clusters and widths to a file</source>
-        <translation>대응점, 클러스터, 폭을 파일로 저장합니다</translation>
     </message>
     <message>
         <source>&amp;Import Configuration…</source>
@@ -648,10 +750,6 @@ yaw %3°  pitch %4°  roll %5°</source>
     <message>
         <source>Saved %1</source>
         <translation>%1 저장됨</translation>
-    </message>
-    <message>
-        <source>Rigs (*.json)</source>
-        <translation>리그 (*.json)</translation>
     </message>
     <message>
         <source>Exported %1</source>
@@ -732,6 +830,48 @@ yaw %3°  pitch %4°  roll %5°</source>
     <message>
         <source>Recovered the rig autosaved at %1; save it to keep it.</source>
         <translation>%1에 자동 저장된 리그를 복구했습니다. 유지하려면 저장하세요.</translation>
+    </message>
+    <message>
+        <source>Export Configuration (a copy; the open rig stays as it is)</source>
+        <translation>구성 내보내기 (사본; 열린 리그는 그대로)</translation>
+    </message>
+    <message>
+        <source>Rig configuration (*.config.json *.json)</source>
+        <translation>리그 구성 (*.config.json *.json)</translation>
+    </message>
+    <message>
+        <source>Save the rig you are editing (its file becomes this window&apos;s document; reopen it with Open Rig)</source>
+        <translation>편집 중인 리그를 저장합니다 (그 파일이 이 창의 문서가 되며, 리그 열기로 다시 엽니다)</translation>
+    </message>
+    <message>
+        <source>Write a copy of the correspondences, clusters and widths, to import onto another copy of this avatar; the open rig and its file name stay as they are</source>
+        <translation>대응점, 클러스터, 폭의 사본을 씁니다. 이 아바타의 다른 사본에 가져올 수 있으며, 열린 리그와 파일 이름은 그대로입니다</translation>
+    </message>
+    <message>
+        <source>Apply an exported configuration to this avatar (one undo step); the avatar stays</source>
+        <translation>내보낸 구성을 이 아바타에 적용합니다 (실행 취소 한 번). 아바타는 그대로입니다</translation>
+    </message>
+    <message>
+        <source>&amp;Keyboard Shortcuts</source>
+        <translation>단축키(&amp;K)</translation>
+    </message>
+    <message>
+        <source>&amp;Live</source>
+        <translation>실시간(&amp;L)</translation>
+    </message>
+    <message numerus="yes">
+        <source>New rig: %n feature point(s) placed from the avatar&apos;s landmarks.</source>
+        <translation>
+            <numerusform>새 리그: 아바타의 랜드마크로 특징점 %n개를 배치했습니다.</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>New rig: this avatar has no landmarks, so no point is placed yet — select a point in Correspondences and click the face.</source>
+        <translation>새 리그: 이 아바타에는 랜드마크가 없어 아직 배치된 점이 없습니다 — 대응점에서 점을 고르고 얼굴을 클릭하세요.</translation>
+    </message>
+    <message>
+        <source>Rigs (*.rig.json *.json)</source>
+        <translation>리그 (*.rig.json *.json)</translation>
     </message>
 </context>
 <context>
@@ -883,44 +1023,108 @@ Discard deletes the autosave. Later asks again at the next start.</source>
         <source>Vertex %1 — select a feature point in the list to assign it.</source>
         <translation>정점 %1 — 지정하려면 목록에서 특징점을 선택하세요.</translation>
     </message>
+    <message>
+        <source>This avatar has no feature points yet.
+Select a point in the Correspondences list, then click where it sits on the face.
+Place the 12 major points (Mirror to Other Side places the partner); then Live can drive it.</source>
+        <translation>이 아바타에는 아직 특징점이 없습니다.
+대응점 목록에서 점을 고른 뒤 얼굴에서 그 위치를 클릭하세요.
+주요 점 12개를 배치하면 (반대쪽으로 대칭 복사가 짝을 배치) 실시간으로 움직일 수 있습니다.</translation>
+    </message>
+    <message>
+        <source>Not placed yet: %1</source>
+        <translation>아직 배치 안 됨: %1</translation>
+    </message>
+    <message>
+        <source>Select a feature point or cluster to see its influence.</source>
+        <translation>영향을 보려면 특징점이나 클러스터를 고르세요.</translation>
+    </message>
+    <message>
+        <source>%1 (%2) moves vertices %3 % of the face away</source>
+        <translation>%1 (%2)이(가) 얼굴 크기의 %3 % 떨어진 정점까지 움직입니다</translation>
+    </message>
+    <message>
+        <source>Too wide: %1. Narrow these widths (or choose another rule) so each point moves only its own region.</source>
+        <translation>너무 넓음: %1. 각 점이 자기 영역만 움직이도록 이 폭을 줄이세요 (또는 다른 규칙을 고르세요).</translation>
+    </message>
+    <message>
+        <source>Influence of %1: how far each vertex moves with it (scale: 0 = still, 1 = as far as the point).</source>
+        <translation>%1의 영향: 각 정점이 얼마나 함께 움직이는지 (눈금: 0 = 그대로, 1 = 점만큼).</translation>
+    </message>
 </context>
 <context>
-    <name>fc::ui::WidthPanel</name>
+    <name>fc::ui::ShortcutsDialog</name>
     <message>
-        <source>Width rule:</source>
-        <translation>폭 규칙:</translation>
+        <source>Keyboard Shortcuts</source>
+        <translation>단축키</translation>
     </message>
     <message>
-        <source>How each cluster&apos;s Gaussian width σ is computed (see docs/width-rules.md)</source>
-        <translation>각 클러스터의 가우시안 폭 σ를 계산하는 방법 (docs/width-rules.md 참조)</translation>
+        <source> or </source>
+        <translation> 또는 </translation>
     </message>
     <message>
-        <source>Cluster</source>
-        <translation>클러스터</translation>
+        <source>Orbit the camera</source>
+        <translation>카메라 회전</translation>
     </message>
     <message>
-        <source>σ</source>
-        <translation>σ</translation>
+        <source>Left drag</source>
+        <translation>왼쪽 드래그</translation>
     </message>
     <message>
-        <source>Rule</source>
-        <translation>규칙</translation>
+        <source>Pan</source>
+        <translation>이동</translation>
     </message>
     <message>
-        <source>Manual width of the selected cluster:</source>
-        <translation>선택한 클러스터의 수동 폭:</translation>
+        <source>Middle drag, or Shift+left drag</source>
+        <translation>가운데 드래그 또는 Shift+왼쪽 드래그</translation>
     </message>
     <message>
-        <source>Use &amp;Rule Value</source>
-        <translation>규칙 값 사용(&amp;R)</translation>
+        <source>Zoom</source>
+        <translation>확대/축소</translation>
     </message>
     <message>
-        <source>&amp;Test pose: drag a feature marker to deform the mesh</source>
-        <translation>테스트 포즈: 특징점 표식을 드래그하여 메시를 변형(&amp;T)</translation>
+        <source>Wheel, or right drag</source>
+        <translation>휠 또는 오른쪽 드래그</translation>
     </message>
     <message>
-        <source>Reset &amp;Pose</source>
-        <translation>포즈 초기화(&amp;P)</translation>
+        <source>Assign the selected feature point</source>
+        <translation>선택한 특징점 지정</translation>
+    </message>
+    <message>
+        <source>Click a vertex</source>
+        <translation>정점 클릭</translation>
+    </message>
+    <message>
+        <source>Move a feature point</source>
+        <translation>특징점 옮기기</translation>
+    </message>
+    <message>
+        <source>Drag its marker onto another vertex</source>
+        <translation>표식을 다른 정점으로 드래그</translation>
+    </message>
+    <message>
+        <source>Paint the selected cluster (brush on)</source>
+        <translation>선택한 클러스터 칠하기 (브러시 켬)</translation>
+    </message>
+    <message>
+        <source>Left drag; Alt+drag orbits</source>
+        <translation>왼쪽 드래그; Alt+드래그는 회전</translation>
+    </message>
+    <message>
+        <source>Test pose (Widths dock)</source>
+        <translation>테스트 포즈 (폭 창)</translation>
+    </message>
+    <message>
+        <source>Drag a marker</source>
+        <translation>표식 드래그</translation>
+    </message>
+    <message>
+        <source>Action</source>
+        <translation>동작</translation>
+    </message>
+    <message>
+        <source>Keys / mouse</source>
+        <translation>키 / 마우스</translation>
     </message>
 </context>
 <context>
@@ -1020,6 +1224,49 @@ Discard deletes the autosave. Later asks again at the next start.</source>
     <message>
         <source>No avatar is open.</source>
         <translation>열린 아바타가 없습니다.</translation>
+    </message>
+</context>
+<context>
+    <name>fc::ui::WidthPanel</name>
+    <message>
+        <source>Width rule:</source>
+        <translation>폭 규칙:</translation>
+    </message>
+    <message>
+        <source>How each cluster&apos;s Gaussian width σ is computed (see docs/width-rules.md)</source>
+        <translation>각 클러스터의 가우시안 폭 σ를 계산하는 방법 (docs/width-rules.md 참조)</translation>
+    </message>
+    <message>
+        <source>Cluster</source>
+        <translation>클러스터</translation>
+    </message>
+    <message>
+        <source>σ</source>
+        <translation>σ</translation>
+    </message>
+    <message>
+        <source>Rule</source>
+        <translation>규칙</translation>
+    </message>
+    <message>
+        <source>Manual width of the selected cluster:</source>
+        <translation>선택한 클러스터의 수동 폭:</translation>
+    </message>
+    <message>
+        <source>Use &amp;Rule Value</source>
+        <translation>규칙 값 사용(&amp;R)</translation>
+    </message>
+    <message>
+        <source>Reset &amp;Pose</source>
+        <translation>포즈 초기화(&amp;P)</translation>
+    </message>
+    <message>
+        <source>&amp;Test pose (drag a marker)</source>
+        <translation>테스트 포즈(&amp;T) (표식 드래그)</translation>
+    </message>
+    <message>
+        <source>Drag a feature marker in the view to deform the mesh through the rig</source>
+        <translation>보기에서 특징점 표식을 드래그하면 리그를 통해 메시가 변형됩니다</translation>
     </message>
 </context>
 </TS>

@@ -529,8 +529,9 @@ class DailyToolTest : public QObject {
     QVERIFY(!live()->session()->running());
     QVERIFY2(errors_.isEmpty(), qPrintable(errors_.join("; ")));
     QVERIFY(!msgs.isEmpty() && msgs.last().at(0).toString().contains("Correspondences"));
-    // The note is drawn: the view's top-left corner has the note's yellow.
-    const QImage img = grab();
+    // The note is drawn over the view (a label on the GL widget): its top-left has the note's yellow.
+    QApplication::processEvents();
+    const QImage img = w_->rigView()->grab().toImage();
     int yellow = 0;
     for (int y = 0; y < img.height() / 5; ++y)
       for (int x = 0; x < img.width() / 2; ++x) {

@@ -2,6 +2,7 @@
 
 #include "ui/studio/cluster_colours.h"
 
+#include <QLabel>
 #include <QMouseEvent>
 
 #include <vtkActor.h>
@@ -10,7 +11,6 @@
 #include <vtkIdList.h>
 #include <vtkLookupTable.h>
 #include <vtkScalarBarActor.h>
-#include <vtkTextActor.h>
 #include <vtkPointData.h>
 #include <vtkPolyData.h>
 #include <vtkPolyDataMapper.h>
@@ -30,15 +30,13 @@ RigView::RigView(QWidget* parent) : AvatarView(parent) {
   renderWindow()->SetNumberOfLayers(2);
   renderWindow()->AddRenderer(labelLayer_);
 
-  noteActor_ = vtkSmartPointer<vtkTextActor>::New();
-  noteActor_->GetTextProperty()->SetFontSize(15);
-  noteActor_->GetTextProperty()->SetShadow(true);
-  noteActor_->GetTextProperty()->SetVerticalJustificationToTop();
-  noteActor_->GetPositionCoordinate()->SetCoordinateSystemToNormalizedViewport();
-  noteActor_->GetPositionCoordinate()->SetValue(0.015, 0.975);
-  noteActor_->PickableOff();
-  noteActor_->SetVisibility(false);
-  labelLayer_->AddActor2D(noteActor_);
+  // A Qt label over the GL view, not VTK text: VTK's built-in font has no Hangul (Korean UI).
+  noteLabel_ = new QLabel(this);
+  noteLabel_->setObjectName("viewNote");
+  noteLabel_->setAttribute(Qt::WA_TransparentForMouseEvents);
+  noteLabel_->setWordWrap(false);
+  noteLabel_->move(10, 10);
+  noteLabel_->hide();
 
   // The heat map's scale, sampled from the same heatColour() the vertices use.
   vtkNew<vtkLookupTable> lut;
@@ -67,12 +65,12 @@ RigView::RigView(QWidget* parent) : AvatarView(parent) {
 }
 
 void RigView::setNote(const QString& text, const QColor& colour) {
-  if (text == note_ && noteActor_->GetVisibility() == !text.isEmpty()) return;
   note_ = text;
-  noteActor_->SetInput(text.toUtf8().constData());
-  noteActor_->GetTextProperty()->SetColor(colour.redF(), colour.greenF(), colour.blueF());
-  noteActor_->SetVisibility(!text.isEmpty());
-  requestRender();
+  noteLabel_->setText(text);
+  noteLabel_->setStyleSheet(QStringLiteral("QLabel { color: %1; background: rgba(0, 0, 0, 120); padding: 6px; "
+                                           "border-radius: 4px; font-size: 14px; }").arg(colour.name()));
+  noteLabel_->adjustSize();
+  noteLabel_->setVisible(!text.isEmpty());
 }
 
 void RigView::setHeatLegendVisible(bool on, const QString& title) {

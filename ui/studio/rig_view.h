@@ -15,7 +15,7 @@ class vtkActor;
 class vtkBillboardTextActor3D;
 class vtkScalarBarActor;
 class vtkSphereSource;
-class vtkTextActor;
+class QLabel;
 
 namespace fc::ui {
 
@@ -90,7 +90,7 @@ class RigView : public AvatarView {
   std::vector<vtkSmartPointer<vtkActor>> markerActors_;
   std::vector<vtkSmartPointer<vtkSphereSource>> markerSpheres_;
   std::vector<vtkSmartPointer<vtkBillboardTextActor3D>> labelActors_;
-  vtkSmartPointer<vtkTextActor> noteActor_;
+  QLabel* noteLabel_ = nullptr;
   vtkSmartPointer<vtkScalarBarActor> heatLegend_;
   QString note_;
   bool heatLegendOn_ = false;

@@ -254,8 +254,13 @@ void RigWorkspace::updateNote() {
   for (int f = 0; f < kMajorFeatureCount; ++f)
     if (doc_->correspondenceOf(f) < 0) missing << QString::fromUtf8(extendedFeaturePoints()[size_t(f)].mpeg4Id);
   QString text = missing.isEmpty() ? QString() : tr("Not placed yet: %1").arg(missing.join(QStringLiteral("  ")));
-  if (clusters_->colourBy() == ClusterPanel::Influence && (selectedFeature_ < 0 || doc_->correspondenceOf(selectedFeature_) < 0))
-    text += (text.isEmpty() ? QString() : QStringLiteral("\n")) + tr("Select a feature point or cluster to see its influence.");
+  if (clusters_->colourBy() == ClusterPanel::Influence) {
+    const int k = selectedFeature_ >= 0 ? doc_->correspondenceOf(selectedFeature_) : -1;
+    text += (text.isEmpty() ? QString() : QStringLiteral("\n")) +
+            (k < 0 ? tr("Select a feature point or cluster to see its influence.")
+                   : tr("Influence of %1: how far each vertex moves with it (scale: 0 = still, 1 = as far as the point).")
+                         .arg(QString::fromUtf8(extendedFeaturePoints()[size_t(selectedFeature_)].mpeg4Id)));
+  }
   view_->setNote(text, missing.isEmpty() ? QColor(255, 255, 255) : QColor(255, 120, 105));
 }
 
@@ -299,8 +304,8 @@ void RigWorkspace::updateColours() {
   const int k = selectedFeature_ >= 0 ? doc_->correspondenceOf(selectedFeature_) : -1;
   updateNote();
   const bool heat = !live_ && clusters_->colourBy() == ClusterPanel::Influence && k >= 0;
-  view_->setHeatLegendVisible(heat, heat ? tr("Moves with %1").arg(QString::fromUtf8(
-                                               extendedFeaturePoints()[size_t(rig.correspondences[size_t(k)].feature)].mpeg4Id))
+  // The scale's title is the point's id only (VTK text: Latin script); the words are in the note.
+  view_->setHeatLegendVisible(heat, heat ? QString::fromUtf8(extendedFeaturePoints()[size_t(rig.correspondences[size_t(k)].feature)].mpeg4Id)
                                          : QString());
   if (live_) {
     view_->setVertexColours({});
