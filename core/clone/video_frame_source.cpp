@@ -6,6 +6,7 @@
 #include <cstdlib>
 #include <fstream>
 #include <string>
+#include <limits>
 #include <sstream>
 #include <thread>
 
@@ -45,13 +46,25 @@ VideoFileSource::VideoFileSource(const std::filesystem::path& path) : path_(path
   const double f = cap_.get(cv::CAP_PROP_FPS);
   if (f > 0 && f < 1000) fps_ = f;
   const double n = cap_.get(cv::CAP_PROP_FRAME_COUNT);
-  if (n > 0) count_ = int(n);
+  // A damaged header can claim billions of frames (4.2e9 converted to int was undefined
+  // behaviour, found by fuzz_video_avi/mp4): beyond int's range the count is unknown.
+  if (n > 0 && n < double(std::numeric_limits<int>::max())) count_ = int(n);
   countIsExact_ = containerCountsFrames(path);
 }
 
 std::optional<SourceFrame> VideoFileSource::next() {
   cv::Mat m;
-  if (!cap_.read(m) || m.empty()) {
+  bool read = false;
+  try {
+    read = cap_.read(m);
+  } catch (const cv::Exception& e) {
+    // OpenCV's FFmpeg backend wraps a damaged frame whose decoded size disagrees with the
+    // stream's in a cv::Mat and asserts (_step >= minstep; found by fuzz_video_avi/mp4/mkv):
+    // the file's problem, so the source's error, after every frame before it.
+    throw FrameSourceError("video " + path_.string() + ": frame " + std::to_string(next_) +
+                           " cannot be decoded, the file is damaged (" + e.err + ")");
+  }
+  if (!read || m.empty()) {
     // The container says how many frames there are. Ending well short of that is a cut or
     // damaged file, and a run on it must not look complete. Only where the count is the
     // container's own (containerCountsFrames); one frame of slack for writers that round.

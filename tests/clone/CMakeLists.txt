@@ -3,9 +3,10 @@
 fc_add_gtest(fc_clone_tests
   SOURCES one_euro_filter_test.cpp bounded_queue_test.cpp frame_sources_test.cpp retargeter_test.cpp
     face_analyser_test.cpp model_motion_transfer_test.cpp clone_pipeline_test.cpp source_failure_test.cpp soak_test.cpp atomic_write_test.cpp
-    population_pose_test.cpp clone_progress_test.cpp
+    population_pose_test.cpp clone_progress_test.cpp video_corpus_test.cpp
   LIBS fc_clone)
-target_compile_definitions(fc_clone_tests PRIVATE FC_PROGRESS_CORPUS_DIR="${PROJECT_SOURCE_DIR}/tests/fuzz/corpus/fuzz_clone_progress")
+target_compile_definitions(fc_clone_tests PRIVATE FC_PROGRESS_CORPUS_DIR="${PROJECT_SOURCE_DIR}/tests/fuzz/corpus/fuzz_clone_progress"
+  FC_VIDEO_CORPUS_DIR="${PROJECT_SOURCE_DIR}/tests/fuzz/corpus")
 
 if(TARGET fc_render)
   fc_add_gtest(fc_clone_render_tests
