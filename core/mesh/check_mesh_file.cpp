@@ -249,6 +249,11 @@ std::string offProblem(std::istream& in, Bytes fileBytes) {
     if (keyword.rfind(prefix, 0) == 0) keyword.erase(0, std::char_traits<char>::length(prefix));
   if (keyword != "OFF") return "does not start with an OFF keyword";
   const bool binary = binaryWord == "BINARY";
+  // OpenMesh skips exactly one character after the keyword before it looks for BINARY, so
+  // "OFF  BINARY" (two spaces) is text to it while this walk would check binary records
+  // (found by scripts/fuzz-campaign.sh, fuzz_mesh_off seed 31): both must read the same.
+  const std::size_t at = line.find(magic) + magic.size() + 1;
+  if (binary && line.compare(at, 6, "BINARY") != 0) return "BINARY must follow the OFF keyword after one space";
   long long nv = 0, nf = 0;
   if (binary) {
     long long ne = 0;

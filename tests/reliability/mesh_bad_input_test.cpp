@@ -130,6 +130,7 @@ TEST(MeshBadInput, HandWrittenTextCases) {
       {"garbage_in_vertex_line.off", "OFF\n3 1 0\n0 0 0 \xff\xff 55\n1 0 0\n0 1 0\n3 0 1 2\n", MeshErrorCode::ReadFailed},
       {"short_vertex_line.off", "OFF\n3 1 0\n0 0\n1 0 0\n0 1 0\n3 0 1 2\n", MeshErrorCode::ReadFailed},
       {"letters_in_face_line.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 x\n", MeshErrorCode::ReadFailed},
+      {"binary_after_two_spaces.off", "OFF  BINARY\n\x03\0\0\0\x01\0\0\0\0\0\0\0", MeshErrorCode::ReadFailed},
       {"numbers_after_face_corners.off", "OFF\n3 2 0\n0 0 0\n1 0 0\n0 1 0\n0 0 4294967299\n3 0 1 2\n", MeshErrorCode::ReadFailed},
       {"colour_on_plain_off_face.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2 255 0 0\n", MeshErrorCode::ReadFailed},
       {"comment_before_counts.off", "OFF\n# 3 1\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n", MeshErrorCode::ReadFailed},
