@@ -6,9 +6,11 @@
 // With FC_TRACK_REPORT_DIR=<dir>, the accuracy runs also write <dir>/head-pose-accuracy.md
 // (the table of docs/head-pose.md) and <dir>/head-pose-combined.png (estimated vs true angles).
 #include "core/detect/face_detector.h"
+#include "core/detect/feature_point_init.h"
 #include "core/mesh/builtin_avatars.h"
 #include "core/mesh/load_avatar_mesh.h"
 #include "core/track/cylinder_head_tracker.h"
+#include "core/track/face_relief.h"
 #include "core/track/feature_head_tracker.h"
 #include "core/track/initial_cylinder.h"
 #include "core/track/synthetic_evaluation.h"
@@ -52,7 +54,7 @@ std::unique_ptr<fc::HeadTracker> makeTracker(const std::string& method) {
 }
 
 // --- speed: pose alone (frames pre-rendered; a periodic motion so the loop wraps smoothly)
-void trackFps(benchmark::State& state, const std::string& method) {
+void trackFps(benchmark::State& state, const std::string& method, bool relief = false) {
   const Scene& s = scene();
   const fc::SyntheticCase c = fc::makeSyntheticCase("combined", s.face, s.cam, 60);
   std::vector<cv::Mat> frames;
@@ -60,6 +62,9 @@ void trackFps(benchmark::State& state, const std::string& method) {
   auto tracker = makeTracker(method);
   const auto faces = fc::makeFaceDetector()->detect(frames[0]);  // as `facecloner track` starts
   if (faces.empty()) tracker->initialise(frames[0], fc::faceBoxAt(s.face, c.truth[0], s.cam));
+  else if (relief)  // from the feature points, with the face's relief (face_relief.h)
+    tracker->initialise(frames[0], fc::initialCylinder(faces[0], fc::initFeaturePoints(frames[0], faces[0]).points, s.cam,
+                                                       kStartWidthMm, 0, fc::defaultFaceRelief()));
   else tracker->initialise(frames[0], fc::initialCylinder(faces[0], s.cam, kStartWidthMm));
   int k = 1, lost = 0;
   for (auto _ : state) {
@@ -74,7 +79,9 @@ void trackFps(benchmark::State& state, const std::string& method) {
 }
 void BM_Fps_Chm(benchmark::State& st) { trackFps(st, "chm"); }
 void BM_Fps_Features(benchmark::State& st) { trackFps(st, "features"); }
+void BM_Fps_ChmRelief(benchmark::State& st) { trackFps(st, "chm", true); }
 BENCHMARK(BM_Fps_Chm)->Unit(benchmark::kMillisecond)->MinTime(2.0);
+BENCHMARK(BM_Fps_ChmRelief)->Unit(benchmark::kMillisecond)->MinTime(2.0);
 BENCHMARK(BM_Fps_Features)->Unit(benchmark::kMillisecond)->MinTime(2.0);
 
 // --- the CHM's per-frame pyramid: only the face's region is converted and reduced.
@@ -90,6 +97,28 @@ void BM_TrackingPyramid(benchmark::State& state) {
   for (auto _ : state) benchmark::DoNotOptimize(fc::buildTrackingPyramid(frame, cam, 3, roi));
 }
 BENCHMARK(BM_TrackingPyramid)->Args({640, 1})->Args({640, 0})->Args({1280, 1})->Args({1280, 0})->Args({1920, 1})->Args({1920, 0})->Unit(benchmark::kMicrosecond);
+
+// --- the template's sampling (every frame's dynamic update): one ray per pixel of the face
+// box and level, into the bare cylinder (arg 0, a quadratic) or the face's relief (arg 1, a
+// march and a bisection per ray).
+void BM_SampleTemplate(benchmark::State& state) {
+  const Scene& s = scene();
+  const fc::SyntheticCase c = fc::makeSyntheticCase("combined", s.face, s.cam, 60);
+  const cv::Mat frame = fc::renderSyntheticFrame(c, 0, s.face, s.cam, s.background);
+  fc::CylinderFit fit =
+      fc::fitCylinderToFaceBox(fc::faceBoxAt(s.face, c.truth[0], s.cam), s.cam, kStartWidthMm, 0, fc::kSilhouetteBoxCylinderShare);
+  if (state.range(0)) fit.cylinder.relief = fc::defaultFaceRelief();
+  const fc::TrackingPyramid pyr =
+      fc::buildTrackingPyramid(frame, s.cam, 3, fc::projectedFaceRect(fit.cylinder, fit.pose, s.cam, 4));
+  size_t points = 0;
+  for (auto _ : state) {
+    const fc::CylinderTemplate t = fc::sampleCylinderTemplate(pyr, fit.cylinder, fit.pose);
+    points = t.levels[0].points.size();
+    benchmark::DoNotOptimize(t);
+  }
+  state.counters["level0_points"] = double(points);
+}
+BENCHMARK(BM_SampleTemplate)->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
 
 // --- accuracy
 std::map<std::string, fc::CaseRun>& runs() {

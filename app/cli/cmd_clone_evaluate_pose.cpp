@@ -9,6 +9,7 @@
 #include "core/synth/face_population.h"
 #include "core/synth/face_variation.h"
 #include "core/synth/raster_synthetic_renderer.h"
+#include "core/track/face_relief.h"
 #include "core/track/landmark_pose.h"
 #ifdef FC_HAVE_RENDER
 #include "ui/render/vtk_synthetic_renderer.h"
@@ -59,7 +60,10 @@ const char* kUsage =
     "  --check-every N         the check's cadence in frames\n"
     "  --landmark-pose-error   with --per-frame: also the landmark pose's own error on every frame\n"
     "  --write-landmark-model FILE  write the landmark pose model (core/track/landmark_pose.h):\n"
-    "                the mean of the selected faces, which must be the training split; no evaluation\n";
+    "                the mean of the selected faces, which must be the training split; no evaluation\n"
+    "  --no-face-relief        track with the bare cylinder instead of the mean face's relief on it\n"
+    "  --write-face-relief FILE  write the face relief (core/track/face_relief.h): the mean of the\n"
+    "                selected faces, which must be the training split; no evaluation\n";
 
 std::vector<std::string> splitList(const std::string& s) {
   std::vector<std::string> out;
@@ -98,8 +102,8 @@ std::unique_ptr<SyntheticRenderer> makeRenderer(const std::string& kind, const A
 int runEvaluatePose(const std::vector<std::string>& argv) {
   Args args(argv, {"--population", "--split", "--faces", "--renderers", "--sizes", "--motions", "--methods",
                    "--variations", "--frames", "--noise", "--face-width", "--csv", "--per-frame", "--max-disagreement", "--disagreement-slope", "--write-landmark-model",
-                   "--check-every"},
-            {"--no-landmark-check", "--landmark-pose-error"});
+                   "--write-face-relief", "--check-every"},
+            {"--no-landmark-check", "--landmark-pose-error", "--no-face-relief"});
   if (!args.positional().empty()) throw UsageError("unexpected argument '" + args.positional()[0] + "'");
   const std::filesystem::path dir = args.value("--population") ? std::filesystem::path(*args.value("--population"))
                                                                : defaultPopulationDir();
@@ -117,6 +121,15 @@ int runEvaluatePose(const std::vector<std::string>& argv) {
                 faces.end());
   }
   if (faces.empty()) throw UsageError("no faces selected");
+  if (const auto reliefFile = args.value("--write-face-relief")) {
+    // Like the landmark model, a parameter of the tracker: from training faces only.
+    if (args.valueOr("--split", "test") != "train") throw UsageError("--write-face-relief needs --split train");
+    std::vector<AvatarMesh> meshes;
+    for (const auto& f : faces) meshes.push_back(loadAvatarMesh(f.mesh));
+    writeMeanFace(*reliefFile, buildMeanFace(meshes));
+    std::printf("wrote the mean face of %zu training faces (the face relief) to %s\n", meshes.size(), reliefFile->c_str());
+    return kExitOk;
+  }
   if (const auto modelFile = args.value("--write-landmark-model")) {
     // The model is a parameter of the tracker: it may only come from training faces.
     if (args.valueOr("--split", "test") != "train") throw UsageError("--write-landmark-model needs --split train");
@@ -151,6 +164,7 @@ int runEvaluatePose(const std::vector<std::string>& argv) {
   opt.sensorNoiseGrey = args.number("--noise", 2);
   opt.faceWidthMm = args.number("--face-width", 150);
   opt.landmarkCheck = !args.has("--no-landmark-check");
+  opt.faceRelief = !args.has("--no-face-relief");
   opt.landmarkPoseError = args.has("--landmark-pose-error");
   opt.maxDisagreementDeg = args.number("--max-disagreement", -1);
   opt.disagreementPerTurnDeg = args.number("--disagreement-slope", -1);

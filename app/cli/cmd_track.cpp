@@ -6,6 +6,7 @@
 #include "core/detect/feature_point_init.h"
 #include "core/synth/poses_csv.h"
 #include "core/track/cylinder_head_tracker.h"
+#include "core/track/face_relief.h"
 #include "core/track/feature_head_tracker.h"
 #include "core/track/initial_cylinder.h"
 #include "core/track/landmark_check.h"
@@ -26,7 +27,7 @@ const char* kUsage =
     "usage: facecloner track <video|image-pattern> --out poses.csv [--method chm|features]\n"
     "                        [--focal PX] [--box x,y,w,h] [--face-width MM] [--truth poses.csv]\n"
     "                        [--scene scene.csv] [--detector blazeface|cascade|skin-pca]\n"
-    "                        [--no-landmark-check]\n\n"
+    "                        [--no-landmark-check] [--no-face-relief]\n\n"
     "Track the head through a video file or an image sequence (a printf pattern such as\n"
     "frames/frame_%05d.png) and write one row per frame:\n"
     "  frame,qw,qx,qy,qz,tx,ty,tz,yaw_deg,pitch_deg,roll_deg,status\n"
@@ -47,7 +48,10 @@ const char* kUsage =
     "                frames needed to recover after the occluder has left\n"
     "  --no-landmark-check  do not check the pose against the face's own landmarks (by default\n"
     "                every few frames the landmark network's pose must agree, or the frame is\n"
-    "                reported lost rather than tracked with a wrong pose: docs/head-pose.md)\n";
+    "                reported lost rather than tracked with a wrong pose: docs/head-pose.md)\n"
+    "  --no-face-relief  track with the bare cylinder (by default the mean face's relief is\n"
+    "                fitted onto it when the start comes from the face's feature points:\n"
+    "                docs/population.md)\n";
 
 cv::Rect parseBox(const std::string& s) {
   int x, y, w, h;
@@ -77,7 +81,7 @@ std::vector<bool> readOccludedFrames(const std::string& file, size_t frames) {
 
 int runTrack(const std::vector<std::string>& argv) {
   Args args(argv, {"--out", "-o", "--method", "--focal", "--box", "--face-width", "--truth", "--scene", "--detector"},
-            {"--no-landmark-check"});
+            {"--no-landmark-check", "--no-face-relief"});
   if (args.positional().size() != 1) throw UsageError("expected one video file or image pattern");
   const auto out = args.value("--out") ? args.value("--out") : args.value("-o");
   if (!out) throw UsageError("--out is required");
@@ -132,7 +136,8 @@ int runTrack(const std::vector<std::string>& argv) {
   } else if (detector) {
     const auto faces = detector->detect(frame);
     if (!faces.empty()) {
-      start = initialCylinder(faces[0], initFeaturePoints(frame, faces[0]).points, cam, faceWidth);
+      start = initialCylinder(faces[0], initFeaturePoints(frame, faces[0]).points, cam, faceWidth, 0,
+                              args.has("--no-face-relief") ? nullptr : defaultFaceRelief());
       if (!args.has("--no-landmark-check")) tracker->setLandmarkCheck(landmarkNetworkCheck(faces[0], cam));
     } else {
       std::cerr << "track: the detector found no face in the first frame\n";

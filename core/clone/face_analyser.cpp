@@ -5,6 +5,7 @@
 #include "core/detect/face_detector.h"
 #include "core/detect/feature_point_init.h"
 #include "core/features/feature_points.h"
+#include "core/track/face_relief.h"
 #include "core/track/initial_cylinder.h"
 
 #include <opencv2/imgproc.hpp>
@@ -115,7 +116,8 @@ bool FaceAnalyser::start(const SourceFrame& frame, Analysis& a) {
                                                      initialCylinder(*init->candidate,
                                                                      init->cylinderPoints.empty() ? init->points
                                                                                                   : init->cylinderPoints,
-                                                                     cam))
+                                                                     cam, 150, 0,
+                                                                     opt_.faceRelief ? defaultFaceRelief() : nullptr))
                               : tracker_->initialise(frame.image, init->box);
     neutralPose_ = r.pose;
     cylinder = tracker_->cylinder();

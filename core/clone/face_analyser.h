@@ -82,6 +82,10 @@ struct AnalyserOptions {
   // core/track/landmark_check.h): a wrong pose turns the status lost instead of driving the
   // avatar. Needs the detector's FaceCandidate from the initialiser.
   bool landmarkCheck = true;
+  // The head tracker's cylinder carries the mean face's relief (core/track/face_relief.h):
+  // a face-shaped surface instead of the bare cylinder. Without resources/track/face_relief.yml
+  // the bare cylinder, as with false.
+  bool faceRelief = true;
   // The landmark network's reading of every stabilised frame, fused with LK (issue 17:
   // landmark_fusion.h, stabilised_landmarks.h). Needs the network's model file; without it
   // LK alone, as with enabled = false.

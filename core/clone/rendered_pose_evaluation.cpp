@@ -59,6 +59,7 @@ PoseRunResult runRenderedPoseCase(const ScriptedScene& scene, const PoseRunOptio
       img += noise;
       img.convertTo(f.image, CV_8UC3);
     }
+    if (o.perturb) o.perturb(k, f.image);
     TrackResult r;
     if (k == 0) {
       const auto faces = detector->detect(f.image);
@@ -72,7 +73,8 @@ PoseRunResult runRenderedPoseCase(const ScriptedScene& scene, const PoseRunOptio
           if (o.checkEveryFrames > 0) check.everyFrames = o.checkEveryFrames;
           tracker->setLandmarkCheck(std::move(check));
         }
-        r = tracker->initialise(f.image, initialCylinder(faces[0], points, cam, o.faceWidthMm));
+        r = tracker->initialise(f.image, initialCylinder(faces[0], points, cam, o.faceWidthMm, 0,
+                                                              o.faceRelief ? defaultFaceRelief() : nullptr));
       } else {
         const cv::Rect box = cv::boundingRect(scene.renderer().head().silhouette(nullptr, f.pose, cam));
         r = tracker->initialise(f.image, fitCylinderToFaceBox(box, cam, o.faceWidthMm, 0, kSilhouetteBoxCylinderShare));

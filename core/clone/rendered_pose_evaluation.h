@@ -9,6 +9,7 @@
 #include "core/track/pose_accuracy.h"
 
 #include <cstdint>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -20,6 +21,7 @@ struct PoseRunOptions {
   double sensorNoiseGrey = 0;   // Gaussian noise σ (grey levels) added to each frame, as a camera would
   double silentErrorDeg = 10;   // a frame reported tracked with more error than this is a silent failure
   double heavyOcclusion = 0.7;  // occluded fraction at which the tracker should say `lost`
+  bool faceRelief = true;       // the cylinder carries the mean face's relief (face_relief.h)
   bool landmarkCheck = true;    // the tracker checks its pose against the landmark network (landmark_check.h)
   double maxDisagreementDeg = -1;  // > 0: overrides LandmarkCheck::maxDisagreementDeg
   double disagreementPerTurnDeg = -1;  // ≥ 0: overrides LandmarkCheck::disagreementPerTurnDeg
@@ -27,6 +29,10 @@ struct PoseRunOptions {
   // Also measure the landmark pose alone on every frame (as the check does, around the
   // tracker's pose) and record its own error: to judge the check's measurement itself.
   bool landmarkPoseError = false;
+  // Called on each rendered frame before it is tracked (the population soak's lighting jumps
+  // and black frames); the truth is unchanged, so a frame it ruins and the tracker still
+  // reports tracked with a wrong pose counts as a silent failure.
+  std::function<void(int frame, cv::Mat& bgr)> perturb;
 };
 
 struct PoseRunResult {

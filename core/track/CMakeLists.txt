@@ -3,6 +3,7 @@
 # used by the tests and the benchmark.
 fc_core_module(track
   cylinder_model.cpp
+  face_relief.cpp
   motion_jacobian.cpp
   tracking_pyramid.cpp
   cylinder_template.cpp

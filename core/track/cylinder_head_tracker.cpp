@@ -34,6 +34,18 @@ TrackResult CylinderHeadTracker::initialise(const cv::Mat& frame, const Cylinder
     throw std::invalid_argument("CHM: empty frame or a cylinder not in front of the camera");
   cylinder_ = fit.cylinder;
   pose_ = fit.pose;
+  // The face's relief is the mean face looking at the camera; the first frame's face need
+  // not (a camera above the screen sees every face pitched). The landmark pose measures how
+  // it is turned, and the relief is turned with it; the tracker's frame stays the first
+  // frame's (R = I), so every pose is still relative to it.
+  std::optional<LandmarkMeasurement> firstMeasured;
+  if (check_.measurePose) firstMeasured = check_.measurePose(frame, check_.start);
+  if (opt_.orientRelief && cylinder_.relief && cylinder_.relief->face && firstMeasured && firstMeasured->pose &&
+      rotationErrorDeg(*firstMeasured->pose, HeadPose{}) <= opt_.maxReliefTurnDeg)
+    cylinder_.relief = std::make_shared<const FaceRelief>(orientedRelief(
+        cylinder_.relief->face,
+        firstMeasured->pose->R() * HeadPose::fromEuler(opt_.reliefMeasurementBias).R().transpose(),
+        cylinder_.halfHeight / cylinder_.radius));
   const TrackingPyramid pyr =
       buildTrackingPyramid(frame, camera_, opt_.pyramidLevels, projectedFaceRect(cylinder_, pose_, camera_, 4));
   keyFrames_ = {sampleCylinderTemplate(pyr, cylinder_, pose_, opt_.templ)};
@@ -42,7 +54,9 @@ TrackResult CylinderHeadTracker::initialise(const cv::Mat& frame, const Cylinder
   lost_ = false;
   initialised_ = true;
   updates_ = rollbacks_ = 0;
-  checkState_ = check_.measurePose ? startLandmarkCheck(check_, frame, cylinder_, pose_, camera_) : LandmarkCheckState{};
+  lostFrames_ = noFaceChecks_ = 0;
+  checkState_ =
+      check_.measurePose ? startLandmarkCheck(check_, frame, cylinder_, pose_, camera_, firstMeasured) : LandmarkCheckState{};
   sinceCheck_ = 0;
   verifiedPose_ = pose_;
   verifiedTemplate_ = current_;
@@ -117,8 +131,13 @@ TrackResult CylinderHeadTracker::track(const cv::Mat& frame, const cv::Mat& grey
     out.landmarkDisagreement = v.disagreementDeg;
     out.landmarkAngle = v.measuredAngleDeg;
     // Wrong: the face's own points give another rotation, or a frame that matched badly has
-    // no face where the pose puts it (hidden by a hand: lost, not tracked).
-    if (v.checked && ((!v.faceFound && out.occluded) || v.wrong(check_))) {
+    // no face where the pose puts it (hidden by a hand: lost, not tracked), or no face is
+    // there check after check while the pose says it faces the camera.
+    noFaceChecks_ = v.checked && !v.faceFound ? noFaceChecks_ + 1 : 0;
+    const bool noFace = v.checked && !v.faceFound &&
+                        (out.occluded || (noFaceChecks_ >= check_.noFaceChecks &&
+                                          rotationErrorDeg(pose_, checkState_.firstTracked) < check_.noFaceTurnDeg));
+    if (noFace || (v.checked && v.wrong(check_))) {
       // The pose no longer explains the image: back to the last confirmed state, and lost
       // (recovery registers the key frames again and is checked too).
       lost_ = true;
@@ -184,6 +203,8 @@ TrackResult CylinderHeadTracker::tryRecover(const cv::Mat& frame, const cv::Mat&
     }
   }
   TrackResult out;
+  ++lostFrames_;
+  if (rotationErrorDeg(best.pose, pose_) > opt_.recoverMaxJumpDeg + opt_.maxTurnPerFrameDeg * lostFrames_) best.quality = 0;
   out.quality = best.quality;
   if (best.quality >= opt_.recoverAbove && checking()) {
     // A template can match a wrong pose well (a face-like hand, a turned face): recover
@@ -199,6 +220,8 @@ TrackResult CylinderHeadTracker::tryRecover(const cv::Mat& frame, const cv::Mat&
     return out;
   }
   lost_ = false;
+  lostFrames_ = 0;
+  noFaceChecks_ = 0;
   pose_ = best.pose;
   adoptTemplate(pyr, pose_);
   verifiedPose_ = pose_;

@@ -54,6 +54,25 @@ struct ChmOptions {
   double keyFrameSpacingDeg = 10;
   int maxKeyFrames = 16;
   int searchMarginPx = 40;          // level-0 pixels the head may move between frames
+  // A recovery may only land this near the last good rotation: recoverMaxJumpDeg plus
+  // maxTurnPerFrameDeg per frame the face was lost (issue 16). A head does not turn 60° in
+  // two frames, but a template can match a hand turned that far: on the training faces'
+  // occluder70 case a recovery under the half-raised hand jumped 67° and then reported
+  // `tracked` for 40 frames. 10°/frame is 300°/s at 30 fps, twice the fastest shake measured.
+  // Turn the relief to the first frame's face rotation as the landmark pose measures it
+  // (bias-corrected below), up to maxReliefTurnDeg. Off by default: measured on the training
+  // faces (yaw / pitch, 6 faces, raster) it made the pose worse, 0.89 / 0.79° → 1.59 / 1.51°:
+  // the measurement scatters ±3° from face to face, more than the faces' own tilt from the
+  // mean. A face that starts tilted from the mean face's frontal (the astronaut is pitched
+  // ≈ 6° from it) therefore tracks with a mis-tilted relief (docs/population.md).
+  bool orientRelief = false;
+  double maxReliefTurnDeg = 30;
+  // What the landmark pose reads on a frontal face: the network's points sit a little off the
+  // mean model's vertices, and PnP turns that into a rotation. The mean over the 16 training
+  // faces rendered frontally (raster, 640×480): yaw −2.0°, pitch 10.4°, roll −0.2°.
+  EulerDeg reliefMeasurementBias{-2.0, 10.4, -0.2};
+  double recoverMaxJumpDeg = 20;
+  double maxTurnPerFrameDeg = 10;
 };
 
 class CylinderHeadTracker : public HeadTracker {
@@ -98,6 +117,8 @@ class CylinderHeadTracker : public HeadTracker {
   LandmarkCheck check_;
   LandmarkCheckState checkState_;
   int sinceCheck_ = 0;
+  int lostFrames_ = 0;                          // frames since the face was lost
+  int noFaceChecks_ = 0;                        // checks in a row that found no face
   HeadPose verifiedPose_;                       // the last pose the check confirmed
   CylinderTemplate verifiedTemplate_;           // and the template at that time
 };

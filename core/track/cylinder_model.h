@@ -6,10 +6,12 @@
 // theta = 0 is the face's vertical midline and positive theta is toward the image's right.
 
 #include "core/pose/head_pose.h"
+#include "core/track/face_relief.h"
 
 #include <Eigen/Core>
 #include <opencv2/core.hpp>
 
+#include <memory>
 #include <optional>
 
 namespace fc {
@@ -22,6 +24,10 @@ struct CylinderModel {
   // radius·sqrt(1 − y²/b²)). A vertical cylinder has no depth change from brow to chin, so
   // pitch and vertical translation look nearly alike to it; measured in docs/head-pose.md.
   double verticalSemiAxis = 0;
+  // Set: the face's relief on the cylinder (face_relief.h), ρ(θ, y) = radius · (1 + h(θ, y /
+  // halfHeight)); the surface is then the mean face fitted onto the cylinder, and
+  // verticalSemiAxis is ignored. Shared, immutable: a model is copied freely.
+  std::shared_ptr<const FaceRelief> relief;
 
   Eigen::Vector3d surfacePoint(double theta, double y) const;  // |y| < verticalSemiAxis if set
   // Outward unit normal at a head-frame surface point.
@@ -41,8 +47,16 @@ struct CylinderModel {
     Eigen::Vector3d centre;  // the camera centre in the head frame
   };
   static HeadFrameCamera headFrameCamera(const HeadPose& pose);
-  std::optional<Eigen::Vector3d> rayHit(const HeadFrameCamera& hc, const PinholeCamera& cam, double u, double v) const;
+  // hint (relief only; ignored by the quadrics): in, the ray parameter where a neighbouring
+  // pixel's ray hit (NaN: none); out, this ray's (NaN on a miss). Rays cast row by row
+  // start their search there.
+  std::optional<Eigen::Vector3d> rayHit(const HeadFrameCamera& hc, const PinholeCamera& cam, double u, double v,
+                                        double* hint = nullptr) const;
   double facing(const HeadFrameCamera& hc, const Eigen::Vector3d& headPoint) const;
+
+ private:
+  // rayHit on the relief: o, d the ray's origin and direction in the head frame.
+  std::optional<Eigen::Vector3d> reliefHit(const Eigen::Vector3d& o, const Eigen::Vector3d& d, double* hint) const;
 };
 
 struct CylinderFit {

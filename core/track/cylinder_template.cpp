@@ -2,8 +2,16 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
+#include <optional>
 
 namespace fc {
+namespace {
+// (θ/θmax)² + (y/ymax)² of a pixel's bare-cylinder hit beyond which its relief hit is
+// outside the oval: 1.3² (the relief's hit is deeper than the cylinder's over most of the
+// face, which moves θ outward, by less than 30 % of the oval's reach).
+constexpr double kBareOvalMargin = 1.69;
+}  // namespace
 
 cv::Rect projectedFaceRect(const CylinderModel& cyl, const HeadPose& pose, const PinholeCamera& cam,
                            int margin) {
@@ -34,6 +42,12 @@ CylinderTemplate sampleCylinderTemplate(const TrackingPyramid& pyr, const Cylind
   tpl.levels.resize(pyr.levels.size());
   const double thetaMax = opt.thetaMaxDeg * M_PI / 180;
   const CylinderModel::HeadFrameCamera hc = CylinderModel::headFrameCamera(pose);
+  std::optional<CylinderModel> bare;
+  if (cyl.relief) {
+    bare = cyl;
+    bare->relief.reset();
+    bare->verticalSemiAxis = 0;
+  }
   for (size_t l = 0; l < pyr.levels.size(); ++l) {
     const PyramidLevel& lv = pyr.levels[l];
     // Inside the frame's level by a pixel (as ever) and inside what the pyramid holds of it.
@@ -49,8 +63,18 @@ CylinderTemplate sampleCylinderTemplate(const TrackingPyramid& pyr, const Cylind
     tl.intensity.reserve(size_t(opt.maxPointsPerLevel));
     for (int v = box.y; v < box.y + box.height; v += stride) {
       const float* row = lv.gray.ptr<float>(v - lv.origin.y);
+      double hint = std::numeric_limits<double>::quiet_NaN();  // the last hit along the row (relief)
       for (int u = box.x; u < box.x + box.width; u += stride) {
-        const auto hit = cyl.rayHit(hc, lv.camera, u, v);
+        if (bare) {
+          // The relief's hits are costlier than the quadric's: pixels whose bare-cylinder
+          // hit is well outside the oval are skipped first (the relief moves a hit's θ by
+          // less than this margin inside the oval's reach).
+          const auto c = bare->rayHit(hc, lv.camera, u, v);
+          if (!c) continue;
+          const double a = std::atan2(c->x(), -c->z()) / thetaMax, b = c->y() / (opt.heightFraction * cyl.halfHeight);
+          if (a * a + b * b > kBareOvalMargin) continue;
+        }
+        const auto hit = cyl.rayHit(hc, lv.camera, u, v, &hint);
         if (!hit) continue;
         const double theta = std::atan2(hit->x(), -hit->z());
         const double a = theta / thetaMax, b = hit->y() / (opt.heightFraction * cyl.halfHeight);

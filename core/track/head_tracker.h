@@ -69,6 +69,13 @@ struct LandmarkCheck {
   // frames within 5° of the truth, every frame under a ≥ 70 % occluder caught.
   double maxDisagreementDeg = 14;
   double disagreementPerTurnDeg = 1.0;
+  // No face where the pose puts it, on this many checks in a row, while the pose is turned
+  // less than noFaceTurnDeg from the first frame (where the detector finds a visible face):
+  // the pose is not on a face, lost (a frame judged occluded: at once). A template can follow
+  // a skin-coloured hand that slides over the face with good match quality (training faces'
+  // occluder70: 5 of 16 slid 10–25° with the hand, reported tracked for 30+ frames).
+  int noFaceChecks = 2;
+  double noFaceTurnDeg = 40;
   bool judgesWrong(double disagreementDeg, double measuredTurnDeg, double trackedTurnDeg) const {
     return disagreementDeg > maxDisagreementDeg + disagreementPerTurnDeg * std::min(measuredTurnDeg, trackedTurnDeg);
   }

@@ -64,9 +64,12 @@ CylinderFit initialCylinder(const FaceCandidate& face, const PinholeCamera& cam,
 }
 
 CylinderFit initialCylinder(const FaceCandidate& face, const std::vector<cv::Point2f>& featurePoints,
-                            const PinholeCamera& cam, double faceWidthMm, double verticalCurvature) {
+                            const PinholeCamera& cam, double faceWidthMm, double verticalCurvature,
+                            std::shared_ptr<const FaceRelief> relief) {
   const auto span = cylinderSpanFromFeaturePoints(featurePoints);
-  return fitCylinderToFaceBox(span ? *span : cylinderSpanFromFace(face), cam, faceWidthMm, verticalCurvature, 1.0);
+  CylinderFit fit = fitCylinderToFaceBox(span ? *span : cylinderSpanFromFace(face), cam, faceWidthMm, verticalCurvature, 1.0);
+  if (span && relief && !relief->empty()) fit.cylinder.relief = std::move(relief);
+  return fit;
 }
 
 }  // namespace fc

@@ -42,8 +42,11 @@ CylinderFit initialCylinder(const FaceCandidate& face, const PinholeCamera& cam,
                             double verticalCurvature = 0);
 // The same from the face's feature points when cylinderSpanFromFeaturePoints accepts them,
 // else from `face` as above. What the cloning pipeline and `facecloner track` start from.
+// relief: when given and the span comes from the feature points (the frame the relief is
+// expressed in, face_relief.h), the face's relief is fitted onto the cylinder.
 CylinderFit initialCylinder(const FaceCandidate& face, const std::vector<cv::Point2f>& featurePoints,
-                            const PinholeCamera& cam, double faceWidthMm = 150, double verticalCurvature = 0);
+                            const PinholeCamera& cam, double faceWidthMm = 150, double verticalCurvature = 0,
+                            std::shared_ptr<const FaceRelief> relief = nullptr);
 
 // The keypoint proportions, measured on the VTK-rendered astronaut (640×480, frame 0) as the
 // cascade box's cylinder expressed in BlazeFace's points: cylinder width 156 px over an eye

@@ -52,7 +52,8 @@ LandmarkCheck landmarkNetworkCheck(const FaceCandidate& face, const PinholeCamer
 }
 
 LandmarkCheckState startLandmarkCheck(const LandmarkCheck& check, const cv::Mat& firstFrame,
-                                      const CylinderModel& surface, const HeadPose& firstPose, const PinholeCamera& cam) {
+                                      const CylinderModel& surface, const HeadPose& firstPose, const PinholeCamera& cam,
+                                      const std::optional<LandmarkMeasurement>& firstMeasured) {
   LandmarkCheckState s;
   s.firstTracked = firstPose;
   if (!check.measurePose) return s;
@@ -66,7 +67,7 @@ LandmarkCheckState startLandmarkCheck(const LandmarkCheck& check, const cv::Mat&
         s.anchorPixels.push_back(p);
       }
     }
-  s.firstMeasured = check.measurePose(firstFrame, check.start).pose;
+  s.firstMeasured = firstMeasured ? firstMeasured->pose : check.measurePose(firstFrame, check.start).pose;
   return s;
 }
 

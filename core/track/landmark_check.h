@@ -29,8 +29,11 @@ struct LandmarkCheckState {
   std::vector<cv::Point2f> anchorPixels; // ... and where they were on the first frame
   bool active() const { return firstMeasured.has_value() && anchors.size() >= 3; }
 };
+// firstMeasured: the check's measurement of the first frame when the caller already has it
+// (nullopt: measured here).
 LandmarkCheckState startLandmarkCheck(const LandmarkCheck& check, const cv::Mat& firstFrame,
-                                      const CylinderModel& surface, const HeadPose& firstPose, const PinholeCamera& cam);
+                                      const CylinderModel& surface, const HeadPose& firstPose, const PinholeCamera& cam,
+                                      const std::optional<LandmarkMeasurement>& firstMeasured = std::nullopt);
 
 // The first frame's face moved to where `pose` puts it: the similarity (Umeyama) that takes
 // the anchors' first pixels to their projections at `pose`, applied to its box and keypoints.

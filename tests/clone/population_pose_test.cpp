@@ -8,6 +8,7 @@
 #include "core/mesh/load_avatar_mesh.h"
 #include "core/synth/face_population.h"
 #include "core/synth/raster_synthetic_renderer.h"
+#include "core/track/face_relief.h"
 #include "core/track/landmark_pose.h"
 
 #include <gtest/gtest.h>
@@ -53,6 +54,23 @@ TEST(PopulationPose, TheLandmarkPoseModelIsTheMeanOfTheTrainingFacesOnly) {
   EXPECT_LT(at(31).z() + 25, at(46).z());
 }
 
+TEST(PopulationPose, TheFaceReliefIsTheMeanOfTheTrainingFacesOnly) {
+  const auto train = split("train");
+  ASSERT_FALSE(train.empty());
+  std::vector<AvatarMesh> meshes;
+  for (const auto& f : train) meshes.push_back(loadAvatarMesh(f.mesh));
+  const MeanFace built = buildMeanFace(meshes);
+  const auto shipped = defaultFaceRelief();
+  ASSERT_TRUE(shipped && shipped->face) << "resources/track/face_relief.yml is missing";
+  EXPECT_EQ(shipped->face->faces, int(train.size()));
+  ASSERT_EQ(shipped->face->vertices.size(), built.vertices.size());
+  ASSERT_EQ(shipped->face->triangles, built.triangles);
+  double worst = 0;
+  for (size_t i = 0; i < built.vertices.size(); ++i)
+    worst = std::max(worst, (shipped->face->vertices[i] - built.vertices[i]).norm());
+  EXPECT_LT(worst, 1e-9);
+}
+
 TEST(PopulationPose, TheLandmarkPoseReadsATestFacesTurnFromItsOwnPoints) {
   const AvatarMesh mesh = loadAvatarMesh(testFace("hopper").mesh);
   RasterSyntheticRenderer renderer(mesh);
@@ -88,7 +106,8 @@ TEST(PopulationPose, TheLandmarkPoseReadsATestFacesTurnFromItsOwnPoints) {
 
 // One scripted case on a test face at 320×240 through the software renderer, as
 // `facecloner evaluate-pose` runs it.
-PoseRunResult runCase(const std::string& face, const std::string& motion, int frames, bool check = true) {
+PoseRunResult runCase(const std::string& face, const std::string& motion, int frames, bool check = true,
+                      bool relief = true) {
   const AvatarMesh mesh = loadAvatarMesh(testFace(face).mesh);
   RasterSyntheticRenderer renderer(mesh);
   SceneOptions scene;
@@ -97,8 +116,9 @@ PoseRunResult runCase(const std::string& face, const std::string& motion, int fr
   PoseRunOptions o;
   o.sensorNoiseGrey = 2;
   o.landmarkCheck = check;
+  o.faceRelief = relief;
   const PoseRunResult r = runRenderedPoseCase(scripted, o);
-  std::cout << face << " " << motion << (check ? "" : " (no check)") << ": mean " << r.stats.meanRotation << "°, max "
+  std::cout << face << " " << motion << (check ? "" : " (no check)") << (relief ? "" : " (bare cylinder)") << ": mean " << r.stats.meanRotation << "°, max "
             << r.stats.maxRotation << "°, lost " << r.stats.lostFrames << ", tracked > 10°: " << r.silentFailures
             << ", lost while ≥ 70 % hidden " << r.heavyOccludedLost << "/" << r.heavyOccludedFrames << ", to recover "
             << r.framesToRecover << "\n";
@@ -121,6 +141,16 @@ TEST(PopulationPose, AtSixtyDegreesOfYawATestFaceIsNeverReportedTrackedWhileWron
   const PoseRunResult r = runCase(kYaw60Face, "yaw60", 90);
   EXPECT_EQ(r.silentFailures, 0);
   EXPECT_LT(r.stats.meanRotation, kYaw60MeanBoundDeg);
+}
+
+TEST(PopulationPose, TheFaceReliefReadsATestFacesTurnsBetterThanTheBareCylinder) {
+  // Measured at 320×240: hopper yaw 1.3° (bare cylinder 2.0°). Bound: the goal's 1.5° plus
+  // the small image's margin.
+  const PoseRunResult relief = runCase("voc002470_front", "yaw", 60);
+  const PoseRunResult bare = runCase("voc002470_front", "yaw", 60, true, false);
+  EXPECT_LT(relief.stats.meanRotation, bare.stats.meanRotation);
+  EXPECT_LT(relief.stats.meanRotation, 2.0);
+  EXPECT_EQ(relief.silentFailures, 0);
 }
 
 }  // namespace

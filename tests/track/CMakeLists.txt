@@ -6,6 +6,7 @@ fc_add_gtest(fc_track_tests
     chm_tracker_test.cpp
     pose_accuracy_test.cpp
     initial_cylinder_test.cpp
+    face_relief_test.cpp
   LIBS fc_track)
 
 # The command line end to end (runs the built facecloner).
