@@ -121,6 +121,11 @@ bool FaceAnalyser::start(const SourceFrame& frame, Analysis& a) {
                               : tracker_->initialise(frame.image, init->box);
     neutralPose_ = r.pose;
     cylinder = tracker_->cylinder();
+    // The pose comes from the tracker's face relief, the stabilised face stays on the bare
+    // cylinder: mapped onto the relief, the expression reading on a test face fell (field
+    // expressions, voc001009_woman: gain 0.87 → 0.56, jaw open 0.91 → 0.32), while the
+    // relief's pose with the cylinder's stabilisation keeps it (population_expression_test).
+    cylinder.relief.reset();
   }
   std::vector<cv::Point2f> pts = init->points;
   pts.resize(extendedFeaturePoints().size(), kAbsent);
