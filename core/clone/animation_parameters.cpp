@@ -18,14 +18,17 @@ double faceInterOcularMm(const StabilisedFace& face, const std::vector<cv::Point
 }
 
 FeatureTable expressionDisplacements(const StabilisedFace& face, const std::vector<cv::Point2f>& neutral,
-                                     const std::vector<TrackedPoint>& current, double iodMm) {
+                                     const std::vector<TrackedPoint>& current, double iodMm,
+                                     std::vector<bool>* measured) {
   FeatureTable dv = zeroFeatureTable();
+  if (measured) measured->assign(size_t(dv.rows()), false);
   for (size_t f = 0; f < neutral.size() && f < current.size() && int(f) < dv.rows(); ++f) {
     if (!std::isfinite(neutral[f].x)) continue;
     const auto vf = face.headPoint(neutral[f]);             // v_f = (T0·R0)⁻¹·v_0
     const auto vp = face.headPoint(current[f].position);    // (T·R)⁻¹·v_p
     if (!vf || !vp) continue;
     dv.row(int(f)) = ((*vp - *vf) / iodMm).transpose();
+    if (measured) (*measured)[f] = true;
   }
   return dv;
 }

@@ -26,9 +26,12 @@ struct ExpressionParameters {
 };
 
 // eq. 16 on the stabilised frame. neutral/current: stabilised positions per extended
-// feature (NaN = absent); interOcularMm: the face's IOD in head millimetres.
+// feature (NaN = absent); interOcularMm: the face's IOD in head millimetres. measured
+// (optional): per feature, whether its row was measured (both positions found a head point);
+// the others are left at zero.
 FeatureTable expressionDisplacements(const StabilisedFace& face, const std::vector<cv::Point2f>& neutral,
-                                     const std::vector<TrackedPoint>& current, double interOcularMm);
+                                     const std::vector<TrackedPoint>& current, double interOcularMm,
+                                     std::vector<bool>* measured = nullptr);
 
 // Head-frame distance between the outer eye corners at neutral (throws std::invalid_argument
 // if either is absent or off the surface).

@@ -227,19 +227,23 @@ Analysis FaceAnalyser::analyse(const SourceFrame& frame, bool smoothing, const O
   a.featuresMs = msSince(t0);
 
   t0 = std::chrono::steady_clock::now();
-  a.dvRaw = expressionDisplacements(*face_, neutralStab_, tracked, iodMm_);
+  std::vector<bool> measured;
+  a.dvRaw = expressionDisplacements(*face_, neutralStab_, tracked, iodMm_, &measured);
   if (opt_.removeResidualMotion) {
     Eigen::RowVector3d residual = Eigen::RowVector3d::Zero();
     int n = 0;
     for (int f = kRightEyeOuter; f <= kLeftEyeOuter; ++f)  // 3.12, 3.8, 3.11, 3.7
-      if (size_t(f) < tracked.size() && std::isfinite(neutralStab_[size_t(f)].x) && tracked[size_t(f)].confidence >= 0.25f) {
+      if (size_t(f) < tracked.size() && measured[size_t(f)] && tracked[size_t(f)].confidence >= 0.25f) {
         residual += a.dvRaw.row(f);
         ++n;
       }
     if (n >= 2) {
       residual /= n;
-      for (size_t f = 0; f < neutralStab_.size(); ++f)
-        if (std::isfinite(neutralStab_[f].x)) a.dvRaw.row(int(f)) -= residual;
+      // Only from the rows that were measured: an unmeasured row is zero, not a displacement,
+      // and subtracting the residual from it made every unmeasured point read −residual
+      // (both outer brows one number on the kphotoalbum clip, issue 20 item 10).
+      for (size_t f = 0; f < measured.size(); ++f)
+        if (measured[f]) a.dvRaw.row(int(f)) -= residual;
     }
   }
   FeatureTable dv = calibration_.apply(a.dvRaw);

@@ -82,10 +82,14 @@ struct AnalyserOptions {
   // core/track/landmark_check.h): a wrong pose turns the status lost instead of driving the
   // avatar. Needs the detector's FaceCandidate from the initialiser.
   bool landmarkCheck = true;
-  // The head tracker's cylinder carries the mean face's relief (core/track/face_relief.h):
-  // a face-shaped surface instead of the bare cylinder. Without resources/track/face_relief.yml
-  // the bare cylinder, as with false.
-  bool faceRelief = true;
+  // The head tracker's cylinder carries the mean face's relief (core/track/face_relief.h),
+  // as `facecloner track` does. Off here for now: the stabilised face and the face prior's
+  // motion transfer (transferTrackerMotion) were built for the bare cylinder's pose. With the
+  // relief and the stabilised face mapped onto it, a test face's expressions read at gain 0.56
+  // instead of 0.87 (population_expression_test); with the relief's pose and the stabilised face
+  // on the bare cylinder, the astronaut's yaw ±30° cross-talk rose from < 1.5 % to 2.6 % IOD
+  // (clone_accuracy_test). Making the motion transfer follow the relief is the next step.
+  bool faceRelief = false;
   // The landmark network's reading of every stabilised frame, fused with LK (issue 17:
   // landmark_fusion.h, stabilised_landmarks.h). Needs the network's model file; without it
   // LK alone, as with enabled = false.

@@ -88,10 +88,10 @@ TEST(CloneAccuracy, ChmTrackerUnderPureYawKeepsCrossTalkUnderTwoPercent) {
   o.poseFromTruth = false;
   const EvaluationResult e = evaluateCloning(r.renderer, r.rig, caseNamed("rotation_yaw30"), o);
   EXPECT_EQ(e.lostFrames, 0);
-  // 0.9° with the bare cylinder, which was calibrated on this face; 2.3° with the population's
-  // mean face relief (face_relief.h), which halves the error on the population's test faces
-  // (docs/population.md) but sits ≈ 6° of pitch off this face's own frontal.
-  EXPECT_LT(e.meanPoseErrorDeg, 2.8);
+  // The cloning pipeline tracks with the bare cylinder (AnalyserOptions::faceRelief): 0.9°. The
+  // population's mean face relief (face_relief.h) gives 2.3° here, a face ≈ 6° of pitch off the
+  // mean face's frontal (docs/population.md).
+  EXPECT_LT(e.meanPoseErrorDeg, 1.0);
   EXPECT_LT(e.meanCrossTalkPct, 1.5);      // the goal is 2
   EXPECT_LT(e.p95CrossTalkPct, 5.0);
   ASSERT_EQ(int(e.perFrame.size()), e.measuredFrames);

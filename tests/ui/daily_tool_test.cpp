@@ -231,12 +231,10 @@ class DailyToolTest : public QObject {
     live()->panel()->setSourceChoice(LiveSourceChoice{});
   }
 
-  // 10. Outer brows in a take recorded from the kphotoalbum clip (as in the issue). Still
-  // identical: on this clip only 4.6/4.5 are (the inner brows differ in every frame). The code
-  // path that makes two rows equal: FaceAnalyser's residual-motion removal subtracts the eye
-  // corners' mean from every row, also from rows expressionDisplacements() left at zero because
-  // face.headPoint() found no head point for them, so both outer brows read -residual. Left to
-  // the expression work (core/clone); expected to fail until then.
+  // 10. Outer brows in a take recorded from the kphotoalbum clip (as in the issue): they were
+  // one number because FaceAnalyser's residual-motion removal subtracted the eye corners' mean
+  // from every row, also from rows expressionDisplacements() left at zero (face.headPoint()
+  // found no head point for them), so both read −residual. Now only measured rows are corrected.
   void takeOfTheKphotoalbumClipKeepsTheOuterBrowsApart() {
     const QString movie = QStringLiteral(FC_TEST_DATA_DIR "/external/kphotoalbum/movie.avi");
     if (!QFile::exists(movie)) QSKIP("tests/data/external/kphotoalbum/movie.avi missing (scripts/fetch-test-data.sh)");
@@ -268,10 +266,10 @@ class DailyToolTest : public QObject {
       innerSame += !(f.dv.row(ia).isZero() && f.dv.row(ib).isZero()) && (f.dv.row(ia) - f.dv.row(ib)).cwiseAbs().maxCoeff() < 1e-9;
     qInfo("movie.avi take: %zu frames, %d with brow motion, %d with 4.6 == 4.5, %d with 4.2 == 4.1 (dv)", take.frames.size(),
           nonZero, same, innerSame);
-    QVERIFY(nonZero > 0);
+    // Unmeasured on this clip (the stabilised face has no head point for them), the outer brows
+    // now read zero; what must never happen is one shared non-zero number.
     QVERIFY(innerSame == 0);
-    QEXPECT_FAIL("", "outer brows unmeasured on movie.avi, both get the residual (issue 20 item 10)", Continue);
-    QVERIFY2(same < nonZero, "the two outer brows are not one number");
+    QVERIFY2(same == 0, "the two outer brows are not one number");
   }
 
   // 2. F5 / F6 / F7 as typed, one Redo with two keys, and the Help list.
