@@ -6,6 +6,8 @@
 #include "core/export/vmc_stream.h"
 
 #include <gtest/gtest.h>
+
+#include <cstring>
 #include <lo/lo.h>
 
 #include <chrono>
@@ -28,17 +30,27 @@ struct Received {
   std::map<std::string, float> blends;       // the last value per name
 };
 
+// liblo hands out pointers into the OSC packet, 4-byte aligned, while lo_arg (a union with
+// 64-bit members) asks for 8: read the arguments by address, never through lo_arg's members
+// (UBSan: misaligned member access).
+const char* stringArg(lo_arg* a) { return reinterpret_cast<const char*>(a); }
+float floatArg(lo_arg* a) {
+  float f;
+  std::memcpy(&f, a, sizeof f);
+  return f;
+}
+
 int onMessage(const char* path, const char* types, lo_arg** argv, int argc, lo_message, void* user) {
   auto* r = static_cast<Received*>(user);
   std::lock_guard<std::mutex> l(r->m);
   r->paths.push_back(path);
   const std::string p = path;
-  if (p == "/VMC/Ext/Bone/Pos" && argc == 8 && types[0] == 's' && std::string(&argv[0]->s) == "Head") {
+  if (p == "/VMC/Ext/Bone/Pos" && argc == 8 && types[0] == 's' && std::string(stringArg(argv[0])) == "Head") {
     std::vector<float> v;
-    for (int i = 1; i < 8; ++i) v.push_back(argv[i]->f);
+    for (int i = 1; i < 8; ++i) v.push_back(floatArg(argv[i]));
     r->headPose.push_back(v);
   }
-  if (p == "/VMC/Ext/Blend/Val" && argc == 2 && types[0] == 's' && types[1] == 'f') r->blends[&argv[0]->s] = argv[1]->f;
+  if (p == "/VMC/Ext/Blend/Val" && argc == 2 && types[0] == 's' && types[1] == 'f') r->blends[stringArg(argv[0])] = floatArg(argv[1]);
   return 0;
 }
 
