@@ -4,7 +4,9 @@
 // faces and the worst face, per case), optionally all rows as CSV.
 #include "app/cli/args.h"
 #include "app/cli/command.h"
+#include "core/clone/face_shape_model.h"
 #include "core/clone/rendered_pose_evaluation.h"
+#include "core/rig/seed_correspondences.h"
 #include "core/mesh/load_avatar_mesh.h"
 #include "core/synth/face_population.h"
 #include "core/synth/face_variation.h"
@@ -63,7 +65,9 @@ const char* kUsage =
     "                the mean of the selected faces, which must be the training split; no evaluation\n"
     "  --no-face-relief        track with the bare cylinder instead of the mean face's relief on it\n"
     "  --write-face-relief FILE  write the face relief (core/track/face_relief.h): the mean of the\n"
-    "                selected faces, which must be the training split; no evaluation\n";
+    "                selected faces, which must be the training split; no evaluation\n"
+    "  --write-face-shape-model FILE  write the cloning's face shape model (core/clone/face_shape_model.h):\n"
+    "                the mean and main modes of the selected faces, which must be the training split\n";
 
 std::vector<std::string> splitList(const std::string& s) {
   std::vector<std::string> out;
@@ -102,7 +106,7 @@ std::unique_ptr<SyntheticRenderer> makeRenderer(const std::string& kind, const A
 int runEvaluatePose(const std::vector<std::string>& argv) {
   Args args(argv, {"--population", "--split", "--faces", "--renderers", "--sizes", "--motions", "--methods",
                    "--variations", "--frames", "--noise", "--face-width", "--csv", "--per-frame", "--max-disagreement", "--disagreement-slope", "--write-landmark-model",
-                   "--write-face-relief", "--check-every"},
+                   "--write-face-relief", "--write-face-shape-model", "--check-every"},
             {"--no-landmark-check", "--landmark-pose-error", "--no-face-relief"});
   if (!args.positional().empty()) throw UsageError("unexpected argument '" + args.positional()[0] + "'");
   const std::filesystem::path dir = args.value("--population") ? std::filesystem::path(*args.value("--population"))
@@ -128,6 +132,17 @@ int runEvaluatePose(const std::vector<std::string>& argv) {
     for (const auto& f : faces) meshes.push_back(loadAvatarMesh(f.mesh));
     writeMeanFace(*reliefFile, buildMeanFace(meshes));
     std::printf("wrote the mean face of %zu training faces (the face relief) to %s\n", meshes.size(), reliefFile->c_str());
+    return kExitOk;
+  }
+  if (const auto shapeFile = args.value("--write-face-shape-model")) {
+    // The stabilised frame's face prior (issue 17): from training faces only.
+    if (args.valueOr("--split", "test") != "train") throw UsageError("--write-face-shape-model needs --split train");
+    std::vector<FaceShapePrior> shapes;
+    for (const auto& f : faces) shapes.push_back(loadFaceShapePrior(f.mesh, landmarksPathFor(f.mesh)));
+    const FaceShapeModel model = buildFaceShapeModel(shapes);
+    writeFaceShapeModel(*shapeFile, model);
+    std::printf("wrote the face shape model (mean + %zu modes) of %zu training faces to %s\n", model.modes.size(),
+                shapes.size(), shapeFile->c_str());
     return kExitOk;
   }
   if (const auto modelFile = args.value("--write-landmark-model")) {

@@ -9,6 +9,7 @@ fc_core_module(clone
   synthetic_frame_source.cpp
   known_expressions.cpp
   face_shape_prior.cpp
+  face_shape_model.cpp
   stabilised_face.cpp
   model_motion_transfer.cpp
   feature_tracker.cpp

@@ -190,7 +190,7 @@ EvaluationResult evaluateCloning(SyntheticRenderer& renderer, const Rig& rig, co
     };
   }
   FaceAnalyser analyser(trackers, init, ao,
-                        std::make_shared<FaceShapePrior>(defaultFaceShapePrior()));
+                        opt.prior ? opt.prior : std::make_shared<FaceShapePrior>(defaultFaceShapePrior()));
 
   // Truth in head-frame IODs: the rig's feature vertices, rest vs deformed.
   const Positions restHead = head.headVertices(nullptr);

@@ -51,6 +51,9 @@ struct EvaluationOptions {
   bool smoothing = false;           // measure the raw parameters unless asked
   double sensorNoiseGrey = 0;       // Gaussian noise (σ, grey levels) added to every frame, as a camera would
   AnalyserOptions analyser;
+  // The face-depth prior of the stabilised frame; null: defaultFaceShapePrior(), as the
+  // product. (Experiments: the rendered face's own mesh, to measure what a perfect prior buys.)
+  std::shared_ptr<const FaceShapePrior> prior;
   // Called for every measured frame with its index, the measured δv and the case's active
   // expressions ("smile", "jaw_open+smile", "" when none), for measurements made on δv
   // downstream (core/export's ARKit weights).

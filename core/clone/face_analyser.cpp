@@ -1,5 +1,7 @@
 #include "core/clone/face_analyser.h"
 
+#include "core/clone/face_shape_model.h"
+
 #include "core/track/landmark_check.h"
 
 #include "core/detect/face_detector.h"
@@ -87,7 +89,7 @@ bool FaceAnalyser::start(const SourceFrame& frame, Analysis& a) {
   const auto init = init_ ? init_(frame.image) : std::nullopt;
   if (!init || init->box.area() <= 0) return false;
   const PinholeCamera cam = PinholeCamera::forImage(frame.image.cols, frame.image.rows);
-  CylinderModel cylinder;
+  CylinderModel cylinder, trackerModel;
   if (opt_.poseFromTruth) {
     if (!frame.truePose) return false;
     neutralPose_ = *frame.truePose;
@@ -125,12 +127,17 @@ bool FaceAnalyser::start(const SourceFrame& frame, Analysis& a) {
     // cylinder: mapped onto the relief, the expression reading on a test face fell (field
     // expressions, voc001009_woman: gain 0.87 → 0.56, jaw open 0.91 → 0.32), while the
     // relief's pose with the cylinder's stabilisation keeps it (population_expression_test).
+    trackerModel = cylinder;
     cylinder.relief.reset();
   }
   std::vector<cv::Point2f> pts = init->points;
   pts.resize(extendedFeaturePoints().size(), kAbsent);
-  face_ = std::make_unique<StabilisedFace>(cylinder, neutralPose_, cam, cv::Rect2d(init->box), pts, prior_.get(),
-                                           opt_.stabilised);
+  userPrior_ = prior_;
+  if (prior_ && opt_.fitShapePrior && opt_.stabilised.useShapePrior)
+    if (const auto model = defaultFaceShapeModel())
+      userPrior_ = std::make_shared<const FaceShapePrior>(fitFaceShape(*model, pts, opt_.shapeFitNoiseIod));
+  face_ = std::make_unique<StabilisedFace>(cylinder, neutralPose_, cam, cv::Rect2d(init->box), pts, userPrior_.get(),
+                                           opt_.stabilised, trackerModel.relief ? &trackerModel : nullptr);
   neutralStab_.clear();
   for (const auto& p : pts) neutralStab_.push_back(std::isfinite(p.x) ? face_->toStabilised(p) : kAbsent);
   iodMm_ = faceInterOcularMm(*face_, neutralStab_);

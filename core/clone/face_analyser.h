@@ -83,13 +83,17 @@ struct AnalyserOptions {
   // avatar. Needs the detector's FaceCandidate from the initialiser.
   bool landmarkCheck = true;
   // The head tracker's cylinder carries the mean face's relief (core/track/face_relief.h),
-  // as `facecloner track` does. Off here for now: the stabilised face and the face prior's
-  // motion transfer (transferTrackerMotion) were built for the bare cylinder's pose. With the
-  // relief and the stabilised face mapped onto it, a test face's expressions read at gain 0.56
-  // instead of 0.87 (population_expression_test); with the relief's pose and the stabilised face
-  // on the bare cylinder, the astronaut's yaw ±30° cross-talk rose from < 1.5 % to 2.6 % IOD
-  // (clone_accuracy_test). Making the motion transfer follow the relief is the next step.
-  bool faceRelief = false;
+  // as `facecloner track` does; the stabilised pixels off the face prior stay on the bare
+  // cylinder, and the motion transfer pairs the prior with the relief the pose moves
+  // (StabilisedFace's trackerModel). Measured on the training faces' moving-head expressions
+  // (with the fitted prior): pose error 3.2 → 1.5°, false δv 1.47 → 0.84 % IOD.
+  bool faceRelief = true;
+  // The face prior (the constructor's, e.g. the built-in face) replaced by the population's
+  // shape model fitted to this face's neutral feature points (face_shape_model.h): its depth
+  // is the stabilised frame's. Needs resources/clone/face_shape_model.yml; without it, or
+  // without a prior, the constructor's prior as it is.
+  bool fitShapePrior = true;
+  double shapeFitNoiseIod = 0.02;  // fitFaceShape's point noise (chosen on the training faces)
   // The landmark network's reading of every stabilised frame, fused with LK (issue 17:
   // landmark_fusion.h, stabilised_landmarks.h). Needs the network's model file; without it
   // LK alone, as with enabled = false.
@@ -131,6 +135,7 @@ class FaceAnalyser {
   FaceInitialiser init_;
   AnalyserOptions opt_;
   std::shared_ptr<const FaceShapePrior> prior_;
+  std::shared_ptr<const FaceShapePrior> userPrior_;  // prior_ fitted to the face being tracked (fitShapePrior)
   std::unique_ptr<HeadTracker> tracker_;
   std::unique_ptr<StabilisedFace> face_;
   FeatureTracker features_;

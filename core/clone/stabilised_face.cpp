@@ -56,7 +56,8 @@ int rasterisePrior(const Positions& camVerts, const Triangles& tris, const Pinho
 
 StabilisedFace::StabilisedFace(const CylinderModel& cylinder, const HeadPose& neutralPose, const PinholeCamera& camera,
                                const cv::Rect2d& box, const std::vector<cv::Point2f>& neutralPoints,
-                               const FaceShapePrior* prior, const StabilisedFaceOptions& opt)
+                               const FaceShapePrior* prior, const StabilisedFaceOptions& opt,
+                               const CylinderModel* trackerModel)
     : cam_(camera) {
   const double mx = box.width * opt.margin, my = box.height * opt.margin;
   origin_ = {box.x - mx, box.y - my};
@@ -110,7 +111,7 @@ StabilisedFace::StabilisedFace(const CylinderModel& cylinder, const HeadPose& ne
       for (int x = inner.x; x < inner.x + inner.width; x += step) {
         if (x >= size_.width || y >= size_.height || !std::isfinite(camPts.at<cv::Vec3f>(y, x)[0])) continue;
         const cv::Point2f u = toNeutralImage(cv::Point2f(float(x), float(y)));
-        const auto C = cylinder.rayHit(neutralPose, camera, u.x, u.y);
+        const auto C = (trackerModel ? *trackerModel : cylinder).rayHit(neutralPose, camera, u.x, u.y);
         if (!C) continue;
         const cv::Vec3f h = head_.at<cv::Vec3f>(y, x);
         model.push_back(*C);

@@ -30,10 +30,14 @@ class StabilisedFace {
  public:
   // neutralPose: the tracker's pose at the neutral frame; faceBox: neutral image pixels;
   // neutralPoints: the feature points in the neutral image (extended order, NaN = absent),
-  // used to fit `prior` (may be null: cylinder only).
+  // used to fit `prior` (may be null: cylinder only). trackerModel: the surface the head
+  // tracker's pose moves, when it is not `cylinder` (the CHM's cylinder with the face relief,
+  // while the stabilised pixels off the prior stay on the bare cylinder): the motion transfer
+  // pairs the prior with that surface, since the tracker's pose is a motion of it.
   StabilisedFace(const CylinderModel& cylinder, const HeadPose& neutralPose, const PinholeCamera& camera,
                  const cv::Rect2d& faceBox, const std::vector<cv::Point2f>& neutralPoints,
-                 const FaceShapePrior* prior, const StabilisedFaceOptions& options = {});
+                 const FaceShapePrior* prior, const StabilisedFaceOptions& options = {},
+                 const CylinderModel* trackerModel = nullptr);
 
   cv::Size size() const { return size_; }
   double scale() const { return scale_; }  // stabilised pixels per neutral image pixel

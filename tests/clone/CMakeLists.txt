@@ -37,6 +37,8 @@ if(TARGET fc_render)
   fc_add_gtest(fc_clone_population_tests SOURCES population_expression_test.cpp LIBS fc_clone fc_render)
   vtk_module_autoinit(TARGETS fc_clone_population_tests MODULES ${VTK_LIBRARIES})
 endif()
+# Issue 17: the face prior fitted to the user (the shipped shape model on the test faces).
+fc_add_gtest(fc_clone_shape_model_tests SOURCES face_shape_model_test.cpp LIBS fc_clone)
 # Issue 17: the LK / landmark-network fusion rule on hand-made points.
 fc_add_gtest(fc_clone_fusion_tests SOURCES landmark_fusion_test.cpp LIBS fc_clone)
 

@@ -121,6 +121,11 @@ int main(int argc, char** argv) {
     if (const char* e = std::getenv("FC_FB")) o.analyser.lk.fbThresholdPx = std::atof(e);
     if (const char* e = std::getenv("FC_LIDWIN")) o.analyser.lk.eyelidWindow = std::atoi(e);
     if (const char* e = std::getenv("FC_SEED2")) o.analyser.lk.secondSeedAboveFbPx = std::atof(e);
+    if (std::getenv("FC_PRIOR_SELF") && std::atoi(std::getenv("FC_PRIOR_SELF")))
+      o.prior = std::make_shared<FaceShapePrior>(loadFaceShapePrior(path, landmarksPathFor(path)));
+    if (const char* e = std::getenv("FC_SHAPE_FIT")) o.analyser.fitShapePrior = std::atoi(e) != 0;
+    if (const char* e = std::getenv("FC_SHAPE_NOISE")) o.analyser.shapeFitNoiseIod = std::atof(e);
+    if (const char* e = std::getenv("FC_RELIEF")) o.analyser.faceRelief = std::atoi(e) != 0;
     if (const char* e = std::getenv("FC_TRANSFER")) o.analyser.transferTrackerMotion = std::atoi(e) != 0;
     if (const char* e = std::getenv("FC_OCCLUSION_FILL")) o.analyser.occlusionFill = std::atoi(e) != 0;
     if (const char* e = std::getenv("FC_DETSTART")) o.startFromDetector = std::atoi(e) != 0;

@@ -31,7 +31,9 @@ EvaluationCase named(const std::vector<EvaluationCase>& cases, const std::string
 // not give that). Every kind gets its own gain, the combination too.
 TEST(ExpressionFieldEvaluation, StillHeadGainPerKindAgainstTheFieldsTruth) {
   WithCavity w;
-  const EvaluationResult e = evaluateCloning(w.renderer, w.rig, named(fieldEvaluationCases(), "field_expressions"));
+  EvaluationOptions exactPrior;
+  exactPrior.analyser.fitShapePrior = false;  // the astronaut is the built-in prior's own mesh
+  const EvaluationResult e = evaluateCloning(w.renderer, w.rig, named(fieldEvaluationCases(), "field_expressions"), exactPrior);
   EXPECT_GT(e.measuredFrames, 200);
   EXPECT_EQ(e.lostFrames, 0);
   const std::vector<std::string> kinds{"jaw_open", "smile", "brow_raise", "brow_down", "pucker", "blink",
