@@ -43,6 +43,86 @@ double overviewDistance(const SyntheticHead& head, const PinholeCamera& cam) {
   return 0.5 * extent + cam.fy * extent / (0.85 * double(cam.height));
 }
 
+// One view as the combination and the refinement see it.
+struct ViewData {
+  const PlacementView& view;
+  SurfacePicker picker;
+  Positions camera;                  // every vertex, camera frame
+  std::vector<cv::Point2f> points;   // the network's points after the offsets
+  double eye = 0;                    // eye distance in the image, pixels
+  ViewData(const SyntheticHead& head, const PlacementView& v)
+      : view(v), picker(head, v.pose, v.camera), camera(head.cameraVertices(nullptr, v.pose)),
+        eye(cv::norm(v.points[kLeftEyeOuter] - v.points[kRightEyeOuter])) {}
+};
+
+// A point on the surface: barycentric weights on a triangle's corners (a vertex: one weight 1).
+struct SurfaceSample {
+  int v[3] = {0, 0, 0};
+  double w[3] = {1, 0, 0};
+  Eigen::Vector3d in(const Positions& p) const {
+    return w[0] * p.row(v[0]).transpose() + w[1] * p.row(v[1]).transpose() + w[2] * p.row(v[2]).transpose();
+  }
+};
+
+// Stage 5: the surface point near p.surface whose projections best match the views' points,
+// among those the frontmost view sees (ReprojectionOptions). The candidates are the vertices and
+// the triangles' centres and edge midpoints near it, so a coarse mesh is searched finer than its
+// vertices before the snap.
+void refineByReprojection(const Positions& rest, const Triangles& tris, const std::vector<ViewData>& vd, int f,
+                          double iod, const ReprojectionOptions& o, PlacedPoint& p) {
+  if (vd.empty() || !(iod > 0)) return;
+  const double r2 = std::pow(o.radiusIod * iod, 2);
+  const double s2 = o.scaleEye * o.scaleEye;
+  std::vector<char> near(size_t(rest.rows()), 0);
+  std::vector<SurfaceSample> cand;
+  for (Eigen::Index i = 0; i < rest.rows(); ++i)
+    if ((rest.row(i).transpose() - p.surface).squaredNorm() <= r2) {
+      near[size_t(i)] = 1;
+      SurfaceSample c;
+      c.v[0] = c.v[1] = c.v[2] = int(i);
+      cand.push_back(c);
+    }
+  for (Eigen::Index t = 0; t < tris.rows(); ++t) {
+    const int a = tris(t, 0), b = tris(t, 1), c = tris(t, 2);
+    if (!near[size_t(a)] && !near[size_t(b)] && !near[size_t(c)]) continue;
+    cand.push_back({{a, b, c}, {1.0 / 3, 1.0 / 3, 1.0 / 3}});
+    cand.push_back({{a, b, c}, {0.5, 0.5, 0}});
+    cand.push_back({{a, b, c}, {0, 0.5, 0.5}});
+    cand.push_back({{a, b, c}, {0.5, 0, 0.5}});
+  }
+  if (cand.empty()) return;
+  auto residuals = [&](const SurfaceSample& c, const ViewData& d) {
+    const Eigen::Vector2d x = d.view.camera.project(c.in(d.camera));
+    const double dx = x.x() - double(d.points[size_t(f)].x), dy = x.y() - double(d.points[size_t(f)].y);
+    return (dx * dx + dy * dy) / (d.eye * d.eye);
+  };
+  std::vector<std::pair<double, size_t>> cost;
+  cost.reserve(cand.size());
+  for (size_t k = 0; k < cand.size(); ++k) {
+    double c = 0;
+    for (const ViewData& d : vd) c += double(d.view.confidence[size_t(f)]) * std::log1p(residuals(cand[k], d) / s2);
+    cost.emplace_back(c, k);
+  }
+  std::sort(cost.begin(), cost.end());
+  // The frontmost view: the least turned.
+  const ViewData* front = &vd.front();
+  for (const ViewData& d : vd)
+    if (std::hypot(d.view.turn.yaw, d.view.turn.pitch) < std::hypot(front->view.turn.yaw, front->view.turn.pitch)) front = &d;
+  const int tries = std::min<int>(o.maxVisibilityChecks, int(cost.size()));
+  for (int k = 0; k < tries; ++k) {
+    const SurfaceSample& c = cand[cost[size_t(k)].second];
+    const Eigen::Vector2d x = front->view.camera.project(c.in(front->camera));
+    const auto hit = front->picker.pick(x.x(), x.y());
+    const Eigen::Vector3d m = c.in(rest);
+    if (!hit || (hit->mesh - m).norm() > 0.02 * iod) continue;  // hidden from the front
+    p.surface = m;
+    double ss = 0;
+    for (const ViewData& d : vd) ss += residuals(c, d);
+    p.reprojectionEye = std::sqrt(ss / double(vd.size()));
+    return;
+  }
+}
+
 }  // namespace
 
 std::vector<Correspondence> AutoPlacement::correspondences() const {
@@ -156,6 +236,7 @@ PlacementViews renderPlacementViews(const AvatarMesh& mesh, const AutoPlaceOptio
   const Eigen::Matrix3d front = orientation.frontalRotation();
   for (size_t v = 0; v < opt.views.size(); ++v) {
     PlacementView view;
+    view.turn = opt.views[v];
     view.camera = cam;
     const Eigen::Matrix3d r = HeadPose::fromEuler(opt.views[v]).R() * front;
     view.pose.rotation = Eigen::Quaterniond(r);
@@ -189,21 +270,25 @@ AutoPlacement placeFromViews(const AvatarMesh& mesh, const PlacementViews& pv, c
     out.points.push_back(p);
   }
   if (!pv.error.empty()) return out;
-  const std::vector<Eigen::Vector2d>& offsets =
+  const std::vector<PointOffset>& offsets =
       !opt.pointOffsets.empty() ? opt.pointOffsets : opt.useDefaultOffsets ? autoPlacePointOffsets() : opt.pointOffsets;
 
   const SyntheticHead head(mesh);
   std::vector<std::vector<PointObservation>> obs(static_cast<size_t>(featureCount));
   std::vector<double> iods;
+  std::vector<ViewData> vd;
+  vd.reserve(pv.views.size());
   for (size_t v = 0; v < pv.views.size(); ++v) {
     const PlacementView& view = pv.views[v];
     if (!view.faceFound || int(view.points.size()) < featureCount) continue;
     ++out.viewsWithFace;
-    const SurfacePicker picker(head, view.pose, view.camera);
+    vd.emplace_back(head, view);
+    ViewData& d = vd.back();
     std::vector<std::optional<SurfaceHit>> hits(static_cast<size_t>(featureCount));
     for (int f = 0; f < featureCount; ++f) {
-      const cv::Point2f p = size_t(f) < offsets.size() ? offsetPoint(view, f, offsets[size_t(f)]) : view.points[size_t(f)];
-      hits[size_t(f)] = picker.pick(p.x, p.y);
+      const cv::Point2f p = size_t(f) < offsets.size() ? offsetPoint(view, f, offsets[size_t(f)].at(view.turn)) : view.points[size_t(f)];
+      d.points.push_back(p);
+      hits[size_t(f)] = d.picker.pick(p.x, p.y);
       if (hits[size_t(f)]) obs[size_t(f)].push_back({hits[size_t(f)]->mesh, double(view.confidence[size_t(f)]), int(v)});
     }
     if (hits[kRightEyeOuter] && hits[kLeftEyeOuter])
@@ -230,7 +315,11 @@ AutoPlacement placeFromViews(const AvatarMesh& mesh, const PlacementViews& pv, c
     p.spreadIod = combined[size_t(f)].spreadIod;
     p.surface = combined[size_t(f)].mesh;
     p.reason = combined[size_t(f)].reason;
-    if (combined[size_t(f)].assigned) order.push_back(f);
+    if (combined[size_t(f)].assigned) {
+      order.push_back(f);
+      if (opt.reprojection.enabled && (!opt.reprojection.onlyOutvoted || combined[size_t(f)].inliers < combined[size_t(f)].observations))
+        refineByReprojection(rest, head.triangles(), vd, f, out.iod, opt.reprojection, p);
+    }
   }
   std::sort(order.begin(), order.end(),
             [&](int a, int b) { return combined[size_t(a)].confidence > combined[size_t(b)].confidence; });

@@ -29,6 +29,36 @@
 
 namespace fc {
 
+// One point's move, in the face frame of a view (see AutoPlaceOptions::pointOffsets), as a
+// function of the view's turn from the front: base + yaw/10° · perYaw10 + pitch/10° · perPitch10.
+// The network's bias on a point changes as the face turns (a turned brow end or mouth corner
+// is read nearer the face's outline), so one mean move for every view under-corrects some.
+struct PointOffset {
+  Eigen::Vector2d base = Eigen::Vector2d::Zero();
+  Eigen::Vector2d perYaw10 = Eigen::Vector2d::Zero();
+  Eigen::Vector2d perPitch10 = Eigen::Vector2d::Zero();
+  Eigen::Vector2d at(const EulerDeg& turn) const {
+    return base + (turn.yaw / 10.0) * perYaw10 + (turn.pitch / 10.0) * perPitch10;
+  }
+};
+
+// Stage 5 (docs/autorig.md): each combined point refined by reprojection. Casting one view's
+// pixel onto the surface turns a small image error into a large surface error where the surface
+// slopes away from that camera (the outer brow ends, the far mouth corner); the network's errors
+// are image errors. So among the vertices near the combined point, the one whose projections
+// best match the views' (offset) points — a robust sum of image distances in eye-distance units,
+// each view weighted by the network's confidence — and that the frontmost view sees is taken.
+struct ReprojectionOptions {
+  bool enabled = true;
+  double radiusIod = 0.4;           // candidates: surface points this near the combined point (IOD)
+  double scaleEye = 0.05;           // Cauchy scale of an image distance (eye distances)
+  int maxVisibilityChecks = 32;     // candidates tried, best first, for being visible
+  // Refine only a point on which some view was outvoted (cast further than inlierIod from the
+  // median): there the views' casts disagree along a sloping surface and the 3D median can
+  // side with the wrong cluster. Refining every point measured worse (docs/autorig.md).
+  bool onlyOutvoted = true;
+};
+
 struct AutoPlaceOptions {
   int imageSize = 512;              // square renders of the views, pixels
   int facingImageSize = 256;        // ... of the six axis renders (the detector runs at 128 px)
@@ -39,6 +69,7 @@ struct AutoPlaceOptions {
   std::optional<MeshOrientation> orientation;  // forced orientation (findFacing ignored)
   bool eyelids = true;              // also the 4 eyelid points (3.1–3.4)
   CombineOptions combine;
+  ReprojectionOptions reprojection;
   double lowConfidence = 0.35;      // below this a placed point is flagged (chosen on training faces: docs/autorig.md)
   // Per point (extendedFeaturePoints() order), a move of the network's pixel in the face's own
   // 2D frame (origin between the outer eye corners, x along the eye line, y down; unit = the
@@ -46,15 +77,16 @@ struct AutoPlaceOptions {
   // wants the avatar's MPEG-4 vertices (landmarks.json), and the two differ on a few points
   // (brows' inner ends, lower lids). Empty = none. Default: calibrated on the population's
   // training faces (autoPlacePointOffsets(), docs/autorig.md).
-  std::vector<Eigen::Vector2d> pointOffsets;
+  std::vector<PointOffset> pointOffsets;
   bool useDefaultOffsets = true;    // pointOffsets empty → autoPlacePointOffsets()
 };
 
 // The offsets calibrated on the training faces (fc_autorig_report --calibrate).
-const std::vector<Eigen::Vector2d>& autoPlacePointOffsets();
+const std::vector<PointOffset>& autoPlacePointOffsets();
 
 // One rendered view and what the network found in it (before any offset).
 struct PlacementView {
+  EulerDeg turn;                    // the view's turn from the front (AutoPlaceOptions::views)
   HeadPose pose;
   PinholeCamera camera;
   bool faceFound = false;
@@ -70,6 +102,7 @@ struct PlacedPoint {
   int views = 0;                    // views that agreed on it
   double spreadIod = 0;             // their disagreement, in inter-ocular distances
   Eigen::Vector3d surface = Eigen::Vector3d::Zero();  // combined surface point before the snap
+  double reprojectionEye = 0;       // RMS image distance of the refined point to the views' points (eye distances)
   std::string reason;               // why unassigned
 };
 
