@@ -16,7 +16,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <atomic>
+#include <cmath>
 
 namespace fc {
 namespace {
@@ -105,10 +107,41 @@ TEST(AutoPlace, PopulationTestFacesAndTheirRemeshedCopies) {
   }
   const double share = double(within) / double(total);
   RecordProperty("within_0_05_iod", std::to_string(share));
-  // Measured 233/256 = 91.0 % (docs/autorig.md); the goal of 95 % is not reached.
-  EXPECT_GE(share, 0.87);
+  // Measured 237/256 = 92.6 %, worst 0.160 IOD (docs/autorig.md; 233/256 = 91.0 % and 0.177 before
+  // the reprojection refinement). The goal of 95 % is not reached (hopper: 20 of 32).
+  EXPECT_GE(share, 0.915);
   EXPECT_EQ(unflagged, 0) << "a point beyond 0.15 IOD not flagged low-confidence";
-  EXPECT_LT(worst, 0.25);
+  EXPECT_LT(worst, 0.17);
+}
+
+// A test face (never used to choose a parameter) whose outer brow end the casts get wrong: the
+// front and pitched views' pixels land on the temple behind the brow, the turned view's on the
+// brow, and the 3D median sides with the temple (0.161 IOD on the original, 0.142 on the copy,
+// measured without the refinement). Refined by reprojection both are within 0.05 IOD.
+TEST(AutoPlace, ReprojectionRefinesAnOutvotedBrowEndOnATestFace) {
+  const auto faces = populationSplit(readPopulation(defaultPopulationDir()), "test");
+  const auto it = std::find_if(faces.begin(), faces.end(), [](const PopulationFace& f) { return f.id == "voc004587_man"; });
+  ASSERT_NE(it, faces.end());
+  const AvatarMesh orig = loadAvatarMesh(it->mesh);
+  const auto truth = test::truePositions(it->mesh.parent_path() / "landmarks.json", orig.positions());
+  const int brow = *findFeaturePoint("eyebrow_outer_left");
+  for (int copy = 0; copy < 2; ++copy) {
+    const AvatarMesh m = copy ? test::remeshedCopy(orig, 2, 7) : orig;
+    const PlacementViews views = renderPlacementViews(m);
+    AutoPlaceOptions plain;
+    plain.reprojection.enabled = false;
+    const test::PlacementScore before = test::scorePlacement(placeFromViews(m, views, plain), m.positions(), truth);
+    const test::PlacementScore after = test::scorePlacement(placeFromViews(m, views), m.positions(), truth);
+    const auto error = [&](const test::PlacementScore& s) {
+      for (const auto& e : s.points)
+        if (e.feature == brow) return e.errorIod;
+      return double(NAN);
+    };
+    EXPECT_GT(error(before), 0.10) << (copy ? "remeshed" : "original");  // the failure is still there to fix
+    EXPECT_LE(error(after), 0.05) << (copy ? "remeshed" : "original");
+    EXPECT_GE(after.within005, before.within005);
+    EXPECT_EQ(after.beyond015Unflagged, 0);
+  }
 }
 
 // A mesh whose face looks toward −X with +Y up: the facing search must find it and the points
