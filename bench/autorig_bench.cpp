@@ -19,12 +19,15 @@ void BM_AutoPlace(benchmark::State& state) {
   const fc::AvatarMesh& m = state.range(0) ? bigAvatar() : fc::loadAvatarMesh(fc::builtinAvatarPath());
   fc::AutoPlaceOptions o;
   o.findFacing = state.range(1) != 0;
+  // refine_all: the reprojection refinement on every point, not only the outvoted ones (its worst case).
+  o.reprojection.onlyOutvoted = state.range(2) == 0;
   int placed = 0;
   for (auto _ : state) placed = fc::autoPlaceCorrespondences(m, o).assignedCount();
   state.counters["vertices"] = m.vertexCount();
   state.counters["placed"] = placed;
 }
-BENCHMARK(BM_AutoPlace)->ArgNames({"big", "facing"})->Args({0, 1})->Args({1, 1})->Args({1, 0})
+BENCHMARK(BM_AutoPlace)->ArgNames({"big", "facing", "refine_all"})->Args({0, 1, 0})->Args({1, 1, 0})->Args({1, 0, 0})
+    ->Args({1, 1, 1})
     ->Unit(benchmark::kMillisecond)->Iterations(2);
 
 }  // namespace

@@ -65,9 +65,9 @@ struct SurfaceSample {
 };
 
 // Stage 5: the surface point near p.surface whose projections best match the views' points,
-// among those the frontmost view sees (ReprojectionOptions). The candidates are the vertices and
-// the triangles' centres and edge midpoints near it, so a coarse mesh is searched finer than its
-// vertices before the snap.
+// among those the frontmost view sees (ReprojectionOptions). The candidates are the vertices and,
+// where fewer than denseVertices vertices are near, the triangles' centres and edge midpoints, so a
+// coarse mesh is searched finer than its vertices before the snap.
 void refineByReprojection(const Positions& rest, const Triangles& tris, const std::vector<ViewData>& vd, int f,
                           double iod, const ReprojectionOptions& o, PlacedPoint& p) {
   if (vd.empty() || !(iod > 0)) return;
@@ -82,7 +82,9 @@ void refineByReprojection(const Positions& rest, const Triangles& tris, const st
       c.v[0] = c.v[1] = c.v[2] = int(i);
       cand.push_back(c);
     }
-  for (Eigen::Index t = 0; t < tris.rows(); ++t) {
+  // A dense mesh is searched at its vertices only (the cost stays ≈ linear in the mesh).
+  const bool coarse = cand.size() < size_t(o.denseVertices);
+  for (Eigen::Index t = 0; coarse && t < tris.rows(); ++t) {
     const int a = tris(t, 0), b = tris(t, 1), c = tris(t, 2);
     if (!near[size_t(a)] && !near[size_t(b)] && !near[size_t(c)]) continue;
     cand.push_back({{a, b, c}, {1.0 / 3, 1.0 / 3, 1.0 / 3}});

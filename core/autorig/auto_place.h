@@ -53,6 +53,7 @@ struct ReprojectionOptions {
   double radiusIod = 0.4;           // candidates: surface points this near the combined point (IOD)
   double scaleEye = 0.05;           // Cauchy scale of an image distance (eye distances)
   int maxVisibilityChecks = 32;     // candidates tried, best first, for being visible
+  int denseVertices = 2000;         // this many vertices near the point: no triangle samples needed
   // Refine only a point on which some view was outvoted (cast further than inlierIod from the
   // median): there the views' casts disagree along a sloping surface and the 3D median can
   // side with the wrong cluster. Refining every point measured worse (docs/autorig.md).

@@ -4,7 +4,8 @@
 //   fc_autorig_report [--split train|test|all] [--remesh N] [--face-fraction F] [--image-size S]
 //                     [--low C] [--points] [--views "yaw,pitch;..."] [--no-offsets] [--plus-z]
 //                     [--offsets shipped|none|insample|cv] [--offset-model mean|linear|linear-sym]
-//                     [--calibrate]
+//                     [--calibrate] [--no-reproject | --reproject-all] [--reproject-radius R]
+//                     [--reproject-scale S] [--face ID] [--dump FILE]
 // Every face (and copy) is rendered once; the offsets are then applied to the cached views:
 //   shipped   the table in core/autorig/point_offsets.cpp (made from the training faces);
 //   insample  calibrated on the split's own faces and scored on them (optimistic);
@@ -105,7 +106,7 @@ std::vector<PointOffset> calibrateOffsets(const std::vector<const FaceData*>& fa
 }  // namespace
 
 int main(int argc, char** argv) {
-  std::string split = "train", offsetsMode = "shipped", model = "linear-sym", dump, onlyFace;
+  std::string split = "train", offsetsMode = "shipped", model = "mean", dump, onlyFace;
   int remesh = 2;
   bool points = false, calibrate = false;
   AutoPlaceOptions opt;
