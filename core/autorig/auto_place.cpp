@@ -64,8 +64,8 @@ struct SurfaceSample {
   }
 };
 
-// Stage 5: the surface point near p.surface whose projections best match the views' points,
-// among those the frontmost view sees (ReprojectionOptions). The candidates are the vertices and,
+// The refinement (ReprojectionOptions): the surface point near p.surface whose projections best
+// match the views' points, among those the frontmost view sees. The candidates are the vertices and,
 // where fewer than denseVertices vertices are near, the triangles' centres and edge midpoints, so a
 // coarse mesh is searched finer than its vertices before the snap.
 void refineByReprojection(const Positions& rest, const Triangles& tris, const std::vector<ViewData>& vd, int f,

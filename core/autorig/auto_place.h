@@ -8,8 +8,9 @@
 //   3. views: the face rendered from the front and nearby turns (yaw ±20°, pitch ±10°); in each
 //      the detector and the 68-point landmark network (core/detect) place the 16 points, and
 //      each pixel is cast onto the visible surface (surface_pick.h);
-//   4. the views are combined per point (combine_views.h), snapped to the nearest vertex, and
-//      given a confidence; points the views disagree on, or that no view found, stay
+//   4. the views are combined per point (combine_views.h); a point on which some view was
+//      outvoted is refined by reprojection (ReprojectionOptions); each is snapped to the nearest
+//      vertex and given a confidence; points the views disagree on, or that no view found, stay
 //      unassigned with the reason.
 // Textured avatars are drawn textured, others shaded by the renderer's key light.
 
@@ -42,7 +43,7 @@ struct PointOffset {
   }
 };
 
-// Stage 5 (docs/autorig.md): each combined point refined by reprojection. Casting one view's
+// Step 6 of docs/autorig.md: a combined point refined by reprojection. Casting one view's
 // pixel onto the surface turns a small image error into a large surface error where the surface
 // slopes away from that camera (the outer brow ends, the far mouth corner); the network's errors
 // are image errors. So among the vertices near the combined point, the one whose projections
@@ -103,7 +104,7 @@ struct PlacedPoint {
   int views = 0;                    // views that agreed on it
   double spreadIod = 0;             // their disagreement, in inter-ocular distances
   Eigen::Vector3d surface = Eigen::Vector3d::Zero();  // combined surface point before the snap
-  double reprojectionEye = 0;       // RMS image distance of the refined point to the views' points (eye distances)
+  double reprojectionEye = 0;       // refined points: RMS image distance to the views' points (eye distances); else 0
   std::string reason;               // why unassigned
 };
 
@@ -144,7 +145,7 @@ AutoPlacement autoPlaceCorrespondences(const AvatarMesh& mesh, const AutoPlaceOp
                                        const AutoPlaceProgress& progress = {});
 
 // The two halves of autoPlaceCorrespondences: stages 1–3 (facing, framing, the views and the
-// network's points in each) and stage 4 (offsets, casting, combining, snapping). Split so the
+// network's points in each) and stage 4 (offsets, casting, combining, refining, snapping). Split so the
 // offsets can be calibrated on the views of faces whose true vertices are known.
 PlacementViews renderPlacementViews(const AvatarMesh& mesh, const AutoPlaceOptions& options = {},
                                     const AutoPlaceProgress& progress = {});
