@@ -47,7 +47,7 @@ TrackResult CylinderHeadTracker::initialise(const cv::Mat& frame, const Cylinder
         firstMeasured->pose->R() * HeadPose::fromEuler(opt_.reliefMeasurementBias).R().transpose(),
         cylinder_.halfHeight / cylinder_.radius));
   const TrackingPyramid pyr =
-      buildTrackingPyramid(frame, camera_, opt_.pyramidLevels, projectedFaceRect(cylinder_, pose_, camera_, 4));
+      buildTrackingPyramid(frame, camera_, opt_.pyramidLevels, projectedFaceRect(cylinder_, pose_, camera_, 4), highPassPx());
   keyFrames_ = {sampleCylinderTemplate(pyr, cylinder_, pose_, opt_.templ)};
   if (keyFrames_[0].empty()) throw std::invalid_argument("CHM: the face box gives no template (outside the image?)");
   adoptTemplate(pyr, pose_);
@@ -69,12 +69,18 @@ TrackResult CylinderHeadTracker::initialise(const cv::Mat& frame, const Cylinder
 
 TrackResult CylinderHeadTracker::track(const cv::Mat& frame) { return track(frame, toGray8(frame)); }
 
+double CylinderHeadTracker::highPassPx() const {
+  if (!(opt_.highPassFaceShare > 0)) return 0;
+  const double z = std::max(1.0, pose_.translation.z());
+  return opt_.highPassFaceShare * camera_.fx * 2 * cylinder_.radius / z;
+}
+
 TrackResult CylinderHeadTracker::track(const cv::Mat& frame, const cv::Mat& grey) {
   if (!initialised_) throw std::logic_error("CHM: track() before initialise()");
   if (lost_) return tryRecover(frame, grey);
 
   const TrackingPyramid pyr = buildTrackingPyramid(
-      grey, camera_, opt_.pyramidLevels, projectedFaceRect(cylinder_, pose_, camera_, opt_.searchMarginPx));
+      grey, camera_, opt_.pyramidLevels, projectedFaceRect(cylinder_, pose_, camera_, opt_.searchMarginPx), highPassPx());
   RegistrationResult reg = registerTemplate(current_, pyr, pose_, opt_.registration);
 
   if (reg.quality < opt_.occludedBelow) {
@@ -194,7 +200,7 @@ TrackResult CylinderHeadTracker::tryRecover(const cv::Mat& frame, const cv::Mat&
       }
     }
   }
-  const TrackingPyramid pyr = buildTrackingPyramid(grey, camera_, opt_.pyramidLevels, searchBox);
+  const TrackingPyramid pyr = buildTrackingPyramid(grey, camera_, opt_.pyramidLevels, searchBox, highPassPx());
   RegistrationResult best;
   for (const HeadPose& s : seeds) {
     for (const CylinderTemplate* t : {&keyFrames_.front(), &lastGood_}) {

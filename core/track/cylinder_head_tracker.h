@@ -73,6 +73,14 @@ struct ChmOptions {
   EulerDeg reliefMeasurementBias{-2.0, 10.4, -0.2};
   double recoverMaxJumpDeg = 20;
   double maxTurnPerFrameDeg = 10;
+  // Register on a high-passed image (tracking_pyramid.h): σ = this share of the cylinder's
+  // projected width. 0 = the paper's intensities. Off: measured on the training faces (raster,
+  // 640×480; off / 0.015 / 0.03 / 0.05) it fixes the swinging light (lighting case 3.04 / 1.19 /
+  // 1.10 / 2.05°, frames tracked > 10° wrong 69 / 19 / 9 / 0) but breaks yaw ±60° on one face
+  // (1.25 / 2.07 / 2.06 / 2.01°, 0 / 98 / 25 / 45 silent frames; voc001009_girl diverges to
+  // 15–17°) and loosens the occluder (occluder70 0.55 → 0.81° at 0.03). Half of it (the blur ×
+  // 0.6 subtracted) keeps yaw60 (1.03°) and loses the lighting gain (2.85°). docs/population.md.
+  double highPassFaceShare = 0;
 };
 
 class CylinderHeadTracker : public HeadTracker {
@@ -100,6 +108,7 @@ class CylinderHeadTracker : public HeadTracker {
  private:
   TrackResult tryRecover(const cv::Mat& frame, const cv::Mat& grey);
   bool checking() const { return check_.measurePose && checkState_.active(); }
+  double highPassPx() const;  // the pyramid's high-pass σ at the current pose (level-0 pixels)
   void adoptTemplate(const TrackingPyramid& pyr, const HeadPose& pose,
                      const std::vector<cv::Point2f>& outliers = {});
 

@@ -12,7 +12,7 @@ cv::Mat toGray8(const cv::Mat& frame) {
 }
 
 TrackingPyramid buildTrackingPyramid(const cv::Mat& frame, const PinholeCamera& cam, int levels,
-                                     const cv::Rect& roi) {
+                                     const cv::Rect& roi, double highPassSigmaPx) {
   TrackingPyramid pyr;
   const int nLevels = std::max(1, levels);
   const int top = 1 << (nLevels - 1);
@@ -46,6 +46,11 @@ TrackingPyramid buildTrackingPyramid(const cv::Mat& frame, const PinholeCamera& 
     lv.camera.height = h;
     if (l >= images.size()) continue;
     lv.gray = images[l];
+    if (const double sigma = highPassSigmaPx * s; sigma >= 0.5) {
+      cv::Mat low;
+      cv::GaussianBlur(lv.gray, low, cv::Size(), sigma, sigma, cv::BORDER_REPLICATE);
+      lv.gray = lv.gray - low + 128.0;
+    }
     lv.origin = cv::Point(x0 >> l, y0 >> l);
     cv::Rect r(int(roi.x * s) - 2, int(roi.y * s) - 2, int(roi.width * s) + 5, int(roi.height * s) + 5);
     // Sobel reads one pixel around: inside the region, except where the region is the

@@ -32,8 +32,12 @@ struct TrackingPyramid {
 // Only roi plus a margin is converted and reduced; inside gradRoi (and one pixel around it)
 // every level equals the whole frame's pyramid exactly (the margin covers how far pyrDown's
 // 5-tap kernel carries the region's border inward, 2 px at the third level).
+// highPassSigmaPx > 0: every level is high-passed, gray − Gaussian(gray, σ_l) + 128 with σ_l
+// = highPassSigmaPx / 2^l (the same size on the face at every level), so a light that moves
+// across the face (its shading is smooth at that scale) changes the registered image less
+// than the face's own detail does (issue 16's lighting case).
 TrackingPyramid buildTrackingPyramid(const cv::Mat& frame, const PinholeCamera& cam, int levels,
-                                     const cv::Rect& roi);
+                                     const cv::Rect& roi, double highPassSigmaPx = 0);
 
 cv::Mat toGray8(const cv::Mat& frame);
 

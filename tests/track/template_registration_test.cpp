@@ -7,6 +7,9 @@
 #include <gtest/gtest.h>
 #include <opencv2/imgproc.hpp>
 
+#include <algorithm>
+#include <iostream>
+
 namespace fc {
 namespace {
 
@@ -28,8 +31,8 @@ struct Scene {
     drawProjectedFace(cylinder, p, cam, f);
     return f;
   }
-  TrackingPyramid pyramid(const cv::Mat& f, const HeadPose& around) const {
-    return buildTrackingPyramid(f, cam, 3, projectedFaceRect(model, around, cam, 40));
+  TrackingPyramid pyramid(const cv::Mat& f, const HeadPose& around, double highPassPx = 0) const {
+    return buildTrackingPyramid(f, cam, 3, projectedFaceRect(model, around, cam, 40), highPassPx);
   }
 };
 
@@ -46,6 +49,36 @@ TEST(TemplateRegistration, RecoversAKnownMotionOnTheExactModel) {
   EXPECT_GT(r.quality, 0.8);
   // Without the Gauss–Newton steps the error would be the whole motion.
   EXPECT_GT(rotationErrorDeg(kStart, kMoved), 5.0);
+}
+
+// A light moving across the face: the moved frame's face is lit by a smooth ramp (dark on one
+// side, bright on the other, ±45 grey levels across the face) that the template never saw.
+// On the high-passed pyramid (σ = 3 % of the cylinder's projected width, what ChmOptions::
+// highPassFaceShare uses) the registration still finds the motion; on raw intensities the
+// ramp pulls it off.
+TEST(TemplateRegistration, HighPassPyramidHoldsAKnownMotionUnderALightRamp) {
+  const Scene s;
+  const double sigma = 0.03 * s.cam.fx * 2 * s.model.radius / kStart.translation.z();
+  cv::Mat lit = s.draw(kMoved);
+  const cv::Rect face = projectedFaceRect(s.model, kMoved, s.cam, 0);
+  for (int y = 0; y < lit.rows; ++y)
+    for (int x = 0; x < lit.cols; ++x) {
+      const double t = std::clamp(double(x - face.x) / face.width, 0.0, 1.0);
+      const double gain = 0.55 + 0.9 * t * t;  // a light from the right, falling off to the left
+      auto& px = lit.at<cv::Vec3b>(y, x);
+      for (int c = 0; c < 3; ++c) px[c] = cv::saturate_cast<uchar>(px[c] * gain);
+    }
+  const CylinderTemplate raw = sampleCylinderTemplate(s.pyramid(s.draw(kStart), kStart), s.model, kStart);
+  const CylinderTemplate hp = sampleCylinderTemplate(s.pyramid(s.draw(kStart), kStart, sigma), s.model, kStart);
+  const RegistrationResult withRaw = registerTemplate(raw, s.pyramid(lit, kStart), kStart);
+  const RegistrationResult withHp = registerTemplate(hp, s.pyramid(lit, kStart, sigma), kStart);
+  std::cout << "under the light ramp: raw " << rotationErrorDeg(withRaw.pose, kMoved) << "°, high-passed "
+            << rotationErrorDeg(withHp.pose, kMoved) << "°\n";
+  EXPECT_LT(rotationErrorDeg(withHp.pose, kMoved), 0.6);
+  EXPECT_LT(rotationErrorDeg(withHp.pose, kMoved), rotationErrorDeg(withRaw.pose, kMoved));
+  // Without the light the high-passed registration is as exact as the raw one.
+  const RegistrationResult plain = registerTemplate(hp, s.pyramid(s.draw(kMoved), kStart, sigma), kStart);
+  EXPECT_LT(rotationErrorDeg(plain.pose, kMoved), 0.3);
 }
 
 TEST(TemplateRegistration, RobustWeightsIgnoreAnOccluderAndPointAtIt) {
