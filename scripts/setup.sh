@@ -34,6 +34,8 @@ packages=(
   qt6-qpa-plugins
   # numerics, vision, meshes, rendering
   libopencv-dev opencv-data libeigen3-dev libopenmesh-dev libvtk9-dev nlohmann-json3-dev
+  # video files: FFmpeg's libraries, read directly (core/clone/ffmpeg_video_reader.h)
+  libavformat-dev libavcodec-dev libavutil-dev libswscale-dev
   # take export and live streaming (core/export): glTF 2.0 writer, OSC over UDP
   libtinygltf-dev liblo-dev
   # tests and benchmarks

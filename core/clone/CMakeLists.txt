@@ -5,6 +5,7 @@
 fc_core_module(clone
   one_euro_filter.cpp
   video_frame_source.cpp
+  ffmpeg_video_reader.cpp
   image_sequence_source.cpp
   synthetic_frame_source.cpp
   known_expressions.cpp
@@ -28,3 +29,8 @@ fc_core_module(clone
   rendered_pose_evaluation.cpp)
 target_link_libraries(fc_clone PUBLIC fc_track fc_detect fc_synth fc_rig fc_features fc_pose fc_mesh
   Eigen3::Eigen Threads::Threads nlohmann_json::nlohmann_json opencv_core opencv_imgproc opencv_imgcodecs opencv_video opencv_videoio)
+# Video files are decoded by FFmpeg's libraries directly (ffmpeg_video_reader.h: OpenCV 4.6's
+# FFmpeg backend over-reads on damaged files). The same libraries OpenCV's backend links.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(FC_FFMPEG REQUIRED IMPORTED_TARGET libavformat libavcodec libavutil libswscale)
+target_link_libraries(fc_clone PRIVATE PkgConfig::FC_FFMPEG)

@@ -1,5 +1,7 @@
 #include "core/clone/video_frame_source.h"
 
+#include "core/clone/ffmpeg_video_reader.h"
+
 #include <opencv2/imgproc.hpp>
 
 #include <algorithm>
@@ -41,29 +43,33 @@ bool containerCountsFrames(const std::filesystem::path& path) {
 
 VideoFileSource::VideoFileSource(const std::filesystem::path& path) : path_(path) {
   if (!std::filesystem::is_regular_file(path)) throw FrameSourceError("video file not found: " + path.string());
-  if (!cap_.open(path.string(), cv::CAP_ANY) || !cap_.isOpened())
-    throw FrameSourceError("cannot decode video file " + path.string() + " (no OpenCV videoio backend read it)");
-  const double f = cap_.get(cv::CAP_PROP_FPS);
+  // FFmpeg directly, not cv::VideoCapture: OpenCV 4.6's FFmpeg backend reads past its frame
+  // buffer on a file whose frames decode to another size than the container declares
+  // (finding #26; ffmpeg_video_reader.h says why it cannot be guarded from outside OpenCV).
+  reader_ = std::make_unique<detail::FfmpegVideoReader>(path);
+  const double f = reader_->fps();
   if (f > 0 && f < 1000) fps_ = f;
-  const double n = cap_.get(cv::CAP_PROP_FRAME_COUNT);
+  const double n = double(reader_->frameCount());
   // A damaged header can claim billions of frames (4.2e9 converted to int was undefined
   // behaviour, found by fuzz_video_avi/mp4): beyond int's range the count is unknown.
   if (n > 0 && n < double(std::numeric_limits<int>::max())) count_ = int(n);
   countIsExact_ = containerCountsFrames(path);
 }
 
+VideoFileSource::~VideoFileSource() = default;
+
 std::optional<SourceFrame> VideoFileSource::next() {
   cv::Mat m;
   bool read = false;
   try {
-    read = cap_.read(m);
+    read = reader_->read(m, next_);
   } catch (const cv::Exception& e) {
-    // OpenCV's FFmpeg backend wraps a damaged frame whose decoded size disagrees with the
-    // stream's in a cv::Mat and asserts (_step >= minstep; found by fuzz_video_avi/mp4/mkv):
-    // the file's problem, so the source's error, after every frame before it.
+    // (cv::rotate / conversion of a damaged frame: the file's problem, so the source's error.)
     throw FrameSourceError("video " + path_.string() + ": frame " + std::to_string(next_) +
                            " cannot be decoded, the file is damaged (" + e.err + ")");
   }
+  // A frame whose decoded size is not the stream's is refused inside read() (FrameSourceError
+  // naming the frame): OpenCV's backend turned it into an assert (#24) or an over-read (#26).
   if (!read || m.empty()) {
     // The container says how many frames there are. Ending well short of that is a cut or
     // damaged file, and a run on it must not look complete. Only where the count is the
@@ -78,15 +84,15 @@ std::optional<SourceFrame> VideoFileSource::next() {
   }
   SourceFrame f;
   f.index = next_++;
-  f.image = toBgr(m);
+  f.image = m;
   f.timeSec = f.index / fps_;
   return f;
 }
 
 std::string VideoFileSource::describe() const {
   std::ostringstream s;
-  s << "video " << path_.string() << ", " << int(cap_.get(cv::CAP_PROP_FRAME_WIDTH)) << "x"
-    << int(cap_.get(cv::CAP_PROP_FRAME_HEIGHT)) << ", " << fps_ << " fps, " << count_ << " frames";
+  s << "video " << path_.string() << ", " << reader_->width() << "x" << reader_->height() << ", " << fps_
+    << " fps, " << count_ << " frames";
   return s.str();
 }
 

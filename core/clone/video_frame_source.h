@@ -1,6 +1,7 @@
 #pragma once
-// Camera and video-file frame sources over OpenCV videoio (the well-kept library: V4L2 for
-// cameras, FFmpeg for files). Never highgui (it links Qt5, see the stack notes).
+// Camera and video-file frame sources: cameras over OpenCV videoio (V4L2), files decoded by
+// FFmpeg's libraries directly (ffmpeg_video_reader.h: OpenCV 4.6's FFmpeg backend over-reads
+// on damaged files, finding #26). Never highgui (it links Qt5, see the stack notes).
 
 #include "core/clone/frame_source.h"
 
@@ -9,16 +10,22 @@
 #include <atomic>
 #include <chrono>
 #include <filesystem>
+#include <memory>
 #include <vector>
 
 namespace fc {
+namespace detail {
+class FfmpegVideoReader;
+}
 
 class VideoFileSource final : public FrameSource {
  public:
-  // Throws FrameSourceError if the file is missing or no backend can decode it. next() throws
+  // Throws FrameSourceError if the file is missing or FFmpeg cannot decode it. next() throws
   // FrameSourceError ("truncated") when an AVI or MP4 ends before the frames it counts; other
-  // containers (Matroska, WebM, streams) only estimate their count, and end quietly.
+  // containers (Matroska, WebM, streams) only estimate their count, and end quietly. A frame
+  // that decodes to another size than the stream declares is a FrameSourceError naming it.
   explicit VideoFileSource(const std::filesystem::path& path);
+  ~VideoFileSource() override;
   std::optional<SourceFrame> next() override;
   bool live() const override { return false; }
   double fps() const override { return fps_; }
@@ -27,7 +34,7 @@ class VideoFileSource final : public FrameSource {
 
  private:
   std::filesystem::path path_;
-  cv::VideoCapture cap_;
+  std::unique_ptr<detail::FfmpegVideoReader> reader_;
   double fps_ = 25;
   int count_ = -1, next_ = 0;
   bool countIsExact_ = false;  // the container counts its frames (AVI, MP4): an early end is a cut

@@ -37,5 +37,40 @@ TEST(VideoCorpus, EveryFileOpensOrIsRefusedWithAFrameSourceError) {
   EXPECT_GE(regressions, 2);
 }
 
+// Finding #26: damaged containers whose frame decodes to another size than the stream declares
+// (an MJPEG AVI, named .mkv/.mp4 by the fuzzers, declaring 160x120 / 32x48 whose first JPEG is
+// 2080x24 / 35x24). OpenCV 4.6's FFmpeg backend read past its frame buffer on them (ASan); #24's
+// inputs (the declared width the larger one) made it assert. Each is now refused with a
+// FrameSourceError naming the frame and both sizes, before any pixel is converted.
+TEST(VideoCorpus, FrameOfAnotherSizeThanTheStreamDeclaresIsRefused) {
+  const fs::path corpus(FC_VIDEO_CORPUS_DIR);
+  for (const char* name : {"fuzz_video_mkv/regression-frame-shorter-than-declared.mkv",
+                           "fuzz_video_mp4/regression-frame-shorter-than-declared.mp4",
+                           "fuzz_video_mkv/regression-frame-size-assert.mkv",
+                           "fuzz_video_mp4/regression-frame-size-assert.mp4"}) {
+    SCOPED_TRACE(name);
+    std::string error;
+    int frames = 0;
+    try {
+      VideoFileSource source(corpus / name);
+      while (frames < 8 && source.next()) ++frames;
+    } catch (const FrameSourceError& e) {
+      error = e.what();
+    }
+    EXPECT_EQ(frames, 0);
+    EXPECT_NE(error.find("frame 0 decodes to"), std::string::npos) << error;
+    EXPECT_NE(error.find("but its stream declares"), std::string::npos) << error;
+  }
+  // The exact sizes of the first one (FFmpeg's probe and decoder on this input).
+  try {
+    VideoFileSource source(corpus / "fuzz_video_mkv/regression-frame-shorter-than-declared.mkv");
+    source.next();
+    ADD_FAILURE() << "delivered a frame";
+  } catch (const FrameSourceError& e) {
+    EXPECT_NE(std::string(e.what()).find("decodes to 2080x24 but its stream declares 160x120"), std::string::npos)
+        << e.what();
+  }
+}
+
 }  // namespace
 }  // namespace fc
