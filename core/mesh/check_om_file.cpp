@@ -139,6 +139,15 @@ std::string omFileProblem(std::istream& in, Bytes fileBytes) {
     } else if (ch.type_ == Chunk::Type_Status && ch.entity_ != Chunk::Entity_Mesh) {
       need = count * 4;  // StatusInfo's unsigned int
     } else if (ch.type_ == Chunk::Type_Topology && (v || ch.entity_ == Chunk::Entity_Halfedge)) {
+      // Finding #27 (fuzz_mesh_om, issue 21's campaign): before format 2.0 the reader adds faces
+      // by their corners (add_face), which walks the halfedges already around each corner. A
+      // vertex or halfedge topology chunk (2.0's, which no 1.x writer made) in such a file
+      // leaves vertices pointing at halfedges that do not exist, and add_face asserts on them
+      // (OpenMesh's is_valid_handle in ArrayKernel::halfedge: an abort in Debian's build).
+      if (version < om::mk_version(2, 0))
+        return where + ": vertex and halfedge topology came with format 2.0, this file is version " +
+               std::to_string(om::major_version(version)) + "." + std::to_string(om::minor_version(version)) +
+               " (its faces are added by their corners)";
       need = count * intSize * (v ? 1 : 3);  // per halfedge: next, to-vertex, face
     } else if (ch.type_ == Chunk::Type_Topology && f) {
       if (version >= om::mk_version(2, 0)) {

@@ -38,6 +38,12 @@ class GuardedImporter : public OpenMesh::IO::ImporterT<TriMesh> {
   FaceHandle add_face(const VHandles& indices) override {
     for (auto v : indices)
       if (!mesh_.is_valid_handle(v)) return countBad<FaceHandle>();
+    // add_face starts from each corner's outgoing halfedge: one the file set to a halfedge that
+    // does not exist (an OM topology chunk, finding #27) makes OpenMesh assert.
+    for (auto v : indices) {
+      const HalfedgeHandle h = mesh_.halfedge_handle(v);
+      if (h.is_valid() && !mesh_.is_valid_handle(h)) return countBad<FaceHandle>();
+    }
     return Base::add_face(indices);
   }
 

@@ -33,6 +33,17 @@ TEST(OmChunks, TheFuzzersDimensionAssertInputIsRefusedNamingTheChunk) {
   EXPECT_NE(m.find("vertex position"), std::string::npos) << m;
 }
 
+// Finding #27 (issue 21's campaign, fuzz_mesh_om seed 42): a version-1.x file (faces added by
+// their corners) with a vertex topology chunk, which set vertices' halfedges to halfedges that
+// never exist; add_face then asserted in OpenMesh's ArrayKernel::halfedge (abort).
+TEST(OmChunks, TopologyChunkInAVersion1FileIsRefused) {
+  const fs::path p = kOmCorpus / "regression-topology-chunk-in-1x-file.om";
+  ASSERT_TRUE(fs::exists(p));
+  const std::string m = messageOf(p);
+  EXPECT_NE(m.find("topology came with format 2.0"), std::string::npos) << m;
+  EXPECT_NE(m.find("this file is version 1."), std::string::npos) << m;
+}
+
 TEST(OmChunks, EverySingleBitFlipLoadsOrIsRefused) {
   test::ScratchDir dir;
   const std::string good = test::readBytes(kOmCorpus / "octahedron.om");
