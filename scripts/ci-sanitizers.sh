@@ -47,6 +47,11 @@ if ! dpkg-query -W -f='${Status}' "libclang-rt-$clang_major-dev" 2>/dev/null | g
   echo "ci-sanitizers.sh: installing libclang-rt-$clang_major-dev (libFuzzer, ASan, UBSan runtimes)"
   DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -q --no-install-recommends "libclang-rt-$clang_major-dev"
 fi
+# fuzz_glb compiles tinygltf's implementation, which includes stb_image.h (Debian's libstb-dev).
+if ! dpkg-query -W -f='${Status}' libstb-dev 2>/dev/null | grep -q "install ok installed"; then
+  echo "ci-sanitizers.sh: installing libstb-dev (stb_image.h, for fuzz_glb)"
+  DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -q --no-install-recommends libstb-dev
+fi
 # Cache hits across checkouts in different folders (worktrees, CI workspaces): paths relative
 # to the base, and (this build has -g1) the build folder left out of the hash.
 export CCACHE_BASEDIR=${CCACHE_BASEDIR:-$(dirname "$here")}

@@ -12,6 +12,9 @@
 #include <gtest/gtest.h>
 #include <tiny_gltf.h>
 
+#include "tests/export/glb_check.h"
+#include "tests/export/pc2_reader.h"
+
 #include <cstring>
 #include <fstream>
 #include <sstream>
@@ -55,6 +58,9 @@ TEST(GlbExport, TinygltfReadsBackMorphTargetsWhoseWeightedSumIsTheStudiosDeforma
   tinygltf::Model m;
   std::string err, warn;
   ASSERT_TRUE(loader.LoadBinaryFromFile(&m, &err, &warn, (dir / "take.glb").string())) << err;
+  // Every index and byte range accessorData follows is inside the model (fuzz_glb checks the
+  // same on damaged files).
+  ASSERT_EQ(testing::glbModelProblem(m), "");
   ASSERT_EQ(m.meshes.size(), 1u);
   const auto& prim = m.meshes[0].primitives.at(0);
   const int n = fx.mesh.vertexCount();
@@ -121,6 +127,11 @@ TEST(Pc2Export, HeaderAndEveryFramesPositionsAreTheDeformedPosedAvatar) {
   const std::string b = slurp(dir / "take.pc2");
   const int n = fx.mesh.vertexCount(), frames = int(fx.take.frames.size());
   ASSERT_EQ(b.size(), 32u + size_t(frames) * size_t(n) * 12);
+  // The independent reader fuzz_pc2 checks (tests/export/pc2_reader.h) agrees with the layout.
+  const testing::Pc2 cache = testing::readPc2(b);
+  EXPECT_EQ(cache.vertices, n);
+  EXPECT_EQ(cache.frames, frames);
+  EXPECT_EQ(cache.sampling, 1.0f);
   EXPECT_EQ(std::memcmp(b.data(), "POINTCACHE2\0", 12), 0);
   int32_t version, count, nframes;
   float start, sampling;
@@ -139,6 +150,7 @@ TEST(Pc2Export, HeaderAndEveryFramesPositionsAreTheDeformedPosedAvatar) {
     PositionsF got(n, 3);
     std::memcpy(got.data(), b.data() + 32 + size_t(i) * size_t(n) * 12, size_t(n) * 12);
     EXPECT_EQ((got - expected).cwiseAbs().maxCoeff(), 0.0f) << "frame " << i;
+    EXPECT_EQ(std::memcmp(cache.frame(i), got.data(), size_t(n) * 12), 0) << "frame " << i;
   }
   // The posed frames differ from the rest mesh: the cache carries the motion.
   EXPECT_GT((posedTakeFrame(fx.take.frames[3], fx.retargeter->deformer()) - fx.retargeter->deformer().restF()).norm(), 1.0f);

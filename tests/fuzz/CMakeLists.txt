@@ -1,5 +1,6 @@
 # tests/fuzz: libFuzzer targets for the mesh loaders, the rig JSON reader and exported
-# configurations, clone progress manifests, takes and video containers, with their
+# configurations, clone progress manifests, takes, video containers and the take exports
+# (.glb, PC2) read back, with their
 # seed corpora in corpus/<target>/. Included from the top level only with
 # FC_BUILD_FUZZERS=ON and clang. Run one with e.g.
 #   build-fuzz/tests/fuzz/fuzz_rig_json -max_total_time=60 tests/fuzz/corpus/fuzz_rig_json
@@ -56,6 +57,25 @@ if(TARGET fc_clone)
   if(Qt6Core_FOUND)
     fc_add_fuzzer(fuzz_take SOURCES fuzz_take.cpp ${PROJECT_SOURCE_DIR}/ui/studio/take.cpp LIBS fc_clone Qt6::Core)
   endif()
+endif()
+
+# The take exports read back as tests/export reads them (issue 21): the .glb through tinygltf,
+# whose implementation (and its stb_image) is compiled into the target so that the fuzzer sees
+# its coverage and the sanitizers its memory (Debian's libtinygltf.so, which the tests link, is
+# the same 2.7 source without either; its headers need libstb-dev's stb_image.h), and PC2
+# through tests/export/pc2_reader.h. Seeds: real exports of short takes (make_export_seeds.cpp).
+fc_add_fuzzer(fuzz_pc2 SOURCES fuzz_pc2.cpp)
+find_path(FC_STB_INCLUDE_DIR stb_image.h PATH_SUFFIXES stb)
+if(FC_STB_INCLUDE_DIR AND EXISTS /usr/include/tiny_gltf.h)
+  fc_add_fuzzer(fuzz_glb SOURCES fuzz_glb.cpp LIBS nlohmann_json::nlohmann_json)
+  target_include_directories(fuzz_glb PRIVATE ${FC_STB_INCLUDE_DIR})
+else()
+  message(STATUS "tests/fuzz: no stb_image.h (Debian libstb-dev) or tiny_gltf.h: fuzz_glb not built")
+endif()
+if(TARGET fc_export)
+  add_executable(fuzz_make_export_seeds make_export_seeds.cpp)
+  target_include_directories(fuzz_make_export_seeds PRIVATE ${PROJECT_SOURCE_DIR})
+  target_link_libraries(fuzz_make_export_seeds PRIVATE fc_export)
 endif()
 
 # Regenerates the binary mesh seeds and the valid rig seeds (see make_seeds.cpp); not a test.
