@@ -123,7 +123,8 @@ FfmpegVideoReader::FfmpegVideoReader(const std::filesystem::path& path) : impl_(
   d.bgr = av_frame_alloc();
   if (!d.decoder || !d.packet || !d.frame || !d.bgr) d.refuse("out of memory");
   if (const int e = avcodec_parameters_to_context(d.decoder, st->codecpar); e < 0) d.refuse(avError(e));
-  d.decoder->thread_count = 0;  // FFmpeg picks (one per core)
+  // Threads pay off on big frames; below VGA starting them costs more than decoding.
+  d.decoder->thread_count = std::int64_t(d.declaredWidth) * d.declaredHeight >= 640 * 480 ? 0 : 1;  // 0: FFmpeg picks
   if (const int e = avcodec_open2(d.decoder, codec, nullptr); e < 0)
     d.refuse(std::string("cannot open its ") + codec->name + " decoder: " + avError(e));
   if (const std::uint8_t* m = av_stream_get_side_data(st, AV_PKT_DATA_DISPLAYMATRIX, nullptr)) {
