@@ -132,8 +132,12 @@ std::string omFileProblem(std::istream& in, Bytes fileBytes) {
       if (ch.bits_ != Chunk::Float_32 && ch.bits_ != Chunk::Float_64)
         return where + ": scalar size code " + std::to_string(ch.bits_) + " is neither float nor double";
       need = count * (ch.bits_ == Chunk::Float_32 ? 12 : 24);
-    } else if (v && ch.type_ == Chunk::Type_Texcoord) {
-      need = count * 8;  // two floats, whatever the header says
+    } else if ((v || ch.entity_ == Chunk::Entity_Halfedge) && ch.type_ == Chunk::Type_Texcoord) {
+      // Two floats, whatever the header says, for vertices and (finding #28) halfedges alike:
+      // sized by the header instead, a halfedge texcoord chunk with another scalar size put
+      // this walk and the reader at different places, and the reader met a "vertex
+      // position" chunk of dimension 3 where this walk had seen none (assert, abort).
+      need = count * 8;
     } else if ((v || f) && ch.type_ == Chunk::Type_Color) {
       need = count * 3;  // RGB bytes
     } else if (ch.type_ == Chunk::Type_Status && ch.entity_ != Chunk::Entity_Mesh) {

@@ -44,6 +44,18 @@ TEST(OmChunks, TopologyChunkInAVersion1FileIsRefused) {
   EXPECT_NE(m.find("this file is version 1."), std::string::npos) << m;
 }
 
+// Finding #28 (fuzz_mesh_om seed 53): a halfedge texcoord chunk whose header gives another
+// scalar size than the two floats the reader takes per halfedge; the pre-check skipped it by
+// the header's size, so it and the reader parted ways and the reader asserted on a vertex
+// position chunk the pre-check never saw. Now walked as the reader reads it, and that chunk
+// (1-D positions) is refused.
+TEST(OmChunks, HalfedgeTexcoordChunkIsWalkedAsTheReaderReadsIt) {
+  const fs::path p = kOmCorpus / "regression-halfedge-texcoord-chunk-size.om";
+  ASSERT_TRUE(fs::exists(p));
+  const std::string m = messageOf(p);
+  EXPECT_NE(m.find("chunk 1 (vertex position) has dimension 1"), std::string::npos) << m;
+}
+
 TEST(OmChunks, EverySingleBitFlipLoadsOrIsRefused) {
   test::ScratchDir dir;
   const std::string good = test::readBytes(kOmCorpus / "octahedron.om");
