@@ -3,6 +3,8 @@
 # expression ground truth of core/synth.
 fc_add_gtest(fc_export_tests SOURCES take_export_test.cpp arkit_shapes_test.cpp vmc_stream_test.cpp
   LIBS fc_export fc_synth TinyGLTF::TinyGLTF PkgConfig::LIBLO)
+# The fuzz_glb corpus (seeds and regressions) read back through the test's reader.
+target_compile_definitions(fc_export_tests PRIVATE FC_FUZZ_CORPUS_DIR="${PROJECT_SOURCE_DIR}/tests/fuzz/corpus")
 
 # The same files in Blender (skips when blender is missing; scripts/test.sh installs it).
 fc_add_gtest(fc_export_blender_tests SOURCES blender_import_test.cpp LIBS fc_export fc_synth)

@@ -6,9 +6,20 @@
 // (× the targets for weights). The export test asserts an empty answer on its .glb;
 // tests/fuzz/fuzz_glb.cpp feeds tinygltf damaged files and checks the same contract.
 // Header-only, tinygltf's types: include <tiny_gltf.h> first.
+//
+// glbFileProblem runs *before* tinygltf, on the file's bytes (finding #29, fuzz_glb): tinygltf
+// 2.7 hands an image's bufferView to stb_image as &buffer[byteOffset], byteLength without
+// checking that the view lies inside the buffer, so a damaged .glb made stb_image read past the
+// end of the buffer (ASan: heap-buffer-overflow in stbi__get8). It checks the GLB container
+// and that every bufferView fits its buffer (the embedded one: the BIN chunk), which is what
+// makes the image hand-over safe; loadGlb is the two together, as the export test reads.
+#include <nlohmann/json.hpp>
+
 #include <cstddef>
 #include <cstdint>
+#include <cstring>
 #include <string>
+#include <vector>
 
 namespace fc::testing {
 
@@ -108,6 +119,71 @@ inline std::string glbModelProblem(const tinygltf::Model& m) {
       return "image " + std::to_string(i) + " has pixels that do not fit its size";
   }
   return {};
+}
+
+// "" if the bytes are a GLB 2 container whose JSON's bufferViews all fit their buffers.
+inline std::string glbFileProblem(const unsigned char* data, std::size_t size) {
+  auto u32 = [&](std::size_t at) {
+    return std::uint32_t(data[at]) | std::uint32_t(data[at + 1]) << 8 | std::uint32_t(data[at + 2]) << 16 |
+           std::uint32_t(data[at + 3]) << 24;
+  };
+  if (size < 20 || std::memcmp(data, "glTF", 4) != 0) return "not a GLB file";
+  if (u32(4) != 2) return "GLB version " + std::to_string(u32(4)) + ", not 2";
+  if (u32(8) != size) return "GLB length " + std::to_string(u32(8)) + " is not the file's " + std::to_string(size) + " bytes";
+  const std::size_t jsonLength = u32(12);
+  if (u32(16) != 0x4E4F534Au || jsonLength > size - 20) return "no JSON chunk that fits the file";
+  std::size_t binLength = 0;
+  bool hasBin = false;
+  if (const std::size_t next = 20 + jsonLength; next < size) {
+    if (size - next < 8 || u32(next + 4) != 0x004E4942u || u32(next) > size - next - 8) return "a second chunk that is not a BIN chunk inside the file";
+    binLength = u32(next);
+    hasBin = true;
+  }
+  const auto j = nlohmann::json::parse(data + 20, data + 20 + jsonLength, nullptr, false);
+  if (j.is_discarded() || !j.is_object()) return "its JSON chunk does not parse";
+  auto count = [](const nlohmann::json& v) -> std::int64_t {  // a non-negative integer, else -1
+    if (v.is_number_unsigned()) return v.get<std::uint64_t>() < (std::uint64_t(1) << 62) ? std::int64_t(v.get<std::uint64_t>()) : -1;
+    if (v.is_number_integer()) return v.get<std::int64_t>() >= 0 ? v.get<std::int64_t>() : -1;
+    return -1;
+  };
+  std::vector<std::int64_t> bufferBytes;
+  if (j.contains("buffers")) {
+    if (!j["buffers"].is_array()) return "buffers is not an array";
+    for (const auto& b : j["buffers"]) {
+      if (!b.is_object()) return "a buffer is not an object";
+      if (b.contains("uri")) return "a buffer names an external file or data URI (the exporter embeds its one buffer)";
+      const std::int64_t n = b.contains("byteLength") ? count(b["byteLength"]) : -1;
+      if (n < 0) return "a buffer without a valid byteLength";
+      bufferBytes.push_back(n);
+    }
+    if (bufferBytes.size() > 1) return "more than the one embedded buffer";
+    if (!bufferBytes.empty() && (!hasBin || std::uint64_t(bufferBytes[0]) > binLength))
+      return "buffer 0 is longer than the BIN chunk";
+  }
+  if (j.contains("bufferViews")) {
+    if (!j["bufferViews"].is_array()) return "bufferViews is not an array";
+    std::size_t i = 0;
+    for (const auto& v : j["bufferViews"]) {
+      const std::string name = "bufferView " + std::to_string(i++);
+      if (!v.is_object() || !v.contains("buffer") || !v.contains("byteLength")) return name + " lacks buffer or byteLength";
+      const std::int64_t b = count(v["buffer"]), length = count(v["byteLength"]);
+      const std::int64_t offset = v.contains("byteOffset") ? count(v["byteOffset"]) : 0;
+      if (b < 0 || std::size_t(b) >= bufferBytes.size()) return name + " names no buffer";
+      if (length < 0 || offset < 0 || offset > bufferBytes[std::size_t(b)] || length > bufferBytes[std::size_t(b)] - offset)
+        return name + " reaches past the end of its buffer";
+    }
+  }
+  return {};
+}
+
+// The export test's reader: glbFileProblem, then tinygltf. False (and *err) if either refuses.
+inline bool loadGlb(tinygltf::TinyGLTF& loader, tinygltf::Model& m, const std::vector<unsigned char>& bytes, std::string* err,
+                    std::string* warn) {
+  if (const std::string p = glbFileProblem(bytes.data(), bytes.size()); !p.empty()) {
+    *err = p;
+    return false;
+  }
+  return loader.LoadBinaryFromMemory(&m, err, warn, bytes.data(), static_cast<unsigned int>(bytes.size()), "");
 }
 
 }  // namespace fc::testing

@@ -57,7 +57,8 @@ TEST(GlbExport, TinygltfReadsBackMorphTargetsWhoseWeightedSumIsTheStudiosDeforma
   tinygltf::TinyGLTF loader;
   tinygltf::Model m;
   std::string err, warn;
-  ASSERT_TRUE(loader.LoadBinaryFromFile(&m, &err, &warn, (dir / "take.glb").string())) << err;
+  const std::string file = slurp(dir / "take.glb");
+  ASSERT_TRUE(testing::loadGlb(loader, m, std::vector<unsigned char>(file.begin(), file.end()), &err, &warn)) << err;
   // Every index and byte range accessorData follows is inside the model (fuzz_glb checks the
   // same on damaged files).
   ASSERT_EQ(testing::glbModelProblem(m), "");
@@ -116,6 +117,30 @@ TEST(GlbExport, TinygltfReadsBackMorphTargetsWhoseWeightedSumIsTheStudiosDeforma
   EXPECT_LT(worst, 1e-4) << "largest vertex error in IOD";
   std::cout << "glb: " << r.morphTargets << " targets, worst vertex error " << worst << " IOD\n";
   fs::remove_all(dir);
+}
+
+// The fuzz_glb corpus through the test's reader: the seeds (real exports) load and are
+// well-formed; finding #29 — an image whose bufferView reaches past the buffer, which
+// tinygltf 2.7 handed to stb_image unchecked (heap over-read) — is refused before tinygltf.
+TEST(GlbRead, CorpusSeedsLoadAndTheImageViewPastItsBufferIsRefusedBeforeTinygltf) {
+  int seeds = 0;
+  for (const auto& e : fs::directory_iterator(fs::path(FC_FUZZ_CORPUS_DIR) / "fuzz_glb")) {
+    const std::string name = e.path().filename().string();
+    const std::string bytes = slurp(e.path());
+    tinygltf::TinyGLTF loader;
+    tinygltf::Model m;
+    std::string err, warn;
+    const bool ok = testing::loadGlb(loader, m, std::vector<unsigned char>(bytes.begin(), bytes.end()), &err, &warn);
+    if (name.rfind("octahedron_", 0) == 0) {
+      ++seeds;
+      EXPECT_TRUE(ok) << name << ": " << err;
+      EXPECT_EQ(testing::glbModelProblem(m), "") << name;
+    } else if (name == "regression-image-view-past-its-buffer.glb") {
+      EXPECT_FALSE(ok);
+      EXPECT_NE(err.find("reaches past the end of its buffer"), std::string::npos) << err;
+    }
+  }
+  EXPECT_EQ(seeds, 3);
 }
 
 TEST(Pc2Export, HeaderAndEveryFramesPositionsAreTheDeformedPosedAvatar) {

@@ -1,7 +1,7 @@
 // libFuzzer target: arbitrary bytes as a .glb, read the way tests/export reads the take
-// export's file: tinygltf (Debian's libtinygltf-dev 2.7, its implementation compiled here
-// with the fuzzer's coverage hooks and sanitizers, images through its stb_image), then
-// glbModelProblem (tests/export/glb_check.h), then every accessor's bytes copied out as the
+// export's file (loadGlb): glbFileProblem on the bytes, tinygltf (Debian's libtinygltf-dev 2.7,
+// its implementation compiled here with the fuzzer's coverage hooks and sanitizers, images
+// through its stb_image), then glbModelProblem (tests/export/glb_check.h), then every accessor's bytes copied out as the
 // test's accessorData does. Contract: tinygltf refuses the file, or glbModelProblem names
 // what is wrong, or every index and byte range the test follows is inside the model — any
 // crash or sanitizer report (inside tinygltf or stb_image included) is a finding. Seeds:
@@ -34,6 +34,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   loader.SetFsCallbacks({noFile, sameName, readNothing, writeNothing, nullptr});
   tinygltf::Model m;
   std::string err, warn;
+  // glbFileProblem first, as loadGlb (the export test's reader) does: tinygltf 2.7 alone hands
+  // an image's out-of-range bufferView to stb_image (finding #29).
+  if (!fc::testing::glbFileProblem(data, size).empty()) return 0;
   if (!loader.LoadBinaryFromMemory(&m, &err, &warn, data, static_cast<unsigned int>(size), "")) return 0;
   if (!fc::testing::glbModelProblem(m).empty()) return 0;
   // Every accessor's elements, as the export test copies them (memcpy from the buffer).
