@@ -4,10 +4,10 @@
 #
 #   scripts/fuzz-campaign.sh [--build-dir DIR] [--runs N | --seconds S] [--seeds "11 12 13"]
 #                            [--targets "fuzz_mesh_ply fuzz_take ..."] [--out DIR]
-#                            [--update-corpus] [--core N] [--no-build]
+#                            [--update-corpus] [--core N] [--timeout S] [--no-build]
 #
 # For each target, one libFuzzer run per seed, one after the other (never in parallel: the
-# machine is shared), each with --runs/#seeds inputs or --seconds/#seeds seconds, all on one
+# machine is shared), each with --runs/#seeds inputs (rounded up, so the seeds add up to --runs) or --seconds/#seeds seconds, all on one
 # working corpus that starts from tests/fuzz/corpus/<target> (plus, for the video targets,
 # the real kphotoalbum clip when scripts/fetch-test-data.sh has fetched it). Then the working
 # corpus is merged (libFuzzer -merge=1) into a minimal set that keeps its coverage, and the
@@ -19,6 +19,9 @@
 # from the kphotoalbum clip); commit them with the summary's figures.
 #
 # Runs under `nice -n 19`, pinned to one CPU (--core, default the last one) with taskset.
+# --timeout: seconds one input may take before it counts as a hang (default 10). At nice 19
+# a build beside the campaign can starve one input that long; such a "timeout" replays in
+# milliseconds (the summary's slowest input shows it), so a loaded machine wants more.
 # Builds the targets first (clang, ASan + UBSan, as ci-sanitizers.sh configures build-asan/)
 # unless --no-build. Exits 1 if any target had a finding.
 set -euo pipefail
@@ -33,6 +36,7 @@ out=""
 update=no
 build=yes
 core=$(( $(nproc) - 1 ))
+timeout=10
 while [ $# -gt 0 ]; do
   case "$1" in
     --build-dir) build_dir=$2; shift ;;
@@ -43,8 +47,9 @@ while [ $# -gt 0 ]; do
     --out) out=$2; shift ;;
     --update-corpus) update=yes ;;
     --core) core=$2; shift ;;
+    --timeout) timeout=$2; shift ;;
     --no-build) build=no ;;
-    -h|--help) sed -n '2,22p' "$0"; exit 0 ;;
+    -h|--help) sed -n '2,25p' "$0"; exit 0 ;;
     *) echo "fuzz-campaign.sh: unknown option $1" >&2; exit 2 ;;
   esac
   shift
@@ -78,7 +83,7 @@ export UBSAN_OPTIONS="halt_on_error=1:print_stacktrace=1"
 export OPENCV_VIDEOIO_PRIORITY_GPHOTO2=0
 # Each input goes through a file (the readers take paths): in memory, not on the disk.
 [ -n "${TMPDIR-}" ] || { [ -w /dev/shm ] && export TMPDIR=/dev/shm; }
-limits=(-timeout=10 -rss_limit_mb=2048 -malloc_limit_mb=1024 -report_slow_units=1 -print_final_stats=1)
+limits=(-timeout="$timeout" -rss_limit_mb=2048 -malloc_limit_mb=1024 -report_slow_units=1 -print_final_stats=1)
 
 # "#N INITED cov: C ft: F corp: ..." of a run over dir(s) without mutation: the features a
 # corpus reaches (libFuzzer's finest coverage measure).
@@ -112,7 +117,7 @@ for name in $targets; do
   execs=0; findings=0; t0=$(date +%s)
   for seed in $seeds; do
     log="$out/logs/$name-seed$seed.log"
-    if [ "$runs" -gt 0 ]; then budget=(-runs=$(( runs / nseeds ))); else budget=(-max_total_time=$(( seconds / nseeds ))); fi
+    if [ "$runs" -gt 0 ]; then budget=(-runs=$(( (runs + nseeds - 1) / nseeds ))); else budget=(-max_total_time=$(( seconds / nseeds ))); fi
     status=ok
     "${run[@]}" "$fuzzer" -seed="$seed" "${budget[@]}" "${limits[@]}" -max_len=$max_len \
       -artifact_prefix="$out/artifacts/$name-seed$seed-" "$work" "$committed" "${extra[@]}" >"$log" 2>&1 || status=finding
