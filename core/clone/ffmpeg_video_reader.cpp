@@ -5,6 +5,7 @@ extern "C" {
 #include <libavformat/avformat.h>
 #include <libavutil/display.h>
 #include <libavutil/imgutils.h>
+#include <libavutil/mem.h>
 #include <libswscale/swscale.h>
 }
 
@@ -31,6 +32,11 @@ constexpr std::int64_t kMaxPixels = 8192LL * 8192LL;
 // Undecodable packets in a row before the stream is taken as ended (a damaged file then ends
 // like a cut one: VideoFileSource says "truncated" where the container counts its frames).
 constexpr int kMaxFailuresInARow = 64;
+// The largest single block FFmpeg may allocate (av_max_alloc; its default is INT_MAX). Finding
+// #30 (fuzz_video_mp4): 3–5 KB damaged MP4s made the mov demuxer ask for 1–2 GB at once inside
+// avformat_open_input (a size taken from the file) — OpenCV's backend made the same call. The
+// biggest legitimate block here is a frame: 8192×8192 BGR (kMaxPixels) is 192 MiB.
+constexpr std::size_t kMaxFfmpegBlock = 256u << 20;
 
 }  // namespace
 
@@ -95,8 +101,12 @@ struct FfmpegVideoReader::Impl {
 FfmpegVideoReader::FfmpegVideoReader(const std::filesystem::path& path) : impl_(std::make_unique<Impl>()) {
   // FFmpeg prints its complaints about damaged input to stderr; the source's errors say what
   // matters (OpenCV's backend kept it quiet too). Process-wide, set once.
+  // Process-wide, set once: also the cap on FFmpeg's single allocations (kMaxFfmpegBlock).
   static std::once_flag quiet;
-  std::call_once(quiet, [] { av_log_set_level(AV_LOG_QUIET); });
+  std::call_once(quiet, [] {
+    av_log_set_level(AV_LOG_QUIET);
+    av_max_alloc(kMaxFfmpegBlock);
+  });
 
   Impl& d = *impl_;
   d.path = path.string();

@@ -72,5 +72,24 @@ TEST(VideoCorpus, FrameOfAnotherSizeThanTheStreamDeclaresIsRefused) {
   }
 }
 
+// Finding #30: 3–5 KB damaged MP4s on which FFmpeg's mov demuxer asked for 1–2 GB in one block
+// inside avformat_open_input (libFuzzer's out-of-memory). FFmpeg's single allocations are
+// capped (av_max_alloc, 256 MiB): the demuxer's request fails and the file is refused.
+TEST(VideoCorpus, MovHeaderAskingForGigabytesIsRefused) {
+  for (int i = 1; i <= 3; ++i) {
+    const std::string name = "fuzz_video_mp4/regression-mov-gigabyte-allocation-" + std::to_string(i) + ".mp4";
+    SCOPED_TRACE(name);
+    std::string error;
+    try {
+      VideoFileSource source(fs::path(FC_VIDEO_CORPUS_DIR) / name);
+      for (int n = 0; n < 8 && source.next(); ++n) {
+      }
+    } catch (const FrameSourceError& e) {
+      error = e.what();
+    }
+    EXPECT_NE(error.find("cannot decode video file"), std::string::npos) << error;
+  }
+}
+
 }  // namespace
 }  // namespace fc
