@@ -12,6 +12,9 @@
 #include <gtest/gtest.h>
 #include <tiny_gltf.h>
 
+#include "tests/export/glb_check.h"
+#include "tests/export/pc2_reader.h"
+
 #include <cstring>
 #include <fstream>
 #include <sstream>
@@ -54,7 +57,11 @@ TEST(GlbExport, TinygltfReadsBackMorphTargetsWhoseWeightedSumIsTheStudiosDeforma
   tinygltf::TinyGLTF loader;
   tinygltf::Model m;
   std::string err, warn;
-  ASSERT_TRUE(loader.LoadBinaryFromFile(&m, &err, &warn, (dir / "take.glb").string())) << err;
+  const std::string file = slurp(dir / "take.glb");
+  ASSERT_TRUE(testing::loadGlb(loader, m, std::vector<unsigned char>(file.begin(), file.end()), &err, &warn)) << err;
+  // Every index and byte range accessorData follows is inside the model (fuzz_glb checks the
+  // same on damaged files).
+  ASSERT_EQ(testing::glbModelProblem(m), "");
   ASSERT_EQ(m.meshes.size(), 1u);
   const auto& prim = m.meshes[0].primitives.at(0);
   const int n = fx.mesh.vertexCount();
@@ -112,6 +119,30 @@ TEST(GlbExport, TinygltfReadsBackMorphTargetsWhoseWeightedSumIsTheStudiosDeforma
   fs::remove_all(dir);
 }
 
+// The fuzz_glb corpus through the test's reader: the seeds (real exports) load and are
+// well-formed; finding #29 — an image whose bufferView reaches past the buffer, which
+// tinygltf 2.7 handed to stb_image unchecked (heap over-read) — is refused before tinygltf.
+TEST(GlbRead, CorpusSeedsLoadAndTheImageViewPastItsBufferIsRefusedBeforeTinygltf) {
+  int seeds = 0;
+  for (const auto& e : fs::directory_iterator(fs::path(FC_FUZZ_CORPUS_DIR) / "fuzz_glb")) {
+    const std::string name = e.path().filename().string();
+    const std::string bytes = slurp(e.path());
+    tinygltf::TinyGLTF loader;
+    tinygltf::Model m;
+    std::string err, warn;
+    const bool ok = testing::loadGlb(loader, m, std::vector<unsigned char>(bytes.begin(), bytes.end()), &err, &warn);
+    if (name.rfind("octahedron_", 0) == 0) {
+      ++seeds;
+      EXPECT_TRUE(ok) << name << ": " << err;
+      EXPECT_EQ(testing::glbModelProblem(m), "") << name;
+    } else if (name == "regression-image-view-past-its-buffer.glb") {
+      EXPECT_FALSE(ok);
+      EXPECT_NE(err.find("reaches past the end of its buffer"), std::string::npos) << err;
+    }
+  }
+  EXPECT_EQ(seeds, 3);
+}
+
 TEST(Pc2Export, HeaderAndEveryFramesPositionsAreTheDeformedPosedAvatar) {
   testing::TakeFixture fx(10);
   const fs::path dir = tempDir("pc2");
@@ -121,6 +152,11 @@ TEST(Pc2Export, HeaderAndEveryFramesPositionsAreTheDeformedPosedAvatar) {
   const std::string b = slurp(dir / "take.pc2");
   const int n = fx.mesh.vertexCount(), frames = int(fx.take.frames.size());
   ASSERT_EQ(b.size(), 32u + size_t(frames) * size_t(n) * 12);
+  // The independent reader fuzz_pc2 checks (tests/export/pc2_reader.h) agrees with the layout.
+  const testing::Pc2 cache = testing::readPc2(b);
+  EXPECT_EQ(cache.vertices, n);
+  EXPECT_EQ(cache.frames, frames);
+  EXPECT_EQ(cache.sampling, 1.0f);
   EXPECT_EQ(std::memcmp(b.data(), "POINTCACHE2\0", 12), 0);
   int32_t version, count, nframes;
   float start, sampling;
@@ -139,6 +175,7 @@ TEST(Pc2Export, HeaderAndEveryFramesPositionsAreTheDeformedPosedAvatar) {
     PositionsF got(n, 3);
     std::memcpy(got.data(), b.data() + 32 + size_t(i) * size_t(n) * 12, size_t(n) * 12);
     EXPECT_EQ((got - expected).cwiseAbs().maxCoeff(), 0.0f) << "frame " << i;
+    EXPECT_EQ(std::memcmp(cache.frame(i), got.data(), size_t(n) * 12), 0) << "frame " << i;
   }
   // The posed frames differ from the rest mesh: the cache carries the motion.
   EXPECT_GT((posedTakeFrame(fx.take.frames[3], fx.retargeter->deformer()) - fx.retargeter->deformer().restF()).norm(), 1.0f);
