@@ -8,6 +8,9 @@
 
 #include <fstream>
 #include <set>
+#include <string>
+
+#include <unistd.h>
 
 namespace fc {
 namespace {
@@ -35,7 +38,8 @@ TEST(FacePopulation, TheCommittedPopulationHasTwentyPeopleSplitByPerson) {
 
 class TempPopulation : public ::testing::Test {
  protected:
-  std::filesystem::path dir = std::filesystem::temp_directory_path() / "fc_population_test";
+  // One folder per process (ctest -j runs the fixture's tests in parallel processes).
+  std::filesystem::path dir = std::filesystem::temp_directory_path() / ("fc_population_test-" + std::to_string(::getpid()));
   void SetUp() override {
     std::filesystem::remove_all(dir);
     for (const char* id : {"a1", "a2", "b1"}) {

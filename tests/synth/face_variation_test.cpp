@@ -9,6 +9,9 @@
 #include <opencv2/imgproc.hpp>
 
 #include <filesystem>
+#include <string>
+
+#include <unistd.h>
 
 namespace fc {
 namespace {
@@ -19,7 +22,10 @@ constexpr int kNoseTip = 1, kEyeOuterR = 33, kEyeInnerR = 133, kEyeOuterL = 263,
 class FaceVariationTest : public ::testing::Test {
  protected:
   FaceVariationTest() : face(loadAvatarMesh(builtinAvatarPath("astronaut_face"))), rest(face.positions()) {}
-  std::filesystem::path work = std::filesystem::temp_directory_path() / "fc_face_variation_test";
+  // One folder per process: ctest -j runs this fixture's tests in parallel processes, and one
+  // test's clean-up removed the textures another was reading (a CI failure at line 65).
+  std::filesystem::path work =
+      std::filesystem::temp_directory_path() / ("fc_face_variation_test-" + std::to_string(::getpid()));
   AvatarMesh face;
   Positions rest;
   ~FaceVariationTest() override { std::filesystem::remove_all(work); }
