@@ -39,6 +39,7 @@
 #include <iostream>
 #include <ctime>
 #include <numeric>
+#include <sstream>
 #include <unistd.h>
 
 namespace fc::cli {
@@ -554,12 +555,15 @@ const char* kSoakUsage =
     "within --recover-within frames, default 60). Exit 1 if a loss was not recovered.\n\n"
     "facecloner soak --population [--population-dir DIR] [--split test|train|all] [--frames N]\n"
     "                [--case-frames N] [--loss-every N] [--loss-frames N] [--size WxH] [--json FILE]\n"
+    "                [--motions NAME,...] [--recovery-slope K]\n"
     "The generalised head tracker (CHM + landmark check, detector start) over the population's\n"
     "faces in core's software renderer, motions occluder70, yaw60, shake_fast, combined and\n"
     "lighting resampled to --case-frames (300) each, black frames (--loss-frames 10 every\n"
     "--loss-every 150) and lighting jumps (x0.5 / x1.6 for 20 frames every 100). Prints the frames\n"
     "reported tracked while > 10 degrees wrong (silent failures) and the RSS peak after the first\n"
-    "face's 5 cases against the peak over them. Exit 1 on any silent failure or growth above 5 %.\n";
+    "face's 5 cases against the peak over them. Exit 1 on any silent failure or growth above 5 %.\n"
+    "--motions replaces the five motions; --recovery-slope sets the landmark check's margin per\n"
+    "degree of turn for recoveries (LandmarkCheck::recoveryPerTurnDeg; tuning runs).\n";
 
 // `soak --population`: the generalised tracker over the population's faces (population_soak.h).
 int runPopulationSoakCommand(const Args& a) {
@@ -578,6 +582,14 @@ int runPopulationSoakCommand(const Args& a) {
   o.caseFrames = int(a.number("--case-frames", o.caseFrames));
   o.lossEvery = int(a.number("--loss-every", 150));
   o.lossFrames = int(a.number("--loss-frames", 10));
+  o.recoveryPerTurnDeg = a.number("--recovery-slope", -1);
+  if (auto m = a.value("--motions")) {
+    o.motions.clear();
+    std::stringstream ss(*m);
+    for (std::string name; std::getline(ss, name, ',');)
+      if (!name.empty()) o.motions.push_back(name);
+    if (o.motions.empty()) throw UsageError("--motions needs at least one motion name");
+  }
   if (auto sz = a.value("--size")) {
     if (std::sscanf(sz->c_str(), "%dx%d", &o.width, &o.height) != 2 || o.width < 64 || o.height < 48)
       throw UsageError("--size must be WxH, at least 64x48");
@@ -615,7 +627,7 @@ int runPopulationSoakCommand(const Args& a) {
 
 int runSoakCommand(const std::vector<std::string>& argv) {
   Args a(argv, {"--frames", "--loss-every", "--loss-frames", "--recover-within", "--tracker", "--size", "--json",
-                "--population-dir", "--split", "--case-frames"}, {"--population"});
+                "--population-dir", "--split", "--case-frames", "--motions", "--recovery-slope"}, {"--population"});
   if (a.has("--population")) return runPopulationSoakCommand(a);
   SoakOptions o;
   o.frames = long(a.number("--frames", double(o.frames)));

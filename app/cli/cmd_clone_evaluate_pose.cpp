@@ -63,6 +63,8 @@ const char* kUsage =
     "  --landmark-pose-error   with --per-frame: also the landmark pose's own error on every frame\n"
     "  --write-landmark-model FILE  write the landmark pose model (core/track/landmark_pose.h):\n"
     "                the mean of the selected faces, which must be the training split; no evaluation\n"
+    "  --shading-basis N       the registration's shading field: 0 none, 3 {1,nx,ny}, 4 {1,nx,ny,nz}\n"
+    "  --high-pass-share S     register on a high-passed image, σ = S × the face's width (0 = off)\n"
     "  --no-face-relief        track with the bare cylinder instead of the mean face's relief on it\n"
     "  --write-face-relief FILE  write the face relief (core/track/face_relief.h): the mean of the\n"
     "                selected faces, which must be the training split; no evaluation\n"
@@ -106,7 +108,7 @@ std::unique_ptr<SyntheticRenderer> makeRenderer(const std::string& kind, const A
 int runEvaluatePose(const std::vector<std::string>& argv) {
   Args args(argv, {"--population", "--split", "--faces", "--renderers", "--sizes", "--motions", "--methods",
                    "--variations", "--frames", "--noise", "--face-width", "--csv", "--per-frame", "--max-disagreement", "--disagreement-slope", "--write-landmark-model",
-                   "--write-face-relief", "--write-face-shape-model", "--check-every"},
+                   "--write-face-relief", "--write-face-shape-model", "--check-every", "--shading-basis", "--high-pass-share"},
             {"--no-landmark-check", "--landmark-pose-error", "--no-face-relief"});
   if (!args.positional().empty()) throw UsageError("unexpected argument '" + args.positional()[0] + "'");
   const std::filesystem::path dir = args.value("--population") ? std::filesystem::path(*args.value("--population"))
@@ -184,6 +186,8 @@ int runEvaluatePose(const std::vector<std::string>& argv) {
   opt.maxDisagreementDeg = args.number("--max-disagreement", -1);
   opt.disagreementPerTurnDeg = args.number("--disagreement-slope", -1);
   opt.checkEveryFrames = int(args.number("--check-every", 0));
+  opt.shadingBasis = int(args.number("--shading-basis", -1));
+  opt.highPassFaceShare = args.number("--high-pass-share", -1);
   if (frames < 0 || opt.sensorNoiseGrey < 0 || opt.faceWidthMm <= 0)
     throw UsageError("--frames, --noise and --face-width must be positive");
 

@@ -11,6 +11,7 @@
 #include "core/detect/image_utils.h"
 #include "core/detect/part_templates.h"
 #include "core/detect/landmark_evaluation.h"
+#include "core/clone/video_frame_source.h"
 
 #include <chrono>
 #include <filesystem>
@@ -21,7 +22,6 @@
 #include <nlohmann/json.hpp>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
-#include <opencv2/videoio.hpp>
 
 namespace fc::cli {
 namespace {
@@ -150,16 +150,26 @@ int runDetectFile(const Args& args) {
   // Checked first: OpenCV would otherwise try every video backend and log each failure.
   if (!std::filesystem::is_regular_file(input)) throw std::runtime_error("no such file: " + input);
   cv::Mat first = cv::imread(input, cv::IMREAD_COLOR);
-  cv::VideoCapture video;
+  // Not an image: a video, read by core's FFmpeg reader as `clone` and `track` read it (a
+  // damaged file ends with a FrameSourceError saying why, instead of hanging in a backend).
+  std::unique_ptr<VideoFileSource> video;
   if (first.empty()) {
-    if (!video.open(input)) throw std::runtime_error("cannot read image or video: " + input);
+    try {
+      video = std::make_unique<VideoFileSource>(input);
+    } catch (const FrameSourceError& e) {
+      throw std::runtime_error("cannot read image or video: " + input + " (" + e.what() + ")");
+    }
   }
   nlohmann::json faces = nlohmann::json::array();
   cv::Mat drawn;
   int frames = 0, framesWithFace = 0;
   double ms = 0;
   for (cv::Mat frame = first; frames < maxFrames; ++frames) {
-    if (video.isOpened() && !video.read(frame)) break;
+    if (video) {
+      const std::optional<SourceFrame> f = video->next();
+      if (!f) break;
+      frame = f->image;
+    }
     if (frame.empty()) break;
     const auto t0 = std::chrono::steady_clock::now();
     const auto cands = detector->detect(frame);
@@ -180,7 +190,7 @@ int runDetectFile(const Args& args) {
       faces.push_back(faceJson(frames, c, fps[i]));
       if (frames == 0) draw(drawn, c, fps[i]);
     }
-    if (!video.isOpened()) {
+    if (!video) {
       ++frames;
       break;
     }

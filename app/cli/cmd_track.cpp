@@ -2,6 +2,8 @@
 // poses.csv; with --truth, the accuracy against a ground-truth poses.csv is printed too.
 #include "app/cli/args.h"
 #include "app/cli/command.h"
+#include "core/clone/image_sequence_source.h"
+#include "core/clone/video_frame_source.h"
 #include "core/detect/face_detector.h"
 #include "core/detect/feature_point_init.h"
 #include "core/synth/poses_csv.h"
@@ -23,13 +25,46 @@
 namespace fc::cli {
 namespace {
 
+// The frames `track` reads. A video goes through core's FFmpeg reader (VideoFileSource), as
+// `clone` and the studio read it: a damaged file ends with an error that says so instead of
+// hanging or crashing inside OpenCV's backend (issue 26). A folder is read as an image
+// sequence in name order; a printf pattern (frames/f_%03d.png) through OpenCV's image-sequence
+// reader only (CAP_IMAGES: no video decoder is involved).
+class TrackInput {
+ public:
+  explicit TrackInput(const std::string& spec) {
+    if (std::filesystem::is_directory(spec)) {
+      source_ = std::make_unique<ImageSequenceSource>(spec);
+    } else if (spec.find('%') != std::string::npos) {
+      if (!pattern_.open(spec, cv::CAP_IMAGES)) throw std::runtime_error("cannot open the image sequence '" + spec + "'");
+    } else {
+      source_ = std::make_unique<VideoFileSource>(spec);
+    }
+  }
+  // The next frame; false at the end. A source that fails part-way throws FrameSourceError.
+  bool read(cv::Mat& frame) {
+    if (!source_) return pattern_.read(frame) && !frame.empty();
+    for (;;) {
+      std::optional<SourceFrame> f = source_->next();
+      if (!f) return false;
+      if (f->image.empty()) continue;  // a frame the decoder dropped: the next one follows
+      frame = f->image;
+      return true;
+    }
+  }
+
+ private:
+  std::unique_ptr<FrameSource> source_;
+  cv::VideoCapture pattern_;
+};
+
 const char* kUsage =
-    "usage: facecloner track <video|image-pattern> --out poses.csv [--method chm|features]\n"
+    "usage: facecloner track <video|folder|image-pattern> --out poses.csv [--method chm|features]\n"
     "                        [--focal PX] [--box x,y,w,h] [--face-width MM] [--truth poses.csv]\n"
     "                        [--scene scene.csv] [--detector blazeface|cascade|skin-pca]\n"
     "                        [--no-landmark-check] [--no-face-relief]\n\n"
-    "Track the head through a video file or an image sequence (a printf pattern such as\n"
-    "frames/frame_%05d.png) and write one row per frame:\n"
+    "Track the head through a video file, a folder of images (name order) or an image sequence\n"
+    "(a printf pattern such as frames/frame_%05d.png) and write one row per frame:\n"
     "  frame,qw,qx,qy,qz,tx,ty,tz,yaw_deg,pitch_deg,roll_deg,status\n"
     "q: the head's rotation relative to the first frame (unit quaternion), t: the head centre\n"
     "(the fitted cylinder's centre) in mm, both in OpenCV camera coordinates (x right, y down,\n"
@@ -101,10 +136,9 @@ int runTrack(const std::vector<std::string>& argv) {
   const std::optional<cv::Rect> givenBox =
       args.value("--box") ? std::optional<cv::Rect>(parseBox(*args.value("--box"))) : std::nullopt;
 
-  cv::VideoCapture cap(args.positional()[0]);
-  if (!cap.isOpened()) throw std::runtime_error("cannot open '" + args.positional()[0] + "'");
+  TrackInput input(args.positional()[0]);  // throws FrameSourceError / runtime_error with the reason
   cv::Mat frame;
-  if (!cap.read(frame) || frame.empty()) throw std::runtime_error("no frames in '" + args.positional()[0] + "'");
+  if (!input.read(frame)) throw std::runtime_error("no frames in '" + args.positional()[0] + "'");
   const PinholeCamera cam = PinholeCamera::forImage(frame.cols, frame.rows, focal);
 
   std::unique_ptr<HeadTracker> tracker;
@@ -162,6 +196,7 @@ int runTrack(const std::vector<std::string>& argv) {
   std::vector<std::string> status;
   int lost = 0;
   double trackSeconds = 0;
+  std::string damaged;  // why the input ended early, if it did
   do {
     const auto t0 = std::chrono::steady_clock::now();
     const TrackResult r = !poses.empty() ? tracker->track(frame)
@@ -170,13 +205,24 @@ int runTrack(const std::vector<std::string>& argv) {
     poses.push_back(r.pose);
     status.push_back(toString(r.status));
     lost += r.status == TrackStatus::Lost;
-  } while (cap.read(frame) && !frame.empty());
+    try {
+      if (!input.read(frame)) break;
+    } catch (const FrameSourceError& e) {
+      // Keep what was tracked: the poses up to the damage are written, and the exit status says
+      // the run is incomplete.
+      damaged = e.what();
+      break;
+    }
+  } while (true);
 
   std::vector<PoseRecord> records = relativePoseRecords(poses);
   for (size_t k = 0; k < records.size(); ++k) records[k].status = status[k];
   writePosesCsv(std::filesystem::path(*out), records);
   std::cout << "track: " << poses.size() << " frames, " << lost << " lost, method " << method << ", "
             << (trackSeconds > 0 ? poses.size() / trackSeconds : 0) << " fps (tracking only) -> " << *out << "\n";
+  if (!damaged.empty())
+    std::cerr << "track: the input ended early (" << damaged << "); the " << poses.size()
+              << " frames read before it are in " << *out << "\n";
 
   if (const auto truthFile = args.value("--truth")) {
     const std::vector<PoseRecord> truth = readPosesCsv(std::filesystem::path(*truthFile));
@@ -214,7 +260,7 @@ int runTrack(const std::vector<std::string>& argv) {
       else std::printf("frames to recover after the occluder: %d\n", recover);
     }
   }
-  return kExitOk;
+  return damaged.empty() ? kExitOk : kExitFailure;
 }
 
 RegisterCommand reg{{"track", "head pose per frame (cylinder model or feature baseline)", kUsage, runTrack}};

@@ -57,6 +57,7 @@ PopulationSoakReport runPopulationSoak(const std::vector<PopulationFace>& faces,
   PoseRunOptions po;
   po.silentErrorDeg = o.silentErrorDeg;
   po.sensorNoiseGrey = o.noiseGrey;
+  po.recoveryPerTurnDeg = o.recoveryPerTurnDeg;
   const auto perturb = [&](int k, cv::Mat& bgr) {
     if (isBlack(k)) bgr.setTo(cv::Scalar::all(0));
     else if (const double g = lightGain(k); g != 1.0) bgr.convertTo(bgr, -1, g, 0);

@@ -25,6 +25,7 @@ struct PopulationSoakOptions {
   int lightJumpEvery = 100, lightJumpFrames = 20;  // the frame ×0.5 or ×1.6 for lightJumpFrames every lightJumpEvery
   double silentErrorDeg = 10;
   double noiseGrey = 2;                 // camera noise, as evaluate-pose
+  double recoveryPerTurnDeg = -1;       // ≥ 0: overrides LandmarkCheck::recoveryPerTurnDeg (tuning runs)
   int warmupCases = 5;                  // RSS is taken again after these (the first face under every motion:
                                         // its allocations are not a leak)
 };

@@ -23,6 +23,8 @@ PoseRunResult runRenderedPoseCase(const ScriptedScene& scene, const PoseRunOptio
   if (o.method == "chm") {
     ChmOptions c;
     c.faceWidthMm = o.faceWidthMm;
+    if (o.shadingBasis >= 0) c.registration.shading.basis = o.shadingBasis;
+    if (o.highPassFaceShare >= 0) c.highPassFaceShare = o.highPassFaceShare;
     tracker = std::make_unique<CylinderHeadTracker>(cam, c);
   } else if (o.method == "features") {
     FeatureOptions f;
@@ -71,6 +73,7 @@ PoseRunResult runRenderedPoseCase(const ScriptedScene& scene, const PoseRunOptio
           if (o.maxDisagreementDeg > 0) check.maxDisagreementDeg = o.maxDisagreementDeg;
           if (o.disagreementPerTurnDeg >= 0) check.disagreementPerTurnDeg = o.disagreementPerTurnDeg;
           if (o.checkEveryFrames > 0) check.everyFrames = o.checkEveryFrames;
+          if (o.recoveryPerTurnDeg >= 0) check.recoveryPerTurnDeg = o.recoveryPerTurnDeg;
           tracker->setLandmarkCheck(std::move(check));
         }
         r = tracker->initialise(f.image, initialCylinder(faces[0], points, cam, o.faceWidthMm, 0,

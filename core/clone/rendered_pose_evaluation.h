@@ -26,6 +26,9 @@ struct PoseRunOptions {
   double maxDisagreementDeg = -1;  // > 0: overrides LandmarkCheck::maxDisagreementDeg
   double disagreementPerTurnDeg = -1;  // ≥ 0: overrides LandmarkCheck::disagreementPerTurnDeg
   int checkEveryFrames = 0;     // > 0: overrides LandmarkCheck::everyFrames
+  double recoveryPerTurnDeg = -1;  // ≥ 0: overrides LandmarkCheck::recoveryPerTurnDeg
+  int shadingBasis = -1;        // ≥ 0: overrides the registration's ShadingFieldOptions::basis
+  double highPassFaceShare = -1;  // ≥ 0: overrides ChmOptions::highPassFaceShare
   // Also measure the landmark pose alone on every frame (as the check does, around the
   // tracker's pose) and record its own error: to judge the check's measurement itself.
   bool landmarkPoseError = false;

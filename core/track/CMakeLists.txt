@@ -8,6 +8,7 @@ fc_core_module(track
   tracking_pyramid.cpp
   cylinder_template.cpp
   robust_weights.cpp
+  shading_field.cpp
   template_registration.cpp
   cylinder_head_tracker.cpp
   feature_head_tracker.cpp

@@ -218,7 +218,7 @@ TrackResult CylinderHeadTracker::tryRecover(const cv::Mat& frame, const cv::Mat&
     const LandmarkVerdict v = checkLandmarks(check_, checkState_, best.pose, camera_, frame);
     out.landmarkDisagreement = v.disagreementDeg;
     out.landmarkAngle = v.measuredAngleDeg;
-    if (v.checked && (!v.faceFound || v.wrong(check_))) best.quality = 0;
+    if (v.checked && (!v.faceFound || v.wrong(check_, /*recovery=*/true))) best.quality = 0;
   }
   if (best.quality < opt_.recoverAbove) {
     out.pose = pose_;

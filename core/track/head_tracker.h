@@ -76,8 +76,17 @@ struct LandmarkCheck {
   // occluder70: 5 of 16 slid 10–25° with the hand, reported tracked for 30+ frames).
   int noFaceChecks = 2;
   double noFaceTurnDeg = 40;
-  bool judgesWrong(double disagreementDeg, double measuredTurnDeg, double trackedTurnDeg) const {
-    return disagreementDeg > maxDisagreementDeg + disagreementPerTurnDeg * std::min(measuredTurnDeg, trackedTurnDeg);
+  // A recovery (a pose found again after a loss) must agree closer: its margin grows by this
+  // per degree of turn instead (0: the flat maxDisagreementDeg). Under a hand the measurement
+  // itself reads a turn, and the full margin let a recovery land 47° off with 24° of
+  // disagreement and then follow the hand as a turned face. Chosen on the training faces'
+  // soak (occluder70 + yaw60 with black frames and light jumps, 9 600 frames, shading field
+  // on): 1.0 → 51 frames tracked > 10° wrong in the first 3 900 frames, 0 → none in all 9 600,
+  // for ≈ 2 % more frames reported lost (docs/population.md, "Recoveries").
+  double recoveryPerTurnDeg = 0;
+  bool judgesWrong(double disagreementDeg, double measuredTurnDeg, double trackedTurnDeg, bool recovery = false) const {
+    const double perTurn = recovery ? recoveryPerTurnDeg : disagreementPerTurnDeg;
+    return disagreementDeg > maxDisagreementDeg + perTurn * std::min(measuredTurnDeg, trackedTurnDeg);
   }
 };
 

@@ -2,6 +2,7 @@
 
 #include "core/track/motion_jacobian.h"
 #include "core/track/robust_weights.h"
+#include "core/track/shading_field.h"
 
 #include <Eigen/Cholesky>
 
@@ -16,13 +17,15 @@ namespace {
 struct Samples {
   std::vector<Eigen::Vector3d> X;  // camera frame
   std::vector<float> I, gx, gy, T, facing;
+  std::vector<Eigen::Vector3f> normal;  // camera frame (for the shading field)
   std::vector<cv::Point2f> pixel;  // in the level's pixels
   std::vector<int> index;          // template point index
   size_t size() const { return X.size(); }
   // Room for every template point; collect() writes by index and trims once at the end
   // (push_back on eight arrays per point showed in the pipeline's profile).
   void reserveAll(size_t n) {
-    X.resize(n), I.resize(n), gx.resize(n), gy.resize(n), T.resize(n), facing.resize(n), pixel.resize(n), index.resize(n);
+    X.resize(n), I.resize(n), gx.resize(n), gy.resize(n), T.resize(n), facing.resize(n), normal.resize(n), pixel.resize(n),
+        index.resize(n);
   }
   void trim(size_t n) { reserveAll(n); }
 };
@@ -68,6 +71,7 @@ void collect(const TemplateLevel& tl, const PyramidLevel& lv, const HeadPose& po
     s.gy[n] = tap.at(lv.gy, g.x, g.y);
     s.T[n] = tl.intensity[i];
     s.facing[n] = float(facing);
+    s.normal[n] = nc.cast<float>();
     s.pixel[n] = cv::Point2f(u, v);
     s.index[n] = int(i);
     ++n;
@@ -78,24 +82,34 @@ void collect(const TemplateLevel& tl, const PyramidLevel& lv, const HeadPose& po
 // Residuals I − T after matching the frame samples' mean and spread to the template's
 // (closed-form gain/offset compensation of a global lighting change, held fixed within a
 // Gauss–Newton step). The statistics are weighted by the previous iteration's robust
-// weights, so an occluder does not shift them. Returns the gain.
-double normalisedResiduals(const Samples& s, const std::vector<float>& pointWeight, std::vector<float>& r) {
+// weights, so an occluder does not shift them. With a shading field (shading_field.h) the
+// frame's samples are first divided by the fitted field, so a light that moved across the
+// face is compensated point by point. scale[k]: the factor on point k's image gradient in
+// the Jacobian (the gain over the field there).
+void normalisedResiduals(const Samples& s, const std::vector<float>& pointWeight, const ShadingFieldOptions& shading,
+                         std::vector<float>& r, std::vector<float>& scale) {
   const size_t n = s.X.size();
-  double sw = 0, mi = 0, mt = 0, vi = 0, vt = 0;
-  for (size_t k = 0; k < n; ++k) {
-    const double w = pointWeight.empty() ? 1.0 : pointWeight[s.index[k]];
-    sw += w, mi += w * s.I[k], mt += w * s.T[k];
-  }
-  if (sw < 1e-9) return normalisedResiduals(s, {}, r);
+  std::vector<float> w(n, 1.0f);
+  if (!pointWeight.empty())
+    for (size_t k = 0; k < n; ++k) w[k] = pointWeight[s.index[k]];
+  double sw = 0;
+  for (size_t k = 0; k < n; ++k) sw += w[k];
+  if (sw < 1e-9) std::fill(w.begin(), w.end(), 1.0f), sw = double(n);
+  const std::vector<float> field = fitShadingField(s.I, s.T, s.normal, w, shading);
+  double mi = 0, mt = 0, vi = 0, vt = 0;
+  for (size_t k = 0; k < n; ++k) mi += w[k] * s.I[k] / field[k], mt += w[k] * s.T[k];
   mi /= sw, mt /= sw;
   for (size_t k = 0; k < n; ++k) {
-    const double w = pointWeight.empty() ? 1.0 : pointWeight[s.index[k]];
-    vi += w * (s.I[k] - mi) * (s.I[k] - mi), vt += w * (s.T[k] - mt) * (s.T[k] - mt);
+    const double i = s.I[k] / field[k] - mi, t = s.T[k] - mt;
+    vi += w[k] * i * i, vt += w[k] * t * t;
   }
   const double gain = vi > 1e-6 ? std::sqrt(vt / vi) : 1.0;
   r.resize(n);
-  for (size_t k = 0; k < n; ++k) r[k] = float(gain * (s.I[k] - mi) + mt - s.T[k]);
-  return gain;
+  scale.resize(n);
+  for (size_t k = 0; k < n; ++k) {
+    r[k] = float(gain * (s.I[k] / field[k] - mi) + mt - s.T[k]);
+    scale[k] = float(gain / field[k]);
+  }
 }
 
 // The robust scale: MAD, capped (see RegistrationOptions::sigmaCeiling).
@@ -119,7 +133,7 @@ RegistrationResult registerTemplate(const CylinderTemplate& tpl, const TrackingP
   const int top = std::min(opt.coarsestLevel, nLevels - 1);
   const int bottom = std::clamp(opt.finestLevel, 0, top);
   Samples s;
-  std::vector<float> r;
+  std::vector<float> r, scale;
   std::vector<float> pointWeight;  // last robust weight of each template point (this level)
   for (int l = top; l >= bottom; --l) {
     const TemplateLevel& tl = tpl.levels[l];
@@ -130,7 +144,7 @@ RegistrationResult registerTemplate(const CylinderTemplate& tpl, const TrackingP
       collect(tl, lv, res.pose, opt.minFacing, s);
       const size_t n = s.X.size();
       if (n < 20) break;
-      const double gain = normalisedResiduals(s, pointWeight, r);
+      normalisedResiduals(s, pointWeight, opt.shading, r, scale);
       const double sigma = cappedScale(r, opt);
       const double c = opt.tukeyC * sigma;
       // Normal equations of eq. (2) with IRLS weights; the facing cosine also down-weights
@@ -143,7 +157,7 @@ RegistrationResult registerTemplate(const CylinderTemplate& tpl, const TrackingP
         const double wk = robust * s.facing[k];
         if (wk <= 0) continue;
         const ProjectionJacobian Ju = projectionJacobian(s.X[k], lv.camera.fx, lv.camera.fy);
-        const Eigen::Matrix<double, 1, 6> J = gain * (s.gx[k] * Ju.row(0) + s.gy[k] * Ju.row(1));
+        const Eigen::Matrix<double, 1, 6> J = double(scale[k]) * (s.gx[k] * Ju.row(0) + s.gy[k] * Ju.row(1));
         // Lower triangle by hand: Eigen's general rank update is slower for one 6-vector.
         for (int a = 0; a < 6; ++a) {
           const double wa = wk * J[a];
@@ -167,7 +181,8 @@ RegistrationResult registerTemplate(const CylinderTemplate& tpl, const TrackingP
   const size_t n = s.X.size();
   res.visibleFraction = tpl.levels[bottom].points.empty() ? 0 : double(n) / tpl.levels[bottom].points.size();
   if (n >= 20) {
-    normalisedResiduals(s, pointWeight.size() == tpl.levels[bottom].points.size() ? pointWeight : std::vector<float>{}, r);
+    normalisedResiduals(s, pointWeight.size() == tpl.levels[bottom].points.size() ? pointWeight : std::vector<float>{},
+                        opt.shading, r, scale);
     size_t good = 0;
     for (size_t k = 0; k < n; ++k) good += std::abs(r[k]) < opt.inlierResidual;
     res.quality = double(good) / n;

@@ -2,9 +2,11 @@
 // Gauss–Newton registration of a cylinder template to a new frame (paper eqs. 1, 2, 5):
 // find the head pose at which the template's cylinder points, projected into the frame,
 // look like the template. Coarse to fine over the pyramid; IRLS weights at every
-// iteration; a gain/offset normalisation so global lighting changes do not bias the pose.
+// iteration; a gain/offset normalisation so global lighting changes do not bias the pose, and
+// optionally a shading field (shading_field.h) for a light that moves across the face.
 
 #include "core/track/cylinder_template.h"
+#include "core/track/shading_field.h"
 
 namespace fc {
 
@@ -24,6 +26,9 @@ struct RegistrationOptions {
   double inlierResidual = 16.0;    // grey levels: |r| below this counts toward quality
   int finestLevel = 0;
   int coarsestLevel = 99;          // clipped to the pyramid
+  // A shading field on top of the global gain/offset (shading_field.h): a light that moves
+  // across the face changes each point's brightness by a factor linear in its normal.
+  ShadingFieldOptions shading;
 };
 
 struct RegistrationResult {

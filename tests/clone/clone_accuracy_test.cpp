@@ -102,10 +102,12 @@ TEST(CloneAccuracy, ChmTrackerUnderPureYawKeepsCrossTalkUnderTwoPercent) {
   o.analyser.faceRelief = false;  // the transfer from the bare cylinder, what this test is about
   const EvaluationResult e = evaluateCloning(r.renderer, r.rig, caseNamed("rotation_yaw30"), o);
   EXPECT_EQ(e.lostFrames, 0);
-  // The bare cylinder: 0.9°. The population's mean face relief (face_relief.h, the product's
-  // default) gives 2.3° here, a face ≈ 6° of pitch off the mean face's frontal
-  // (docs/population.md); on the population's test faces it halves the error (docs/cloning.md).
-  EXPECT_LT(e.meanPoseErrorDeg, 1.0);
+  // The bare cylinder: 0.51° with the registration's global gain, 1.24° with the shading field
+  // (shading_field.h, the default). The population's mean face relief (face_relief.h, the
+  // product's default) gives 2.34° / 1.70° here, a face ≈ 6° of pitch off the mean face's frontal
+  // (docs/population.md); on the population's test faces both halve the error (docs/cloning.md,
+  // docs/population.md).
+  EXPECT_LT(e.meanPoseErrorDeg, 1.5);
   EXPECT_LT(e.meanCrossTalkPct, 1.5);      // the goal is 2
   EXPECT_LT(e.p95CrossTalkPct, 5.0);
   ASSERT_EQ(int(e.perFrame.size()), e.measuredFrames);

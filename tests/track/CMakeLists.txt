@@ -7,10 +7,11 @@ fc_add_gtest(fc_track_tests
     pose_accuracy_test.cpp
     initial_cylinder_test.cpp
     face_relief_test.cpp
+    shading_field_test.cpp
   LIBS fc_track)
 
 # The command line end to end (runs the built facecloner).
-fc_add_gtest(fc_track_cli_tests SOURCES track_cli_test.cpp LIBS fc_track)
+fc_add_gtest(fc_track_cli_tests SOURCES track_cli_test.cpp LIBS fc_track opencv_videoio)
 add_dependencies(fc_track_cli_tests facecloner)
 target_compile_definitions(fc_track_cli_tests PRIVATE FC_FACECLONER_EXE="$<TARGET_FILE:facecloner>")
 

@@ -81,6 +81,38 @@ TEST(TemplateRegistration, HighPassPyramidHoldsAKnownMotionUnderALightRamp) {
   EXPECT_LT(rotationErrorDeg(plain.pose, kMoved), 0.3);
 }
 
+// A light from the side on a Lambertian face: the moved frame's brightness is scaled by
+// 1 + 0.45 · nx (nx the surface normal's sideways component, which on the cylinder is the
+// pixel's sideways offset over the projected radius), a change the global gain/offset cannot
+// absorb. The shading field (shading_field.h, basis {1, nx, ny}) fits it and holds the motion.
+TEST(TemplateRegistration, ShadingFieldHoldsAKnownMotionUnderASideLight) {
+  const Scene s;
+  cv::Mat lit = s.draw(kMoved);
+  const cv::Rect face = projectedFaceRect(s.model, kMoved, s.cam, 0);
+  const double centre = face.x + 0.5 * face.width, half = 0.5 * face.width;
+  for (int y = 0; y < lit.rows; ++y)
+    for (int x = 0; x < lit.cols; ++x) {
+      const double nx = std::clamp((x - centre) / half, -1.0, 1.0);
+      auto& px = lit.at<cv::Vec3b>(y, x);
+      for (int c = 0; c < 3; ++c) px[c] = cv::saturate_cast<uchar>(px[c] * (1 + 0.45 * nx));
+    }
+  const CylinderTemplate tpl = sampleCylinderTemplate(s.pyramid(s.draw(kStart), kStart), s.model, kStart);
+  RegistrationOptions shaded;
+  shaded.shading.basis = 3;
+  RegistrationOptions global = shaded;
+  global.shading.basis = 0;
+  const RegistrationResult withGlobal = registerTemplate(tpl, s.pyramid(lit, kStart), kStart, global);
+  const RegistrationResult withField = registerTemplate(tpl, s.pyramid(lit, kStart), kStart, shaded);
+  std::cout << "under the side light: global gain " << rotationErrorDeg(withGlobal.pose, kMoved)
+            << "°, shading field " << rotationErrorDeg(withField.pose, kMoved) << "°\n";
+  EXPECT_LT(rotationErrorDeg(withField.pose, kMoved), 0.4);
+  EXPECT_LT(rotationErrorDeg(withField.pose, kMoved), 0.5 * rotationErrorDeg(withGlobal.pose, kMoved));
+  EXPECT_GT(withField.quality, withGlobal.quality);
+  // Without the light the field changes nothing that matters.
+  const RegistrationResult plain = registerTemplate(tpl, s.pyramid(s.draw(kMoved), kStart), kStart, shaded);
+  EXPECT_LT(rotationErrorDeg(plain.pose, kMoved), 0.3);
+}
+
 TEST(TemplateRegistration, RobustWeightsIgnoreAnOccluderAndPointAtIt) {
   const Scene s;
   const CylinderTemplate tpl = sampleCylinderTemplate(s.pyramid(s.draw(kStart), kStart), s.model, kStart);

@@ -9,6 +9,7 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 #include <opencv2/imgcodecs.hpp>
+#include <opencv2/videoio.hpp>
 
 #include <cstdio>
 #include <filesystem>
@@ -72,6 +73,60 @@ TEST(TrackCli, WritesOnePoseRowPerFrameAndReportsAccuracy) {
   EXPECT_EQ(rows, 12);
   EXPECT_NE(out.find("error (mean/max)"), std::string::npos) << out;
   EXPECT_NE(out.find("frames to recover after the occluder: 0"), std::string::npos) << out;
+  fs::remove_all(dir);
+}
+
+// A folder of images is read in name order; an AVI through core's FFmpeg reader, and one cut
+// short ends with exit status 1, a message that says so, and the poses of the frames before
+// the damage written (issue 26: the command used OpenCV's backend, which a damaged file could hang).
+TEST(TrackCli, ReadsAFolderAndKeepsThePosesOfATruncatedVideo) {
+  const fs::path dir = fs::temp_directory_path() / ("fc_track_cli_video_" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  fs::create_directories(dir / "frames");
+  const PinholeCamera cam = PinholeCamera::forImage(320, 240);
+  const ProjectedFace face = makeProjectedFace(loadAvatarMesh(builtinAvatarPath()));
+  const SyntheticCase c = makeSyntheticCase("yaw", face, cam, 30);
+  const cv::Mat bg = trackingTestBackground(cv::Size(320, 240));
+  cv::VideoWriter avi((dir / "clip.avi").string(), cv::CAP_OPENCV_MJPEG, cv::VideoWriter::fourcc('M', 'J', 'P', 'G'), 30,
+                      cv::Size(320, 240));
+  ASSERT_TRUE(avi.isOpened());
+  for (int k = 0; k < 30; ++k) {
+    const cv::Mat f = renderSyntheticFrame(c, k, face, cam, bg);
+    avi.write(f);
+    if (k < 10) {
+      char name[64];
+      std::snprintf(name, sizeof name, "img_%02d.png", k);
+      ASSERT_TRUE(cv::imwrite((dir / "frames" / name).string(), f));
+    }
+  }
+  avi.release();
+  const auto rows = [](const fs::path& csv) {
+    std::ifstream in(csv);
+    std::string line;
+    int n = -1;  // the header
+    while (std::getline(in, line))
+      if (!line.empty()) ++n;
+    return n;
+  };
+  const cv::Rect box = faceBoxAt(face, c.truth[0], cam);
+  const std::string boxArg = " --box " + std::to_string(box.x) + "," + std::to_string(box.y) + "," +
+                             std::to_string(box.width) + "," + std::to_string(box.height);
+  std::string out;
+  ASSERT_EQ(run("track " + (dir / "frames").string() + " --out " + (dir / "folder.csv").string() + boxArg, &out), 0) << out;
+  EXPECT_EQ(rows(dir / "folder.csv"), 10);
+  ASSERT_EQ(run("track " + (dir / "clip.avi").string() + " --out " + (dir / "whole.csv").string() + boxArg, &out), 0) << out;
+  EXPECT_EQ(rows(dir / "whole.csv"), 30);
+  // The same clip cut at 60 % of its bytes: the header still announces 30 frames.
+  {
+    std::ifstream in(dir / "clip.avi", std::ios::binary);
+    const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    std::ofstream(dir / "cut.avi", std::ios::binary) << bytes.substr(0, bytes.size() * 6 / 10);
+  }
+  EXPECT_EQ(run("track " + (dir / "cut.avi").string() + " --out " + (dir / "cut.csv").string() + boxArg, &out), 1) << out;
+  EXPECT_NE(out.find("ended early"), std::string::npos) << out;
+  const int kept = rows(dir / "cut.csv");
+  EXPECT_GT(kept, 5) << "the frames before the damage are kept";
+  EXPECT_LT(kept, 30);
   fs::remove_all(dir);
 }
 
