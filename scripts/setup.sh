@@ -47,7 +47,9 @@ packages=(
   # install and package checks (tests/install, scripts/package.sh): validators, strace, man, dpkg-shlibdeps
   desktop-file-utils appstream strace groff-base dpkg-dev
 )
-[ $test_clients -eq 0 ] || packages+=(blender liblo-tools)
+# python3-numpy: Blender's glTF importer imports numpy, and blender only recommends it (installed
+# --no-install-recommends, a fresh machine had no numpy and the import test failed).
+[ $test_clients -eq 0 ] || packages+=(blender python3-numpy liblo-tools)
 
 missing=()
 for p in "${packages[@]}"; do
