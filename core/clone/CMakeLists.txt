@@ -14,6 +14,7 @@ fc_core_module(clone
   stabilised_face.cpp
   model_motion_transfer.cpp
   feature_tracker.cpp
+  eyelid_profile.cpp
   stabilised_landmarks.cpp
   landmark_fusion.cpp
   animation_parameters.cpp

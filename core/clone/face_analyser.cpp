@@ -68,7 +68,7 @@ const char* toString(CloneStatus s) {
 FaceAnalyser::FaceAnalyser(TrackerFactory trackers, FaceInitialiser initialiser, AnalyserOptions options,
                            std::shared_ptr<const FaceShapePrior> prior)
     : trackers_(std::move(trackers)), init_(std::move(initialiser)), opt_(options), prior_(std::move(prior)),
-      features_(options.lk), fusion_(options.fusion), calibration_(options.calibrationFrames) {}
+      features_(options.lk), fusion_(options.fusion), eyelids_(options.eyelids), calibration_(options.calibrationFrames) {}
 
 void FaceAnalyser::recalibrate() {
   calibration_.restart();
@@ -143,6 +143,7 @@ bool FaceAnalyser::start(const SourceFrame& frame, Analysis& a) {
   iodMm_ = faceInterOcularMm(*face_, neutralStab_);
   face_->warp(grey_, neutralPose_, stab_);
   features_.reset(stab_, neutralStab_);
+  eyelids_.reset(stab_, neutralStab_);
   neutralImage_ = stab_.clone();
   if (opt_.fusion.enabled && !landmarks_ && StabilisedLandmarks::available())
     landmarks_ = std::make_unique<StabilisedLandmarks>(opt_.fusion.mirror);
@@ -217,6 +218,8 @@ Analysis FaceAnalyser::analyse(const SourceFrame& frame, bool smoothing, const O
   if (!first) face_->warp(grey_, a.facePose, stab_, opt_.occlusionFill ? &neutralImage_ : nullptr);
   const bool calibrating = calibration_.calibrating();  // this frame is one of the neutral ones
   std::vector<TrackedPoint> tracked = first ? features_.points() : features_.track(stab_);
+  // The lids from their edges where the eye shows them (eyelid_profile.h), LK's elsewhere.
+  if (!first) eyelids_.measure(stab_, tracked);
   if (landmarks_) {
     // During calibration the network's readings make its neutral; after it they are fused.
     const auto reading = landmarks_->read(stab_);
@@ -232,7 +235,6 @@ Analysis FaceAnalyser::analyse(const SourceFrame& frame, bool smoothing, const O
     }
   }
   a.featuresMs = msSince(t0);
-
   t0 = std::chrono::steady_clock::now();
   std::vector<bool> measured;
   a.dvRaw = expressionDisplacements(*face_, neutralStab_, tracked, iodMm_, &measured);

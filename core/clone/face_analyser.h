@@ -6,6 +6,7 @@
 // One analyser per video stream; not thread-safe (the pipeline runs it on one thread).
 
 #include "core/clone/animation_parameters.h"
+#include "core/clone/eyelid_profile.h"
 #include "core/clone/face_shape_prior.h"
 #include "core/clone/feature_tracker.h"
 #include "core/clone/frame_source.h"
@@ -98,6 +99,8 @@ struct AnalyserOptions {
   // landmark_fusion.h, stabilised_landmarks.h). Needs the network's model file; without it
   // LK alone, as with enabled = false.
   LandmarkFusionOptions fusion;
+  // The eyelid points read from the eye's dark band instead of LK (eyelid_profile.h).
+  EyelidOptions eyelids;
 };
 
 struct Analysis {
@@ -141,6 +144,7 @@ class FaceAnalyser {
   FeatureTracker features_;
   std::unique_ptr<StabilisedLandmarks> landmarks_;  // null: LK alone; kept across starts (its set-up is slow)
   LandmarkFusion fusion_;
+  EyelidProfile eyelids_;
   NeutralCalibration calibration_;
   OneEuroFilterBank filter_;
   std::vector<cv::Point2f> neutralStab_;
