@@ -17,7 +17,7 @@ bool present(const cv::Point2f& p) { return std::isfinite(p.x) && std::isfinite(
 }  // namespace
 
 void FeatureTracker::buildPyramid(const cv::Mat& grey, std::vector<cv::Mat>& pyr) const {
-  const int side = std::max(opt_.window, opt_.eyelidWindow);  // the pyramid's border serves the larger window
+  const int side = std::max({opt_.window, opt_.eyelidWindow, opt_.browWindow});  // the pyramid's border serves the larger window
   const cv::Size win(side, side);
   if (opt_.highPassSigma <= 0) {
     cv::buildOpticalFlowPyramid(grey, pyr, win, opt_.pyramidLevels);
@@ -66,15 +66,20 @@ void FeatureTracker::reseed(const std::vector<cv::Point2f>& positions) {
 
 int FeatureTracker::windowOf(size_t point) const {
   const bool eyelid = point >= size_t(kMajorFeatureCount) && point < size_t(kMajorFeatureCount + 4);
-  return eyelid && opt_.eyelidWindow > 0 ? opt_.eyelidWindow : opt_.window;
+  if (eyelid && opt_.eyelidWindow > 0) return opt_.eyelidWindow;
+  const bool brow = point < 4;  // extendedFeaturePoints(): the four brow points first
+  if (brow && opt_.browWindow > 0) return opt_.browWindow;
+  return opt_.window;
 }
 
 const std::vector<TrackedPoint>& FeatureTracker::track(const cv::Mat& stabilised) {
   std::vector<cv::Mat> pyr;
   buildPyramid(stabilised, pyr);
-  // One LK pass per window size (the eyelids may have their own).
-  trackGroup(pyr, opt_.window);
-  if (opt_.eyelidWindow > 0 && opt_.eyelidWindow != opt_.window) trackGroup(pyr, opt_.eyelidWindow);
+  // One LK pass per window size (the eyelids and the brows may have their own).
+  std::vector<int> windows;
+  for (size_t i = 0; i < neutral_.size(); ++i)
+    if (std::find(windows.begin(), windows.end(), windowOf(i)) == windows.end()) windows.push_back(windowOf(i));
+  for (int w : windows) trackGroup(pyr, w);
   prevPyr_ = std::move(pyr);
   return points_;
 }

@@ -39,6 +39,11 @@ struct FeatureTrackOptions {
   // Off: 5 read blinks larger on the training faces' still head (gain 0.41 → 0.49) but not
   // under head motion (one face over-read at 2.1, error on moving points 3.86 → 3.91 % IOD).
   int eyelidWindow = 0;
+  // The brow points (0–3) with a window of their own (0: window). Off: 7 read the brows larger
+  // on the training faces' still head (brow raise 0.83 → 0.85, outer brows 0.70 → 0.84: a
+  // smaller window reaches the stabilised frame's black border less) but not under head motion
+  // (error on moving points 2.38 → 2.58 % IOD, false δv 0.91 → 0.99 %).
+  int browWindow = 0;
   int pyramidLevels = 3;       // LK pyramid levels above the base
   double fbThresholdPx = 1.0;  // forward–backward error above which a match is not trusted
   int maxIterations = 30;

@@ -99,6 +99,21 @@ StabilisedFace::StabilisedFace(const CylinderModel& cylinder, const HeadPose& ne
       }
     }
 
+  if (opt.extendBorder && !validIdx_.empty() && validIdx_.size() < size_t(size_.area())) {
+    // The nearest surface pixel of every other pixel: OpenCV's distance transform labels each
+    // pixel with its nearest zero pixel (here: the surface's).
+    cv::Mat off(size_, CV_8U, cv::Scalar(255)), dist, labels;
+    for (int k : validIdx_) off.ptr<uchar>()[k] = 0;
+    cv::distanceTransform(off, dist, labels, cv::DIST_L2, cv::DIST_MASK_5, cv::DIST_LABEL_PIXEL);
+    std::vector<int> pixelOfLabel(size_t(size_.area()) + 1, -1);
+    for (int k : validIdx_) pixelOfLabel[size_t(labels.ptr<int>()[k])] = k;
+    for (int k = 0; k < size_.area(); ++k)
+      if (off.ptr<uchar>()[k] && dist.ptr<float>()[k] <= opt.extendBorderPx) {
+        const int src = pixelOfLabel[size_t(labels.ptr<int>()[k])];
+        if (src >= 0) borderFill_.emplace_back(k, src);
+      }
+  }
+
   // Pairs for the motion transfer: prior points inside the face box (where the tracker's
   // template and the features are) with the cylinder point behind the same neutral pixel,
   // on a grid 20 points across (≈ 400 pairs; 10 or 40 across measured the same).
@@ -167,6 +182,10 @@ void StabilisedFace::warp(const cv::Mat& grey, const HeadPose& pose, cv::Mat& ou
     if (c.z() <= 1.0f) continue;
     mx[validIdx_[i]] = fx * c.x() / c.z() + cx;
     my[validIdx_[i]] = fy * c.y() / c.z() + cy;
+  }
+  for (const auto& [k, src] : borderFill_) {
+    mx[k] = mx[src];
+    my[k] = my[src];
   }
   cv::remap(grey, out, mapX_, mapY_, cv::INTER_LINEAR, cv::BORDER_CONSTANT, cv::Scalar(0));
   if (!fill || priorHead_.rows() == 0 || fill->size() != size_ || fill->type() != out.type()) return;

@@ -24,6 +24,15 @@ struct StabilisedFaceOptions {
   int width = 192;       // stabilised image width in pixels (the face box plus margins is scaled to it)
   double margin = 0.15;  // box grown by this fraction on every side, so LK windows near the edge see texture
   bool useShapePrior = true;
+  // Pixels where no surface was hit show the nearest surface pixel's value (sampled afresh each
+  // frame), up to extendBorderPx from it, instead of black. Black there is an edge that never
+  // moves, and an LK window that reaches it (an outer brow near the face prior's edge with the
+  // CHM's cylinder, narrower than the face) locks onto it and reads no motion. Off: measured on
+  // the training faces it lifts the still head's brows (brow raise 0.83 → 0.87) but costs the
+  // moving head (error on moving points 2.38 → 2.58 % IOD, brow lowering 0.48 → 0.28), where
+  // the streaks it draws move with the silhouette, not the skin (docs/cloning.md, "Issue 17").
+  bool extendBorder = false;
+  double extendBorderPx = 4;
 };
 
 class StabilisedFace {
@@ -74,6 +83,7 @@ class StabilisedFace {
   std::vector<int> validIdx_;  // row-major indices of the valid pixels (the warp's work list)
   std::vector<Eigen::Vector3f> validPts_;
   std::vector<bool> onPrior_;  // per valid pixel: its point is on the face prior (not the cylinder)
+  std::vector<std::pair<int, int>> borderFill_;  // (pixel with no surface, its nearest surface pixel): extendBorder
   Positions priorHead_;        // the placed prior's vertices, head frame (for the visibility test)
   Triangles priorTris_;
   ModelMotionTransfer transfer_;

@@ -143,6 +143,16 @@ int main(int argc, char** argv) {
         q = *end ? end + 1 : end;
       }
     }
+    // The eyelid profile's parameters (eyelid_profile.h), the stabilised frame's border and the
+    // brows' LK window (issue 17), for choosing them on the training faces.
+    if (const char* e = std::getenv("FC_LID")) o.analyser.eyelids.enabled = std::atoi(e) != 0;
+    if (const char* e = std::getenv("FC_LID_HW")) o.analyser.eyelids.halfWidthPx = std::atoi(e);
+    if (const char* e = std::getenv("FC_LID_MARGIN")) o.analyser.eyelids.marginPx = std::atof(e);
+    if (const char* e = std::getenv("FC_LID_MIN")) o.analyser.eyelids.minContrast = std::atof(e);
+    if (const char* e = std::getenv("FC_LID_SHUT")) o.analyser.eyelids.shutShare = std::atof(e);
+    if (const char* e = std::getenv("FC_BORDER")) o.analyser.stabilised.extendBorder = std::atoi(e) != 0;
+    if (const char* e = std::getenv("FC_BORDER_PX")) o.analyser.stabilised.extendBorderPx = std::atof(e);
+    if (const char* e = std::getenv("FC_BROWWIN")) o.analyser.lk.browWindow = std::atoi(e);
     if (const char* e = std::getenv("FC_FUSE_RESEED")) o.analyser.fusion.reseedLk = std::atoi(e) != 0;
     auto r = evaluateCloning(renderer, rig, c, o);
     std::cout << r.caseName << " pose=" << r.poseSource << " frames=" << r.frames << " measured=" << r.measuredFrames
