@@ -98,9 +98,17 @@ EyelidProfile::Reading EyelidProfile::read(const cv::Mat& grey, int k, double co
   // The lower lid's edge first (it moves little), then the upper's above it.
   const double gap = e.lowerEdge.row - e.upperEdge.row;
   const Edge lo = edge(p, y0, e.lowerEdge.row - 0.5 * gap, e.lowerY + opt_.marginPx, +1);
-  const double lower = lo.found && lo.strength >= opt_.shutShare * e.lowerEdge.strength ? lo.row : e.lowerEdge.row;
+  const double loShare = lo.found ? lo.strength / e.lowerEdge.strength : 0;
+  const double lower = loShare >= opt_.shutShare ? lo.row : e.lowerEdge.row;
   const Edge up = edge(p, y0, e.upperY - opt_.marginPx, lower - 1, -1);
-  const bool open = up.found && up.strength >= opt_.shutShare * e.upperEdge.strength;
+  // The upper step's fading is judged against the lower's: a turned head's far eye is
+  // foreshortened and shaded, which weakens both steps alike, while a shutting eye loses the
+  // upper one only (at yaw 30° the far eye was read shut: 2.3 % IOD false δv in those frames).
+  // With the lower step all but gone too (under half the shut share) there is nothing to judge
+  // against: the upper's own fading decides.
+  const double upShare = up.found ? up.strength / e.upperEdge.strength : 0;
+  const double against = loShare >= 0.5 * opt_.shutShare ? std::min(loShare, 1.0) : 1.0;
+  const bool open = up.found && upShare >= opt_.shutShare * against;
   r.valid = true;
   r.lowerShiftPx = lower - e.lowerEdge.row;
   r.upperShiftPx = (open ? up.row : lower) - e.upperEdge.row;  // shut: the upper lid on the lower

@@ -14,7 +14,8 @@
 // lid's where it turns back (the strongest positive one near the neutral lower lid), each to a
 // fraction of a row by a parabola. Each frame the lower edge is found first, then the upper
 // edge above it; a lid moves by its edge's shift from neutral. When the upper edge has faded
-// under shutShare of its neutral strength the eye is shut: the upper lid lies on the lower.
+// under shutShare of its neutral strength, measured against the lower edge's own fading (a
+// turned head's far eye weakens both), the eye is shut: the upper lid lies on the lower.
 // An eye whose edges are too faint at neutral (minContrast) keeps LK's lid points.
 // The lids' x is the neutral x moved with the eye's corners (LK's), so a residual rigid shift
 // of the stabilised frame moves the lids as it moves the corners (and is removed with them).
@@ -35,8 +36,9 @@ struct EyelidOptions {
   // Chosen on the population's 16 training faces (docs/cloning.md, "Issue 17: the eyelids"):
   // neutral edges weaker than this (grey levels per row) are no evidence: such an eye keeps LK.
   double minContrast = 4;
-  // An upper edge weaker than this share of its neutral strength is gone: the eye is shut.
-  double shutShare = 0.65;
+  // An upper edge weaker than this share of its neutral strength (relative to the lower edge's
+  // share: see read() in the .cpp) is gone: the eye is shut.
+  double shutShare = 0.8;
 };
 
 class EyelidProfile {

@@ -1,8 +1,9 @@
 // Issue 17 on a face the tracking's parameters were NOT chosen on: a test face of the
 // population (split = test in population.csv), rendered with the expression field and a dark
 // mouth cavity, still head, the CHM's pose as in the product. The LK window and the landmark
-// fusion, the shape model and the face relief were chosen on the training faces (docs/cloning.md,
-// "Issue 17"); this asserts what they give here against the previous tracking on the same frames.
+// fusion, the shape model, the face relief and the eyelid profile were chosen on the training
+// faces (docs/cloning.md, "Issue 17"); this asserts what they give here against the previous
+// tracking on the same frames.
 #include "core/clone/clone_evaluation.h"
 #include "core/mesh/load_avatar_mesh.h"
 #include "core/rig/seed_correspondences.h"
@@ -16,6 +17,7 @@
 #include <map>
 #include <memory>
 #include <stdexcept>
+#include <string>
 
 namespace fc {
 namespace {
@@ -65,6 +67,13 @@ EvaluationOptions former() {
   o.analyser.fusion.enabled = false;
   o.analyser.fitShapePrior = false;
   o.analyser.faceRelief = false;
+  o.analyser.eyelids.enabled = false;
+  return o;
+}
+// The defaults with the eyelids left to LK (before eyelid_profile.h).
+EvaluationOptions lidsByLk() {
+  EvaluationOptions o = now();
+  o.analyser.eyelids.enabled = false;
   return o;
 }
 
@@ -74,8 +83,8 @@ TEST(PopulationExpressions, TestFaceReadsExpressionsLargerThanTheFormerTracking)
   const EvaluationResult a = evaluateCloning(*t.renderer, t.rig, fieldCase("field_expressions"), now());
   const EvaluationResult b = evaluateCloning(*t.renderer, t.rig, fieldCase("field_expressions"), former());
   auto ga = gains(a), gb = gains(b);
-  // Measured (CHM): now 0.89 all kinds, jaw_open 0.94, brow_raise 0.82, blink 0.52, moving
-  // points 1.35 % IOD, false δv 0.14 %; former 0.50, 0.39, 0.48, 0.10, 3.30 %, 0.15 %.
+  // Measured (CHM): now 0.91 all kinds, jaw_open 0.94, brow_raise 0.82, blink 1.07, moving
+  // points 1.24 % IOD, false δv 0.17 %; former 0.50, 0.39, 0.48, 0.10, 3.30 %, 0.15 %.
   EXPECT_GT(ga["all"], 0.8);
   EXPECT_GT(ga["jaw_open"], 0.85);
   EXPECT_GT(ga["brow_raise"], 0.75);
@@ -86,6 +95,26 @@ TEST(PopulationExpressions, TestFaceReadsExpressionsLargerThanTheFormerTracking)
   EXPECT_LT(a.meanErrorMovingPct, b.meanErrorMovingPct - 1.5);
 }
 
+// Blinks: the lids read from their edges (eyelid_profile.h) instead of LK, whose window at a
+// lid point covers the lower lid and the squeezed eye and reads about half a blink.
+TEST(PopulationExpressions, TestFaceBlinkReadsNearItsSizeWhereLkReadHalf) {
+  TestFace t = testFace("voc001009_woman");
+  if (!t.renderer) GTEST_SKIP() << "no tests/data/population in the source tree";
+  for (const char* name : {"field_expressions", "field_expressions_head_motion"}) {
+    const EvaluationResult a = evaluateCloning(*t.renderer, t.rig, fieldCase(name), now());
+    const EvaluationResult b = evaluateCloning(*t.renderer, t.rig, fieldCase(name), lidsByLk());
+    auto ga = gains(a), gb = gains(b);
+    // Measured (CHM): blink 1.07 still / 1.14 moving, with LK 0.52 / 0.45; moving points 1.24 / 1.88 %
+    // IOD (LK 1.35 / 1.99), false δv 0.175 / 1.239 % (LK 0.138 / 1.201). The goal is within 15 %.
+    const bool moving = std::string(name) != "field_expressions";
+    EXPECT_GT(ga["blink"], 0.85) << name;
+    EXPECT_LT(ga["blink"], moving ? 1.2 : 1.15) << name;
+    EXPECT_GT(ga["blink"] - gb["blink"], 0.3) << name;
+    EXPECT_LE(a.meanErrorMovingPct, b.meanErrorMovingPct + 0.05) << name;  // not bought with error elsewhere
+    EXPECT_LT(a.meanCrossTalkPct, b.meanCrossTalkPct + 0.1) << name;
+  }
+}
+
 // Under head motion (yaw ±25°, pitch ±12°, translation) the false δv comes from the prior's
 // depth (each millimetre wrong moves a point by sin(turn)) and the pose: the shape model fitted
 // to this face (face_shape_model.h) and the face relief's pose are what remove it.
@@ -94,7 +123,7 @@ TEST(PopulationExpressions, TestFaceUnderHeadMotionKeepsFalseMotionNearOnePercen
   if (!t.renderer) GTEST_SKIP() << "no tests/data/population in the source tree";
   const EvaluationResult a = evaluateCloning(*t.renderer, t.rig, fieldCase("field_expressions_head_motion"), now());
   const EvaluationResult b = evaluateCloning(*t.renderer, t.rig, fieldCase("field_expressions_head_motion"), former());
-  // Measured: now false δv 1.20 % IOD, moving points 1.99 %, gain 0.91, pose 1.9°; former
+  // Measured: now false δv 1.24 % IOD, moving points 1.88 %, gain 0.94, pose 1.9°; former
   // 2.61 %, 6.37 %, 0.51, 3.9°.
   EXPECT_EQ(a.lostFrames, 0);
   EXPECT_LT(a.meanCrossTalkPct, 1.6);
