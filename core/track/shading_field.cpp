@@ -30,7 +30,8 @@ std::vector<float> fitShadingField(const std::vector<float>& frame, const std::v
   // cavity or a hand then tilted the field along ny / nx, which is what a nod / a turn looks
   // like, and biased the pose (test face voc001009_woman, expressions under head motion:
   // false δv 1.2 → 1.8 % IOD with a plain fit).
-  std::vector<double> robust(n, 1.0);
+  std::vector<double> robust(opt.robustPasses > 0 ? n : 0, 1.0);  // empty: every sample 1
+  const auto robustAt = [&robust](size_t k) { return robust.empty() ? 1.0 : robust[k]; };
   Vec c;
   double sw = 0;
   for (int pass = 0; pass < opt.robustPasses + 1; ++pass) {
@@ -39,7 +40,7 @@ std::vector<float> fitShadingField(const std::vector<float>& frame, const std::v
     Vec row(m);
     sw = 0;
     for (size_t k = 0; k < n; ++k) {
-      const double w = (weight.empty() ? 1.0 : double(weight[k])) * robust[k];
+      const double w = (weight.empty() ? 1.0 : double(weight[k])) * robustAt(k);
       if (w <= 0) continue;
       sw += w;
       for (int j = 0; j < nb; ++j) row[j] = double(templ[k]) * basisAt(k, j);
@@ -77,7 +78,7 @@ std::vector<float> fitShadingField(const std::vector<float>& frame, const std::v
     double g = 0;
     for (int j = 0; j < nb; ++j) g += c[j] * basisAt(k, j);
     field[k] = float(g);
-    const double w = (weight.empty() ? 1.0 : double(weight[k])) * robust[k];
+    const double w = (weight.empty() ? 1.0 : double(weight[k])) * robustAt(k);
     if (w > 0) mean += w * g;
   }
   mean /= sw;

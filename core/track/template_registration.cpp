@@ -144,7 +144,12 @@ RegistrationResult registerTemplate(const CylinderTemplate& tpl, const TrackingP
       collect(tl, lv, res.pose, opt.minFacing, s);
       const size_t n = s.X.size();
       if (n < 20) break;
-      normalisedResiduals(s, pointWeight, opt.shading, r, scale);
+      // The field's own robust refits matter only while the registration's weights are still
+      // all 1 (the first iteration of a level); later iterations pass the IRLS weights, which
+      // already leave the mouth's cavity or a hand out. They doubled the pose stage's time.
+      ShadingFieldOptions shading = opt.shading;
+      if (it > 0) shading.robustPasses = 0;
+      normalisedResiduals(s, pointWeight, shading, r, scale);
       const double sigma = cappedScale(r, opt);
       const double c = opt.tukeyC * sigma;
       // Normal equations of eq. (2) with IRLS weights; the facing cosine also down-weights
@@ -181,8 +186,10 @@ RegistrationResult registerTemplate(const CylinderTemplate& tpl, const TrackingP
   const size_t n = s.X.size();
   res.visibleFraction = tpl.levels[bottom].points.empty() ? 0 : double(n) / tpl.levels[bottom].points.size();
   if (n >= 20) {
-    normalisedResiduals(s, pointWeight.size() == tpl.levels[bottom].points.size() ? pointWeight : std::vector<float>{},
-                        opt.shading, r, scale);
+    const bool weighted = pointWeight.size() == tpl.levels[bottom].points.size();
+    ShadingFieldOptions shading = opt.shading;
+    if (weighted) shading.robustPasses = 0;  // as in the iterations: the IRLS weights are there
+    normalisedResiduals(s, weighted ? pointWeight : std::vector<float>{}, shading, r, scale);
     size_t good = 0;
     for (size_t k = 0; k < n; ++k) good += std::abs(r[k]) < opt.inlierResidual;
     res.quality = double(good) / n;
