@@ -1,11 +1,19 @@
 #include "core/track/shading_field.h"
 
+#include "core/track/robust_weights.h"
+
 #include <Eigen/Cholesky>
 #include <Eigen/Dense>
 
 #include <algorithm>
 
 namespace fc {
+namespace {
+// RegistrationOptions' defaults (tukeyC, sigmaFloor): the field's refits weigh residuals as the
+// registration does.
+constexpr double kTukeyC = 4.685;
+constexpr double kSigmaFloorGrey = 2.0;
+}  // namespace
 
 std::vector<float> fitShadingField(const std::vector<float>& frame, const std::vector<float>& templ,
                                    const std::vector<Eigen::Vector3f>& normals,
@@ -55,23 +63,20 @@ std::vector<float> fitShadingField(const std::vector<float>& frame, const std::v
     c = A.ldlt().solve(b);
     if (!c.allFinite()) return field;
     if (pass == opt.robustPasses) break;
-    // Tukey weights on the fit's residual, scaled by its MAD (the registration's own rule).
-    std::vector<double> e;
+    // Tukey weights on the fit's residual, scaled by its MAD over the weighted samples: the
+    // registration's own rule and constants (robust_weights.h, RegistrationOptions).
+    std::vector<float> e;
     e.reserve(n);
     std::vector<double> res(n, 0.0);
     for (size_t k = 0; k < n; ++k) {
       double g = 0;
       for (int j = 0; j < nb; ++j) g += c[j] * basisAt(k, j);
       res[k] = double(frame[k]) - g * double(templ[k]);
-      if ((weight.empty() ? 1.0 : double(weight[k])) > 0) e.push_back(std::abs(res[k]));
+      if ((weight.empty() ? 1.0 : double(weight[k])) > 0) e.push_back(float(res[k]));
     }
     if (e.empty()) break;
-    std::nth_element(e.begin(), e.begin() + long(e.size() / 2), e.end());
-    const double cut = 4.685 * std::max(2.0, 1.4826 * e[e.size() / 2]);
-    for (size_t k = 0; k < n; ++k) {
-      const double q = res[k] / cut;
-      robust[k] = std::abs(q) < 1 ? (1 - q * q) * (1 - q * q) : 0.0;
-    }
+    const double cut = kTukeyC * robustScale(e, kSigmaFloorGrey);
+    for (size_t k = 0; k < n; ++k) robust[k] = tukeyWeight(res[k], cut);
   }
   double mean = 0;
   for (size_t k = 0; k < n; ++k) {
