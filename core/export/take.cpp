@@ -1,5 +1,8 @@
 #include "core/export/take.h"
 
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
@@ -7,10 +10,22 @@
 namespace fc {
 namespace {
 
+// A float widened to double prints as 0.10000000149011612; its own 7-9 significant digits
+// read back to the same float and keep a take's lines short.
+double shortest(float v) {
+  char buf[32];
+  for (int digits = 6; digits <= 9; ++digits) {
+    std::snprintf(buf, sizeof buf, "%.*g", digits, double(v));
+    if (std::strtof(buf, nullptr) == v) break;
+  }
+  return std::strtod(buf, nullptr);
+}
+double shortest(double v) { return v; }
+
 template <typename M>
 nlohmann::json rows(const M& m) {
   nlohmann::json a = nlohmann::json::array();
-  for (Eigen::Index i = 0; i < m.rows(); ++i) a.push_back({m(i, 0), m(i, 1), m(i, 2)});
+  for (Eigen::Index i = 0; i < m.rows(); ++i) a.push_back({shortest(m(i, 0)), shortest(m(i, 1)), shortest(m(i, 2))});
   return a;
 }
 
@@ -37,11 +52,23 @@ Eigen::Affine3d readMatrix(const nlohmann::json& m) {
   return t;
 }
 
+// A quaternion is a rotation only up to its length (a hand-edited or rounded take): any
+// finite, non-zero one is normalised; a zero or non-finite one is no rotation (playback would
+// drive the avatar with NaN; fuzz_take found both accepted by an earlier reader).
 Eigen::Quaterniond readQuaternion(const nlohmann::json& q) {
   if (!q.is_array() || q.size() != 4) throw std::runtime_error("a pose rotation must be [w, x, y, z]");
   Eigen::Quaterniond r(q[0].get<double>(), q[1].get<double>(), q[2].get<double>(), q[3].get<double>());
-  if (!(r.norm() > 0.5)) throw std::runtime_error("a pose rotation is not a unit quaternion");
+  const double length = r.norm();
+  if (!(length >= 1e-6 && std::isfinite(length)))
+    throw std::runtime_error("field 'pose.q' is not a rotation (length " + std::to_string(length) + ")");
   return r.normalized();
+}
+
+// JSON has no NaN, but 1e400 parses as infinity, and playback would drive the avatar with it.
+void checkFinite(const TakeFrame& f, size_t index) {
+  if (!std::isfinite(f.timeSec) || !f.pose.translation.allFinite() || !f.avatarTransform.matrix().allFinite() ||
+      !f.displacements.allFinite() || !f.dv.allFinite())
+    throw std::runtime_error("frame " + std::to_string(index) + ": a number is not finite");
 }
 
 Eigen::Vector3d readVector(const nlohmann::json& t) {
@@ -66,6 +93,7 @@ Take fromTakeDocument(const nlohmann::json& j) {
     if (f.displacements.rows() != t.featureCount)
       throw std::runtime_error("field 'displacements': expected " + std::to_string(t.featureCount) + " rows");
     readRows(o.at("dv"), f.dv, "dv");
+    checkFinite(f, t.frames.size());
     t.frames.push_back(std::move(f));
   }
   return t;
@@ -91,6 +119,7 @@ Take fromAnimation(const nlohmann::json& j) {
     if (f.displacements.rows() != t.featureCount)
       throw std::runtime_error("field 'displacements': every frame must have " + std::to_string(t.featureCount) + " rows");
     readRows(o.at("dv"), f.dv, "dv");
+    checkFinite(f, t.frames.size());
     t.frames.push_back(std::move(f));
   }
   if (t.featureCount < 0) t.featureCount = 0;
@@ -99,30 +128,55 @@ Take fromAnimation(const nlohmann::json& j) {
 
 }  // namespace
 
-nlohmann::json takeToJson(const Take& take) {
+namespace {
+
+nlohmann::json takeHeader(const Take& take) {
   nlohmann::json j;
   j["format"] = "facecloner-take";
   j["version"] = 1;
   j["mesh_hash"] = take.meshHash;
   j["features"] = take.featureCount;
+  return j;
+}
+
+nlohmann::json frameToJson(const TakeFrame& f) {
+  nlohmann::json o;
+  o["t"] = f.timeSec;
+  o["status"] = f.status;
+  const auto& q = f.pose.rotation;
+  o["pose"] = {{"q", {q.w(), q.x(), q.y(), q.z()}},
+               {"t", {f.pose.translation.x(), f.pose.translation.y(), f.pose.translation.z()}}};
+  nlohmann::json m = nlohmann::json::array();
+  for (int r = 0; r < 4; ++r)
+    for (int c = 0; c < 4; ++c) m.push_back(f.avatarTransform.matrix()(r, c));
+  o["avatar_transform"] = m;
+  o["displacements"] = rows(f.displacements);
+  o["dv"] = rows(f.dv);
+  return o;
+}
+
+}  // namespace
+
+nlohmann::json takeToJson(const Take& take) {
+  nlohmann::json j = takeHeader(take);
   nlohmann::json frames = nlohmann::json::array();
-  for (const TakeFrame& f : take.frames) {
-    nlohmann::json o;
-    o["t"] = f.timeSec;
-    o["status"] = f.status;
-    const auto& q = f.pose.rotation;
-    o["pose"] = {{"q", {q.w(), q.x(), q.y(), q.z()}},
-                 {"t", {f.pose.translation.x(), f.pose.translation.y(), f.pose.translation.z()}}};
-    nlohmann::json m = nlohmann::json::array();
-    for (int r = 0; r < 4; ++r)
-      for (int c = 0; c < 4; ++c) m.push_back(f.avatarTransform.matrix()(r, c));
-    o["avatar_transform"] = m;
-    o["displacements"] = rows(f.displacements);
-    o["dv"] = rows(f.dv);
-    frames.push_back(o);
-  }
+  for (const TakeFrame& f : take.frames) frames.push_back(frameToJson(f));
   j["frames"] = frames;
   return j;
+}
+
+std::string takeToText(const Take& take) {
+  // One line per frame (a 123-frame take pretty-printed was 24,000 lines of one number each).
+  std::string text = takeHeader(take).dump();
+  text.pop_back();  // the closing brace: the frames follow
+  text += ",\n\"frames\": [";
+  bool first = true;
+  for (const TakeFrame& f : take.frames) {
+    text += (first ? "\n" : ",\n") + frameToJson(f).dump();
+    first = false;
+  }
+  text += "\n]}\n";
+  return text;
 }
 
 Take takeFromJson(const nlohmann::json& j) {

@@ -35,10 +35,14 @@ struct Take {
   bool empty() const { return frames.empty(); }
 };
 
-// The studio's take document (format "facecloner-take", version 1).
+// The studio's take document (format "facecloner-take", version 1); floats at the digits
+// that read back to the same float.
 nlohmann::json takeToJson(const Take& take);
+// The same document as text, one line per frame (what the studio saves).
+std::string takeToText(const Take& take);
 // Either layout (a take, or an anim.json written with displacements). Throws
-// std::runtime_error naming the field.
+// std::runtime_error naming the field, also for a non-finite number or a zero quaternion;
+// a quaternion of another length is normalised.
 Take takeFromJson(const nlohmann::json& j);
 // Reads a file of either layout; errors carry the file name.
 Take readTakeFile(const std::filesystem::path& path);

@@ -15,8 +15,10 @@
 #include "tests/export/glb_check.h"
 #include "tests/export/pc2_reader.h"
 
+#include <algorithm>
 #include <cstring>
 #include <fstream>
+#include <limits>
 #include <sstream>
 
 namespace fc {
@@ -316,6 +318,36 @@ TEST(TakeFile, StudioTakeAndAnimationJsonBothReadBack) {
     EXPECT_NE(std::string(e.what()).find("displacements"), std::string::npos);
   }
   EXPECT_THROW(takeFromJson(nlohmann::json{{"format", "something else"}}), std::runtime_error);
+}
+
+// The studio saves takeToText (one line per frame, floats at their own digits): it reads back
+// to the same numbers, and the reader refuses what would drive the avatar with NaN.
+TEST(TakeFile, SavedTextReadsBackExactlyAndNonFiniteNumbersAreRefused) {
+  testing::TakeFixture fx(4);
+  const std::string text = takeToText(fx.take);
+  EXPECT_EQ(std::count(text.begin(), text.end(), '\n'), 3 + long(fx.take.frames.size()));  // header, "frames", each frame, the close
+  const Take back = takeFromJson(nlohmann::json::parse(text));
+  ASSERT_EQ(back.frames.size(), fx.take.frames.size());
+  for (size_t i = 0; i < back.frames.size(); ++i) {
+    EXPECT_TRUE(back.frames[i].displacements == fx.take.frames[i].displacements) << "frame " << i;  // floats exact
+    EXPECT_TRUE(back.frames[i].dv == fx.take.frames[i].dv) << "frame " << i;
+  }
+  nlohmann::json j = takeToJson(fx.take);
+  j["frames"][1]["pose"]["q"] = {2, 0, 0, 0};
+  EXPECT_NEAR(takeFromJson(j).frames[1].pose.rotation.w(), 1, 1e-12);  // normalised
+  for (const nlohmann::json& q : {nlohmann::json{0, 0, 0, 0}, nlohmann::json{1e300, 1e300, 0, 0}}) {
+    nlohmann::json bad = takeToJson(fx.take);
+    bad["frames"][1]["pose"]["q"] = q;
+    EXPECT_THROW(takeFromJson(bad), std::runtime_error) << q.dump();
+  }
+  nlohmann::json inf = takeToJson(fx.take);
+  inf["frames"][2]["t"] = std::numeric_limits<double>::infinity();
+  try {
+    takeFromJson(inf);
+    ADD_FAILURE() << "an infinite time was read";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("frame 2"), std::string::npos) << e.what();
+  }
 }
 
 }  // namespace

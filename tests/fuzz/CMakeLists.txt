@@ -55,7 +55,7 @@ if(TARGET fc_clone)
   # The studio's take reader needs Qt Core only; built without the studio, from its source.
   find_package(Qt6 QUIET COMPONENTS Core)
   if(Qt6Core_FOUND)
-    fc_add_fuzzer(fuzz_take SOURCES fuzz_take.cpp ${PROJECT_SOURCE_DIR}/ui/studio/take.cpp LIBS fc_clone Qt6::Core)
+    fc_add_fuzzer(fuzz_take SOURCES fuzz_take.cpp ${PROJECT_SOURCE_DIR}/ui/studio/take.cpp LIBS fc_clone fc_export Qt6::Core)
   endif()
 endif()
 

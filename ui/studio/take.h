@@ -1,35 +1,24 @@
 #pragma once
-// A recorded take: per frame the time, tracking status, head pose and the rig's centre
-// displacements (what drives the avatar), plus δv in IODs (what drives any other rig).
-// Saved as JSON (docs/cloning.md "Takes"), atomically; a take plays back identically
-// because playback re-applies exactly these numbers.
+// The studio's recorded takes: core's Take (core/export/take.h: per frame the time, tracking
+// status, head pose, the avatar's transform, the rig's centre displacements and δv), made from
+// the live pipeline's frames and saved / loaded with Qt's files (atomic save: QSaveFile). The
+// format and its checks are core's, so the studio, `facecloner export` and the fuzzer read a
+// take the same way (docs/cloning.md "Takes"); a take plays back identically because playback
+// re-applies exactly these numbers.
 #include "core/clone/clone_pipeline.h"
+#include "core/export/take.h"
 
 #include <QString>
 
-#include <vector>
-
 namespace fc::ui {
 
-struct TakeFrame {
-  double timeSec = 0;
-  std::string status;            // tracked | lost | recovered
-  HeadPose pose;
-  Eigen::Affine3d avatarTransform = Eigen::Affine3d::Identity();
-  FeatureDisplacementsF displacements;  // K×3, mesh units, the rig's centres
-  FeatureTable dv = zeroFeatureTable(); // per extended feature, head frame, IODs
-};
-
-struct Take {
-  std::string meshHash;          // the rig's mesh the displacements belong to
-  int featureCount = 0;
-  std::vector<TakeFrame> frames;
-  bool empty() const { return frames.empty(); }
-};
+using fc::Take;
+using fc::TakeFrame;
 
 TakeFrame takeFrameFrom(const ClonedFrame& f);
-// Throws std::runtime_error naming the problem (file, field).
+// Throws std::runtime_error naming the file and the problem (field, frame).
 void writeTake(const Take& take, const QString& path);
+// A take, or an anim.json of `facecloner clone` written with displacements.
 Take readTake(const QString& path);
 
 }  // namespace fc::ui

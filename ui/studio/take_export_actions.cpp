@@ -28,24 +28,6 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// The studio's take as core/export reads it (the same fields; see ui/studio/take.h).
-fc::Take coreTake(const Take& t) {
-  fc::Take c;
-  c.meshHash = t.meshHash;
-  c.featureCount = t.featureCount;
-  for (const TakeFrame& f : t.frames) {
-    fc::TakeFrame g;
-    g.timeSec = f.timeSec;
-    g.status = f.status;
-    g.pose = f.pose;
-    g.avatarTransform = f.avatarTransform;
-    g.displacements = f.displacements;
-    g.dv = f.dv;
-    c.frames.push_back(std::move(g));
-  }
-  return c;
-}
-
 std::optional<ExportFormat> formatOf(const QString& path) {
   const QString ext = QFileInfo(path).suffix().toLower();
   if (ext == "glb") return ExportFormat::Glb;
@@ -131,7 +113,7 @@ void TakeExportActions::exportTo(const QString& path) {
   const auto format = formatOf(path);
   if (!format) throw std::runtime_error(tr("%1: the name must end in .glb, .pc2, .bvh or .csv").arg(path).toStdString());
   if (!doc_->meshPtr()) throw std::runtime_error(tr("No avatar is open.").toStdString());
-  exportInScratch(*format, coreTake(session_->take()), doc_->rig(), *doc_->meshPtr(), path.toStdString(), calibration(),
+  exportInScratch(*format, session_->take(), doc_->rig(), *doc_->meshPtr(), path.toStdString(), calibration(),
                   std::make_shared<std::atomic<bool>>(false));
 }
 
@@ -178,7 +160,7 @@ void TakeExportActions::exportTake() {
       else emit errorOccurred(tr("Export failed: %1").arg(QString::fromStdString(e.what())));
     }
   });
-  watcher->setFuture(QtConcurrent::run([format, take = coreTake(session_->take()), rig = doc_->rig(),
+  watcher->setFuture(QtConcurrent::run([format, take = session_->take(), rig = doc_->rig(),
                                         mesh = doc_->meshPtr(), target = fs::path(path.toStdString()), cal, cancelled] {
     return exportInScratch(format, take, rig, *mesh, target, cal, cancelled);
   }));
