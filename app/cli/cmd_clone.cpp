@@ -555,7 +555,7 @@ const char* kSoakUsage =
     "within --recover-within frames, default 60). Exit 1 if a loss was not recovered.\n\n"
     "facecloner soak --population [--population-dir DIR] [--split test|train|all] [--frames N]\n"
     "                [--case-frames N] [--loss-every N] [--loss-frames N] [--size WxH] [--json FILE]\n"
-    "                [--motions NAME,...] [--recovery-slope K]\n"
+    "                [--motions NAME,...] [--recovery-slope K] [--per-frame FILE]\n"
     "The generalised head tracker (CHM + landmark check, detector start) over the population's\n"
     "faces in core's software renderer, motions occluder70, yaw60, shake_fast, combined and\n"
     "lighting resampled to --case-frames (300) each, black frames (--loss-frames 10 every\n"
@@ -563,7 +563,8 @@ const char* kSoakUsage =
     "reported tracked while > 10 degrees wrong (silent failures) and the RSS peak after the first\n"
     "face's 5 cases against the peak over them. Exit 1 on any silent failure or growth above 5 %.\n"
     "--motions replaces the five motions; --recovery-slope sets the landmark check's margin per\n"
-    "degree of turn for recoveries (LandmarkCheck::recoveryPerTurnDeg; tuning runs).\n";
+    "degree of turn for recoveries (LandmarkCheck::recoveryPerTurnDeg; tuning runs); --per-frame writes\n"
+    "every frame's status, rotation error, landmark-check disagreement and occluded share as CSV.\n";
 
 // `soak --population`: the generalised tracker over the population's faces (population_soak.h).
 int runPopulationSoakCommand(const Args& a) {
@@ -595,6 +596,20 @@ int runPopulationSoakCommand(const Args& a) {
       throw UsageError("--size must be WxH, at least 64x48");
   }
   if (o.frames <= 0 || o.caseFrames < 2) throw UsageError("--frames and --case-frames must be positive");
+  std::ofstream perFrame;
+  if (auto path = a.value("--per-frame")) {
+    perFrame.open(*path);
+    if (!perFrame) throw UsageError("cannot write " + *path);
+    perFrame << "case,face,motion,frame,status,rotation_error_deg,disagreement_deg,occluded_fraction,quality\n";
+    o.onCaseFrames = [&perFrame, caseNo = 0](const PopulationSoakCase& c, const PoseRunResult& res) mutable {
+      for (size_t k = 0; k < res.status.size(); ++k)
+        perFrame << caseNo << ',' << c.face << ',' << c.motion << ',' << k << ',' << res.status[k] << ','
+                 << res.rotationError[k] << ',' << (k < res.disagreement.size() ? res.disagreement[k] : NAN) << ','
+                 << (k < res.occludedFraction.size() ? res.occludedFraction[k] : NAN) << ','
+                 << (k < res.quality.size() ? res.quality[k] : NAN) << '\n';
+      ++caseNo;
+    };
+  }
   const PopulationSoakReport r = runPopulationSoak(faces, o, [](const PopulationSoakReport& p) {
     const auto& c = p.cases.back();
     std::fprintf(stderr, "soak: %ld frames, %.0f s, RSS %.1f MB; %s %s: lost %d, tracked > 10° %d, black lost %d/%d\n",
@@ -627,7 +642,8 @@ int runPopulationSoakCommand(const Args& a) {
 
 int runSoakCommand(const std::vector<std::string>& argv) {
   Args a(argv, {"--frames", "--loss-every", "--loss-frames", "--recover-within", "--tracker", "--size", "--json",
-                "--population-dir", "--split", "--case-frames", "--motions", "--recovery-slope"}, {"--population"});
+                "--population-dir", "--split", "--case-frames", "--motions", "--recovery-slope", "--per-frame"},
+         {"--population"});
   if (a.has("--population")) return runPopulationSoakCommand(a);
   SoakOptions o;
   o.frames = long(a.number("--frames", double(o.frames)));

@@ -104,6 +104,7 @@ PopulationSoakReport runPopulationSoak(const std::vector<PopulationFace>& faces,
       if (long(r.cases.size()) < o.warmupCases) r.rssWarmupMax = std::max(r.rssWarmupMax, c.rssAfter);
       else r.rssMaxAfterWarmup = std::max(r.rssMaxAfterWarmup, c.rssAfter);
       r.cases.push_back(c);
+      if (o.onCaseFrames) o.onCaseFrames(c, res);
       r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
       if (progress) progress(r);
     }

@@ -8,6 +8,7 @@
 // reported as such, and resident memory across the run (flat: no growth case after case).
 // Used by `facecloner soak --population` and tests/clone/soak_test.cpp (a short run).
 
+#include "core/clone/rendered_pose_evaluation.h"
 #include "core/synth/face_population.h"
 
 #include <functional>
@@ -28,6 +29,9 @@ struct PopulationSoakOptions {
   double recoveryPerTurnDeg = -1;       // ≥ 0: overrides LandmarkCheck::recoveryPerTurnDeg (tuning runs)
   int warmupCases = 5;                  // RSS is taken again after these (the first face under every motion:
                                         // its allocations are not a leak)
+  // Called after each case with its per-frame result (`soak --per-frame`: to find the frames
+  // of a silent failure; frame k of the result is frame k of the case, perturbations included).
+  std::function<void(const struct PopulationSoakCase&, const PoseRunResult&)> onCaseFrames;
 };
 
 struct PopulationSoakCase {

@@ -118,6 +118,7 @@ PoseRunResult runRenderedPoseCase(const ScriptedScene& scene, const PoseRunOptio
     out.rotationError.push_back(err);
     out.status.emplace_back(toString(r.status));
     out.disagreement.push_back(r.landmarkDisagreement);
+    out.quality.push_back(r.quality);
     out.occludedFraction.push_back(f.occludedFraction);
     lost.push_back(isLost);
     occluded.push_back(f.occludedFraction > 0);

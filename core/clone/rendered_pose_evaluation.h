@@ -51,6 +51,7 @@ struct PoseRunResult {
   std::vector<std::string> status;    // per frame: tracked | lost | recovered
   std::vector<double> disagreement;   // per frame, the landmark check's (NaN: not checked)
   std::vector<double> occludedFraction;  // per frame, the share of the face the hand hid
+  std::vector<double> quality;           // per frame, the tracker's match quality (TrackResult::quality)
   std::vector<EulerDeg> estimated, truth;  // per frame, relative to frame 0
   std::vector<double> landmarkPoseError;   // with options.landmarkPoseError: per frame, degrees (NaN: none)
   std::vector<double> landmarkPoseAngle;   // ... and the measured rotation's angle from the first frame
