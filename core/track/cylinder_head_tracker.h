@@ -36,7 +36,13 @@ struct ChmOptions {
   double occludedBelow = 0.80;  // quality under which the frame is judged occluded (rollback)
   double lostBelow = 0.45;      // quality under which tracking is lost
   double minVisible = 0.35;     // visible fraction of the template under which tracking is lost
-  double recoverAbove = 0.75;   // key-frame match quality needed to recover after a loss
+  // Key-frame match quality needed to recover after a loss: not below occludedBelow, since a
+  // recovery on a frame that tracking would judge occluded trusts the occluder's pixels (and
+  // the landmark check's measurement under them). At 0.75 a test face under the soak's
+  // occluder70 recovered twice at 0.77 / 0.80, 15–17° off, its check 11–14° (within the
+  // margin); the training soak's 51 recoveries (14 400 frames) all matched at ≥ 0.84, so 0.80
+  // changes nothing there (docs/reliability.md, population soak, session 10).
+  double recoverAbove = 0.80;
   bool dynamicTemplate = true;  // false: always register the first frame's template
   bool rollback = true;
   bool excludeOutliers = true;  // keep last frame's outlier pixels out of the new template
