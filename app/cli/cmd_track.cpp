@@ -62,7 +62,7 @@ const char* kUsage =
     "usage: facecloner track <video|folder|image-pattern> --out poses.csv [--method chm|features]\n"
     "                        [--focal PX] [--box x,y,w,h] [--face-width MM] [--truth poses.csv]\n"
     "                        [--scene scene.csv] [--detector blazeface|cascade|skin-pca]\n"
-    "                        [--no-landmark-check] [--no-face-relief]\n\n"
+    "                        [--no-landmark-check] [--no-face-relief] [--shading-basis N]\n\n"
     "Track the head through a video file, a folder of images (name order) or an image sequence\n"
     "(a printf pattern such as frames/frame_%05d.png) and write one row per frame:\n"
     "  frame,qw,qx,qy,qz,tx,ty,tz,yaw_deg,pitch_deg,roll_deg,status\n"
@@ -84,6 +84,8 @@ const char* kUsage =
     "  --no-landmark-check  do not check the pose against the face's own landmarks (by default\n"
     "                every few frames the landmark network's pose must agree, or the frame is\n"
     "                reported lost rather than tracked with a wrong pose: docs/head-pose.md)\n"
+    "  --shading-basis  the registration's shading field (0: none, the paper's global gain and\n"
+    "                offset; 3: the default, c0 + c1·nx + c2·ny; docs/population.md)\n"
     "  --no-face-relief  track with the bare cylinder (by default the mean face's relief is\n"
     "                fitted onto it when the start comes from the face's feature points:\n"
     "                docs/population.md)\n";
@@ -115,7 +117,8 @@ std::vector<bool> readOccludedFrames(const std::string& file, size_t frames) {
 }
 
 int runTrack(const std::vector<std::string>& argv) {
-  Args args(argv, {"--out", "-o", "--method", "--focal", "--box", "--face-width", "--truth", "--scene", "--detector"},
+  Args args(argv, {"--out", "-o", "--method", "--focal", "--box", "--face-width", "--truth", "--scene", "--detector",
+                   "--shading-basis"},
             {"--no-landmark-check", "--no-face-relief"});
   if (args.positional().size() != 1) throw UsageError("expected one video file or image pattern");
   const auto out = args.value("--out") ? args.value("--out") : args.value("-o");
@@ -145,6 +148,11 @@ int runTrack(const std::vector<std::string>& argv) {
   if (method == "chm") {
     ChmOptions o;
     o.faceWidthMm = faceWidth;
+    if (args.value("--shading-basis")) {
+      const int basis = int(args.number("--shading-basis", 3));
+      if (basis < 0 || basis > 4) throw UsageError("--shading-basis must be 0 (none) to 4");
+      o.registration.shading.basis = basis;
+    }
     tracker = std::make_unique<CylinderHeadTracker>(cam, o);
   } else {
     FeatureOptions o;

@@ -170,9 +170,12 @@ TEST_F(RenderedSequence, ChmStartedFromTheFeaturePointsFollowsYawAndPitch) {
   // 43 px and a pixel of start moves the pitch peak; at 640×480 the pitch case's max is 2.53°
   // against 2.45° from re-framed keypoints (docs/head-pose.md).
   // With the registration's shading field (shading_field.h, session 9) the astronaut's yaw case
-  // reads 1.81° here (0.83° before): the field helps the population's faces (docs/population.md,
-  // "The shading field") and costs this one face, why is not yet understood; the bound keeps
-  // it from getting worse still.
+  // reads 1.81° here (0.83° before). This test tracks with the bare cylinder (no face relief,
+  // no landmark check), and it is the bare cylinder that the field costs: its normals are not
+  // the face's, and the field fits them to the shape error. Through `facecloner track` (320×240,
+  // the same motion, session 10): bare cylinder (--no-face-relief) yaw 0.66 → 1.88° with the
+  // field; with the relief, the product's default, 1.73 → 1.18° (40 frames) and 1.87 → 1.29°
+  // (120 frames) — there the field helps this face too (docs/population.md, "The shading field").
   const Run yaw = track("yaw", 40, "chm", DetectorKind::BlazeFace, true);
   EXPECT_EQ(yaw.stats.lostFrames, 0);
   EXPECT_LT(yaw.stats.meanYaw, 2.2);
