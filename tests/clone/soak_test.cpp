@@ -69,10 +69,11 @@ TEST(Soak, PopulationSoakReportsBlackFramesLostAndCountsSilentFailures) {
     silent += c.silentFailures;
   }
   EXPECT_EQ(silent, r.silentFailures);
-  // The goal is 0 (issue 21). Measured: 11 of these 240 frames (on occluder70, around the
-  // hand and the lighting jumps; docs/reliability.md has the long soak's per-motion figures),
-  // so this bounds a regression, at 10 % of the frames, until the tracker gets there.
-  EXPECT_LE(r.silentFailures, r.frames / 10) << "frames reported tracked while more than 10 degrees wrong";
+  // The goal is 0 (issue 21). Measured: 11 of these 240 frames in session 8 (occluder70, around
+  // the hand and the lighting jumps), 0 since session 10 (recoveries need a match of at least
+  // ChmOptions::occludedBelow; docs/reliability.md has the long soaks). Two frames of slack for
+  // another compiler's rounding (the sanitizer job builds with clang).
+  EXPECT_LE(r.silentFailures, 2) << "frames reported tracked while more than 10 degrees wrong";
   RecordProperty("silent_failures", int(r.silentFailures));
   RecordProperty("lost", int(r.lost));
 }
