@@ -229,6 +229,7 @@ EvaluationResult evaluateCloning(SyntheticRenderer& renderer, const Rig& rig, co
     const auto def = deformedAt(f->index);
     const Positions h = def ? head.headVertices(&*def) : restHead;
     const Analysis a = analyser.analyse(*f, opt.smoothing, filter);
+    if (opt.onAnalysedFrame) opt.onAnalysedFrame(f->index, analyser, a);
     r.maxRotationDeg = std::max(r.maxRotationDeg, rotationErrorDeg(*f->truePose, pose0));
     if (a.status == CloneStatus::Lost) ++r.lostFrames;
     if (a.status != CloneStatus::Tracking) continue;

@@ -58,6 +58,9 @@ struct EvaluationOptions {
   // expressions ("smile", "jaw_open+smile", "" when none), for measurements made on δv
   // downstream (core/export's ARKit weights).
   std::function<void(int frame, const FeatureTable& dv, const std::string& active)> onMeasuredFrame;
+  // Called after every analysed frame with the analyser, for measurements of the stabilised
+  // frame itself (its surface, its pixels).
+  std::function<void(int frame, const FaceAnalyser& analyser, const Analysis& analysis)> onAnalysedFrame;
 };
 
 // One measured frame of a tracker run, the tracker's pose against the truth as what matters

@@ -215,7 +215,7 @@ Analysis FaceAnalyser::analyse(const SourceFrame& frame, bool smoothing, const O
 
   t0 = std::chrono::steady_clock::now();
   a.facePose = !opt_.poseFromTruth && opt_.transferTrackerMotion ? face_->facePose(a.pose) : a.pose;
-  if (!first) face_->warp(grey_, a.facePose, stab_, opt_.occlusionFill ? &neutralImage_ : nullptr);
+  if (!first) face_->warp(grey_, a.facePose, stab_, opt_.occlusionFill ? &neutralImage_ : nullptr, &neutralImage_);
   const bool calibrating = calibration_.calibrating();  // this frame is one of the neutral ones
   std::vector<TrackedPoint> tracked = first ? features_.points() : features_.track(stab_);
   // The lids from their edges where the eye shows them (eyelid_profile.h), LK's elsewhere.

@@ -1,5 +1,7 @@
 #include "core/clone/stabilised_face.h"
 
+#include "core/features/feature_points.h"
+
 #include <opencv2/imgproc.hpp>
 
 #include <algorithm>
@@ -79,6 +81,22 @@ StabilisedFace::StabilisedFace(const CylinderModel& cylinder, const HeadPose& ne
   }
   head_.create(size_, CV_32FC3);
   const Eigen::Matrix3d Rt = neutralPose.R().transpose();
+  // The surface off the prior (surfaceWidth): a cylinder of radius k·r about an axis moved
+  // back by (k − 1)·r, so its front stays at z = −r; cast in its own frame, then moved.
+  CylinderModel wide = cylinder;
+  HeadPose widePose = neutralPose;
+  Eigen::Vector3d wideOffset = Eigen::Vector3d::Zero();
+  if (opt.surfaceWidth > 1 && !cylinder.relief && cylinder.verticalSemiAxis <= 0) {
+    wide.radius = cylinder.radius * opt.surfaceWidth;
+    wideOffset = Eigen::Vector3d(0, 0, wide.radius - cylinder.radius);
+    widePose.translation = neutralPose.translation + neutralPose.R() * wideOffset;
+  }
+  int noSurfaceRows = size_.height;
+  if (opt.noSurfaceAboveEyesOnly && neutralPoints.size() > size_t(std::max(kRightEyeOuter, kLeftEyeOuter))) {
+    const cv::Point2f r = neutralPoints[size_t(kRightEyeOuter)], l = neutralPoints[size_t(kLeftEyeOuter)];
+    if (std::isfinite(r.y) && std::isfinite(l.y))
+      noSurfaceRows = int(std::min(toStabilised(r).y, toStabilised(l).y));
+  }
   for (int y = 0; y < size_.height; ++y)
     for (int x = 0; x < size_.width; ++x) {
       const cv::Vec3f c = camPts.at<cv::Vec3f>(y, x);
@@ -87,7 +105,8 @@ StabilisedFace::StabilisedFace(const CylinderModel& cylinder, const HeadPose& ne
         X = Rt * (Eigen::Vector3d(c[0], c[1], c[2]) - neutralPose.translation);
       } else {
         const cv::Point2f u = toNeutralImage(cv::Point2f(float(x), float(y)));
-        X = cylinder.rayHit(neutralPose, camera, u.x, u.y);
+        X = wide.rayHit(widePose, camera, u.x, u.y);
+        if (X) *X += wideOffset;
       }
       if (X) {
         head_.at<cv::Vec3f>(y, x) = cv::Vec3f(float(X->x()), float(X->y()), float(X->z()));
@@ -96,6 +115,7 @@ StabilisedFace::StabilisedFace(const CylinderModel& cylinder, const HeadPose& ne
         onPrior_.push_back(std::isfinite(c[0]));
       } else {
         head_.at<cv::Vec3f>(y, x) = cv::Vec3f(kNaN, kNaN, kNaN);
+        if (opt.noSurfaceFromNeutral && y < noSurfaceRows) noSurfaceIdx_.push_back(y * size_.width + x);
       }
     }
 
@@ -163,7 +183,8 @@ cv::Point2f StabilisedFace::imagePoint(const Eigen::Vector3d& X, const HeadPose&
   return {float(p.x()), float(p.y())};
 }
 
-void StabilisedFace::warp(const cv::Mat& grey, const HeadPose& pose, cv::Mat& out, const cv::Mat* fill) const {
+void StabilisedFace::warp(const cv::Mat& grey, const HeadPose& pose, cv::Mat& out, const cv::Mat* fill,
+                          const cv::Mat* margin) const {
   mapX_.create(size_, CV_32F);
   mapY_.create(size_, CV_32F);
   // Pixels off the face map to −2, not −1: OpenCV's bilinear remap writes the border value
@@ -183,11 +204,24 @@ void StabilisedFace::warp(const cv::Mat& grey, const HeadPose& pose, cv::Mat& ou
     mx[validIdx_[i]] = fx * c.x() / c.z() + cx;
     my[validIdx_[i]] = fy * c.y() / c.z() + cy;
   }
+  // Without a margin image (the neutral frame's own warp), the pixels without a surface take
+  // the camera frame's pixel at their neutral image position.
+  if (!margin)
+    for (int k : noSurfaceIdx_) {
+      const cv::Point2f u = toNeutralImage(cv::Point2f(float(k % size_.width), float(k / size_.width)));
+      mx[k] = u.x;
+      my[k] = u.y;
+    }
   for (const auto& [k, src] : borderFill_) {
     mx[k] = mx[src];
     my[k] = my[src];
   }
   cv::remap(grey, out, mapX_, mapY_, cv::INTER_LINEAR, cv::BORDER_CONSTANT, cv::Scalar(0));
+  if (margin && !noSurfaceIdx_.empty() && margin->size() == size_ && margin->type() == out.type()) {
+    uchar* po = out.ptr<uchar>();
+    const uchar* pm = margin->ptr<uchar>();
+    for (int k : noSurfaceIdx_) po[k] = pm[k];
+  }
   if (!fill || priorHead_.rows() == 0 || fill->size() != size_ || fill->type() != out.type()) return;
 
   // Visibility: the face prior is z-buffered at this pose over the face's image region; a

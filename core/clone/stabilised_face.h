@@ -33,6 +33,21 @@ struct StabilisedFaceOptions {
   // the streaks it draws move with the silhouette, not the skin (docs/cloning.md, "Issue 17").
   bool extendBorder = false;
   double extendBorderPx = 4;
+  // The surface of the pixels off the face prior: the tracker's bare cylinder with its radius
+  // × surfaceWidth, its front (the nose tip's depth) kept and its axis moved back, so its
+  // silhouette is wider. The CHM's cylinder spans only the middle of the face: beside the
+  // prior's edge at the temples no surface is hit and the pixels are black, an edge that never
+  // moves, onto which the outer brows' LK windows lock. Only the stabilised frame's pixels
+  // change: the pose and the motion transfer (paired with the tracker's surface) do not.
+  // 1 (the bare cylinder): 1.6 lifts the still head's brows but costs the moving head, where
+  // the background it shows moves by parallax (docs/cloning.md, session 10).
+  double surfaceWidth = 1;
+  // The pixels where no surface was hit show the `margin` image given to warp (the analyser's
+  // neutral stabilised frame, whose such pixels are the neutral camera frame's at the same place)
+  // instead of black. Off: on the training faces it lifts the still head's brow raise (0.83 →
+  // 0.87) but halves the moving head's brow lowering (0.64 → 0.33) (docs/cloning.md, session 10).
+  bool noSurfaceFromNeutral = false;
+  bool noSurfaceAboveEyesOnly = false;  // trial: only the rows above the outer eye corners (the brows')
 };
 
 class StabilisedFace {
@@ -62,7 +77,10 @@ class StabilisedFace {
   // Surface points that fall behind the camera or outside the image come out black. With
   // `fill` (a stabilised image, normally the neutral one), face-prior points hidden at this
   // pose by a nearer part of the face take fill's value instead (self-occlusion).
-  void warp(const cv::Mat& grey, const HeadPose& pose, cv::Mat& out, const cv::Mat* fill = nullptr) const;
+  // With `margin` (a stabilised image, normally the neutral one) and noSurfaceFromNeutral, the
+  // pixels without a surface take margin's value.
+  void warp(const cv::Mat& grey, const HeadPose& pose, cv::Mat& out, const cv::Mat* fill = nullptr,
+            const cv::Mat* margin = nullptr) const;
 
   // The pose at which to warp for a tracker's pose of `cylinder` (the constructor's): the
   // face prior's motion that moves its texture as the tracker moved the cylinder's
@@ -82,6 +100,7 @@ class StabilisedFace {
   cv::Mat head_;        // CV_32FC3 head-frame points, NaN where invalid
   std::vector<int> validIdx_;  // row-major indices of the valid pixels (the warp's work list)
   std::vector<Eigen::Vector3f> validPts_;
+  std::vector<int> noSurfaceIdx_;  // noSurfaceFromNeutral: row-major indices of the pixels without a surface
   std::vector<bool> onPrior_;  // per valid pixel: its point is on the face prior (not the cylinder)
   std::vector<std::pair<int, int>> borderFill_;  // (pixel with no surface, its nearest surface pixel): extendBorder
   Positions priorHead_;        // the placed prior's vertices, head frame (for the visibility test)

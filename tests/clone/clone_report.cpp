@@ -153,6 +153,25 @@ int main(int argc, char** argv) {
     if (const char* e = std::getenv("FC_BORDER")) o.analyser.stabilised.extendBorder = std::atoi(e) != 0;
     if (const char* e = std::getenv("FC_BORDER_PX")) o.analyser.stabilised.extendBorderPx = std::atof(e);
     if (const char* e = std::getenv("FC_BROWWIN")) o.analyser.lk.browWindow = std::atoi(e);
+    if (const char* e = std::getenv("FC_SURFACE_W")) o.analyser.stabilised.surfaceWidth = std::atof(e);
+    if (const char* e = std::getenv("FC_NOSURF_NEUTRAL")) {  // 1: every pixel without a surface; 2: above the eyes only
+      o.analyser.stabilised.noSurfaceFromNeutral = std::atoi(e) != 0;
+      o.analyser.stabilised.noSurfaceAboveEyesOnly = std::atoi(e) == 2;
+    }
+    // FC_DUMP_STAB=PREFIX: every 10th stabilised frame as PREFIX<case>_<frame>.png, 3× enlarged,
+    // the pixels without a surface in purple.
+    if (const char* dump = std::getenv("FC_DUMP_STAB"))
+      o.onAnalysedFrame = [prefix = std::string(dump), name = c.name](int frame, const FaceAnalyser& an, const Analysis&) {
+        const StabilisedFace* sf = an.stabilisedFace();
+        if (frame % 10 || !sf || an.lastStabilised().empty()) return;
+        cv::Mat im;
+        cv::cvtColor(an.lastStabilised(), im, cv::COLOR_GRAY2BGR);
+        for (int y = 0; y < im.rows; ++y)
+          for (int x = 0; x < im.cols; ++x)
+            if (!sf->headPoint(cv::Point2f(float(x), float(y)))) im.at<cv::Vec3b>(y, x) = cv::Vec3b(80, 0, 80);
+        cv::resize(im, im, cv::Size(), 3, 3, cv::INTER_NEAREST);
+        cv::imwrite(prefix + name + "_" + std::to_string(frame) + ".png", im);
+      };
     if (const char* e = std::getenv("FC_FUSE_RESEED")) o.analyser.fusion.reseedLk = std::atoi(e) != 0;
     auto r = evaluateCloning(renderer, rig, c, o);
     std::cout << r.caseName << " pose=" << r.poseSource << " frames=" << r.frames << " measured=" << r.measuredFrames
