@@ -142,7 +142,7 @@ bool FaceAnalyser::start(const SourceFrame& frame, Analysis& a) {
   for (const auto& p : pts) neutralStab_.push_back(std::isfinite(p.x) ? face_->toStabilised(p) : kAbsent);
   iodMm_ = faceInterOcularMm(*face_, neutralStab_);
   face_->warp(grey_, neutralPose_, stab_);
-  features_.reset(stab_, neutralStab_);
+  features_.reset(stab_, neutralStab_, opt_.lk.maskNoSurface ? face_->surfaceMask() : cv::Mat());
   eyelids_.reset(stab_, neutralStab_);
   neutralImage_ = stab_.clone();
   if (opt_.fusion.enabled && !landmarks_ && StabilisedLandmarks::available())

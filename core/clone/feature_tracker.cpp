@@ -24,13 +24,29 @@ void FeatureTracker::buildPyramid(const cv::Mat& grey, std::vector<cv::Mat>& pyr
     return;
   }
   cv::Mat blur, highPass;
+  if (!mask_.empty() && mask_.size() == grey.size()) {
+    cv::Mat g, num;
+    grey.convertTo(g, CV_32F);
+    cv::GaussianBlur(g.mul(mask_), num, cv::Size(), opt_.highPassSigma);
+    cv::Mat hp = (g - num / cv::max(maskBlur_, 1e-3)).mul(mask_) + 128.0;
+    hp.convertTo(highPass, CV_8U);
+    cv::buildOpticalFlowPyramid(highPass, pyr, win, opt_.pyramidLevels);
+    return;
+  }
   cv::GaussianBlur(grey, blur, cv::Size(), opt_.highPassSigma);
   // grey − blur, centred on mid-grey; 8-bit keeps LK on its fast integer path.
   cv::addWeighted(grey, 1.0, blur, -1.0, 128.0, highPass);
   cv::buildOpticalFlowPyramid(highPass, pyr, win, opt_.pyramidLevels);
 }
 
-void FeatureTracker::reset(const cv::Mat& neutral, const std::vector<cv::Point2f>& neutralPoints) {
+void FeatureTracker::reset(const cv::Mat& neutral, const std::vector<cv::Point2f>& neutralPoints,
+                           const cv::Mat& surfaceMask) {
+  mask_.release();
+  if (opt_.maskNoSurface && opt_.highPassSigma > 0 && !surfaceMask.empty() && surfaceMask.size() == neutral.size()) {
+    cv::Mat m = surfaceMask != 0;
+    m.convertTo(mask_, CV_32F, 1.0 / 255);
+    cv::GaussianBlur(mask_, maskBlur_, cv::Size(), opt_.highPassSigma);
+  }
   neutral_ = neutralPoints;
   neutralPyr_.clear();
   buildPyramid(neutral, neutralPyr_);

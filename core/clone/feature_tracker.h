@@ -52,6 +52,14 @@ struct FeatureTrackOptions {
   // above this (pixels); 0 = always try both.
   double secondSeedAboveFbPx = 0.5;
   double highPassSigma = 3;  // stabilised pixels (≈ 1/30 IOD); 0 = LK on the raw image
+  // With reset's surface mask: the high pass is normalised over the pixels with a surface (the
+  // blur of the masked image over the blur of the mask) and the pixels without one are flat
+  // mid-grey, so they carry no gradient and LK's windows ignore them (the stabilised frame's
+  // black border beside the outer brows is no edge). Off: on the training faces it lifts the
+  // brows (still brow raise 0.83 → 0.88, lowering 0.77 → 0.84; moving raise 0.80 → 0.89) and
+  // lowers the error on moving points, but the moving head's false δv rises 0.91 → 0.98 % IOD
+  // and its brow lowering falls 0.64 → 0.46 (docs/cloning.md, session 10).
+  bool maskNoSurface = false;
 };
 
 struct TrackedPoint {
@@ -65,7 +73,9 @@ class FeatureTracker {
  public:
   explicit FeatureTracker(FeatureTrackOptions options = {}) : opt_(options) {}
   // The neutral stabilised image and the feature positions in it (NaN = absent: never tracked).
-  void reset(const cv::Mat& neutral, const std::vector<cv::Point2f>& neutralPoints);
+  // surfaceMask (CV_8U, the stabilised size, nonzero = a surface there; maskNoSurface only).
+  void reset(const cv::Mat& neutral, const std::vector<cv::Point2f>& neutralPoints,
+             const cv::Mat& surfaceMask = cv::Mat());
   // One stabilised frame. Returns one entry per neutral point (absent points: confidence 0).
   const std::vector<TrackedPoint>& track(const cv::Mat& stabilised);
   const std::vector<TrackedPoint>& points() const { return points_; }
@@ -87,6 +97,7 @@ class FeatureTracker {
   void buildPyramid(const cv::Mat& grey, std::vector<cv::Mat>& pyr) const;
 
   FeatureTrackOptions opt_;
+  cv::Mat mask_, maskBlur_;  // maskNoSurface: the surface mask (CV_32F 0/1) and its blur
   std::vector<cv::Mat> neutralPyr_, prevPyr_;
   std::vector<cv::Point2f> neutral_;
   std::vector<TrackedPoint> points_;

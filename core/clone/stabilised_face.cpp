@@ -156,6 +156,12 @@ StabilisedFace::StabilisedFace(const CylinderModel& cylinder, const HeadPose& ne
   }
 }
 
+cv::Mat StabilisedFace::surfaceMask() const {
+  cv::Mat m(size_, CV_8U, cv::Scalar(0));
+  for (int k : validIdx_) m.ptr<uchar>()[k] = 255;
+  return m;
+}
+
 cv::Point2f StabilisedFace::toStabilised(const cv::Point2f& p) const {
   return {float((p.x - origin_.x) * scale_), float((p.y - origin_.y) * scale_)};
 }

@@ -88,6 +88,8 @@ class StabilisedFace {
   HeadPose facePose(const HeadPose& trackerPose) const { return transfer_.facePose(trackerPose); }
   const ModelMotionTransfer& motionTransfer() const { return transfer_; }
 
+  // CV_8U, size(): 255 where a surface was hit, 0 where not (the warp's black pixels).
+  cv::Mat surfaceMask() const;
   bool usesShapePrior() const { return priorPixels_ > 0; }
   double priorFitRmsPx() const { return priorRmsPx_; }
   int priorPixels() const { return priorPixels_; }

@@ -153,6 +153,7 @@ int main(int argc, char** argv) {
     if (const char* e = std::getenv("FC_BORDER")) o.analyser.stabilised.extendBorder = std::atoi(e) != 0;
     if (const char* e = std::getenv("FC_BORDER_PX")) o.analyser.stabilised.extendBorderPx = std::atof(e);
     if (const char* e = std::getenv("FC_BROWWIN")) o.analyser.lk.browWindow = std::atoi(e);
+    if (const char* e = std::getenv("FC_LK_MASK")) o.analyser.lk.maskNoSurface = std::atoi(e) != 0;
     if (const char* e = std::getenv("FC_SURFACE_W")) o.analyser.stabilised.surfaceWidth = std::atof(e);
     if (const char* e = std::getenv("FC_NOSURF_NEUTRAL")) {  // 1: every pixel without a surface; 2: above the eyes only
       o.analyser.stabilised.noSurfaceFromNeutral = std::atoi(e) != 0;
