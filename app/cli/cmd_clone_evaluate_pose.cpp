@@ -45,6 +45,8 @@ const char* kUsage =
     "case the population's mean rotation error and its worst face, and the silent failures\n"
     "(frames reported tracked with more than 10° of error).\n\n"
     "  --split       faces to run (default test: parameters are chosen on train, measured on test)\n"
+    "  --faces       only these faces of the split, each in the scene (light, background, noise)\n"
+    "                the whole split's run gives it, with the same --motions list\n"
     "  --renderers   vtk (VTK, needs an X display) and/or raster (core's software renderer);\n"
     "                default both when built with VTK\n"
     "  --sizes       default 640x480 (focal 640) and 1280x720 (focal 1000: not the image width)\n"
@@ -120,11 +122,18 @@ int runEvaluatePose(const std::vector<std::string>& argv) {
   } catch (const std::invalid_argument& e) {
     throw UsageError(e.what());
   }
+  // A face's scene (light, background, noise seed) follows its place in the split, so that
+  // `--faces ID` re-runs exactly what the whole split's run gave that face.
+  std::vector<size_t> splitIndex(faces.size());
+  for (size_t i = 0; i < faces.size(); ++i) splitIndex[i] = i;
   if (const auto only = args.value("--faces")) {
     const auto ids = splitList(*only);
-    faces.erase(std::remove_if(faces.begin(), faces.end(),
-                               [&](const PopulationFace& f) { return std::find(ids.begin(), ids.end(), f.id) == ids.end(); }),
-                faces.end());
+    std::vector<PopulationFace> kept;
+    std::vector<size_t> keptIndex;
+    for (size_t i = 0; i < faces.size(); ++i)
+      if (std::find(ids.begin(), ids.end(), faces[i].id) != ids.end()) kept.push_back(faces[i]), keptIndex.push_back(i);
+    faces = std::move(kept);
+    splitIndex = std::move(keptIndex);
   }
   if (faces.empty()) throw UsageError("no faces selected");
   if (const auto reliefFile = args.value("--write-face-relief")) {
@@ -215,14 +224,15 @@ int runEvaluatePose(const std::vector<std::string>& argv) {
             scene.camera = PinholeCamera::forImage(size.width, size.height, focalFor(size));
             static const double kAzimuths[] = {-50, -25, 0, 25, 50};
             static const double kElevations[] = {35, 15, 25};
-            scene.lightElevationDeg = kElevations[fi % 3];
+            const size_t si = splitIndex[fi];
+            scene.lightElevationDeg = kElevations[si % 3];
             if (motions[mi] != "lighting") {
               // The lighting motion scripts its own azimuth; every other motion keeps this one.
               std::vector<MotionKey> keys = script.keys();
-              for (MotionKey& k : keys) k.lightAzimuth = kAzimuths[fi % 5];
+              for (MotionKey& k : keys) k.lightAzimuth = kAzimuths[si % 5];
               script = MotionScript(script.name(), keys, script.frameCount());
             }
-            const ScriptedScene scripted(*renderer, script, scene, 1 + 7 * fi + mi);
+            const ScriptedScene scripted(*renderer, script, scene, 1 + 7 * si + mi);
             for (const std::string& method : methods) {
               opt.method = method;
               Row row{faces[fi].id, var.name, rk, std::to_string(size.width) + "x" + std::to_string(size.height),
