@@ -67,6 +67,7 @@ const char* kUsage =
     "                the mean of the selected faces, which must be the training split; no evaluation\n"
     "  --shading-basis N       the registration's shading field: 0 none, 3 {1,nx,ny}, 4 {1,nx,ny,nz}\n"
     "  --high-pass-share S     register on a high-passed image, σ = S × the face's width (0 = off)\n"
+    "  --key-frame-doubt Q     hold the template on frames the key frame matches below Q (0 = off)\n"
     "  --no-face-relief        track with the bare cylinder instead of the mean face's relief on it\n"
     "  --write-face-relief FILE  write the face relief (core/track/face_relief.h): the mean of the\n"
     "                selected faces, which must be the training split; no evaluation\n"
@@ -110,7 +111,7 @@ std::unique_ptr<SyntheticRenderer> makeRenderer(const std::string& kind, const A
 int runEvaluatePose(const std::vector<std::string>& argv) {
   Args args(argv, {"--population", "--split", "--faces", "--renderers", "--sizes", "--motions", "--methods",
                    "--variations", "--frames", "--noise", "--face-width", "--csv", "--per-frame", "--max-disagreement", "--disagreement-slope", "--write-landmark-model",
-                   "--write-face-relief", "--write-face-shape-model", "--check-every", "--shading-basis", "--high-pass-share"},
+                   "--write-face-relief", "--write-face-shape-model", "--check-every", "--shading-basis", "--high-pass-share", "--key-frame-doubt"},
             {"--no-landmark-check", "--landmark-pose-error", "--no-face-relief"});
   if (!args.positional().empty()) throw UsageError("unexpected argument '" + args.positional()[0] + "'");
   const std::filesystem::path dir = args.value("--population") ? std::filesystem::path(*args.value("--population"))
@@ -197,6 +198,7 @@ int runEvaluatePose(const std::vector<std::string>& argv) {
   opt.checkEveryFrames = int(args.number("--check-every", 0));
   opt.shadingBasis = int(args.number("--shading-basis", -1));
   opt.highPassFaceShare = args.number("--high-pass-share", -1);
+  opt.keyFrameDoubtBelow = args.number("--key-frame-doubt", -1);
   if (frames < 0 || opt.sensorNoiseGrey < 0 || opt.faceWidthMm <= 0)
     throw UsageError("--frames, --noise and --face-width must be positive");
 
@@ -303,7 +305,7 @@ int runEvaluatePose(const std::vector<std::string>& argv) {
     std::ofstream out(*file);
     if (!out) throw std::runtime_error("cannot write '" + *file + "'");
     out << "face,variation,renderer,size,motion,method,frame,rotation_error,status,disagreement,occluded,"
-           "yaw,pitch,roll,true_yaw,true_pitch,true_roll,landmark_pose_error,landmark_pose_angle\n";
+           "yaw,pitch,roll,true_yaw,true_pitch,true_roll,landmark_pose_error,landmark_pose_angle,quality,key_frame_quality\n";
     for (const Row& row : rows)
       for (size_t k = 0; k < row.r.status.size(); ++k)
         out << row.face << ',' << row.variation << ',' << row.renderer << ',' << row.size << ',' << row.motion << ','
@@ -312,7 +314,8 @@ int runEvaluatePose(const std::vector<std::string>& argv) {
             << row.r.estimated[k].pitch << ',' << row.r.estimated[k].roll << ',' << row.r.truth[k].yaw << ','
             << row.r.truth[k].pitch << ',' << row.r.truth[k].roll << ','
             << (k < row.r.landmarkPoseError.size() ? row.r.landmarkPoseError[k] : std::nan("")) << ','
-            << (k < row.r.landmarkPoseAngle.size() ? row.r.landmarkPoseAngle[k] : std::nan("")) << '\n';
+            << (k < row.r.landmarkPoseAngle.size() ? row.r.landmarkPoseAngle[k] : std::nan("")) << ','
+            << row.r.quality[k] << ',' << row.r.keyFrameQuality[k] << '\n';
   }
   if (const auto csv = args.value("--csv")) {
     std::ofstream out(*csv);

@@ -25,6 +25,7 @@ PoseRunResult runRenderedPoseCase(const ScriptedScene& scene, const PoseRunOptio
     c.faceWidthMm = o.faceWidthMm;
     if (o.shadingBasis >= 0) c.registration.shading.basis = o.shadingBasis;
     if (o.highPassFaceShare >= 0) c.highPassFaceShare = o.highPassFaceShare;
+    if (o.keyFrameDoubtBelow >= 0) c.keyFrameDoubtBelow = o.keyFrameDoubtBelow;
     tracker = std::make_unique<CylinderHeadTracker>(cam, c);
   } else if (o.method == "features") {
     FeatureOptions f;
@@ -119,6 +120,7 @@ PoseRunResult runRenderedPoseCase(const ScriptedScene& scene, const PoseRunOptio
     out.status.emplace_back(toString(r.status));
     out.disagreement.push_back(r.landmarkDisagreement);
     out.quality.push_back(r.quality);
+    out.keyFrameQuality.push_back(r.keyFrameQuality);
     out.occludedFraction.push_back(f.occludedFraction);
     lost.push_back(isLost);
     occluded.push_back(f.occludedFraction > 0);

@@ -113,10 +113,14 @@ TrackResult CylinderHeadTracker::track(const cv::Mat& frame, const cv::Mat& grey
     const double a = rotationErrorDeg(reg.pose, k.pose);
     if (a < keyAngle) keyAngle = a, key = &k;
   }
+  bool doubted = false;
   if (opt_.reregister && keyAngle < opt_.keyFrameMaxAngleDeg) {
     RegistrationOptions ro = opt_.registration;
     ro.coarsestLevel = 1;
     const RegistrationResult kr = registerTemplate(*key, pyr, reg.pose, ro);
+    out.keyFrameQuality = kr.quality;
+    // The key frame does not recognise the face here (ChmOptions::keyFrameDoubtBelow).
+    doubted = opt_.rollback && kr.visibleFraction >= opt_.minVisible && kr.quality < opt_.keyFrameDoubtBelow;
     if (kr.visibleFraction >= opt_.minVisible &&
         kr.quality >= std::max(opt_.keyFrameMinQuality, reg.quality - opt_.keyFrameMaxQualityDrop)) {
       reg.pose = kr.pose;
@@ -126,11 +130,11 @@ TrackResult CylinderHeadTracker::track(const cv::Mat& frame, const cv::Mat& grey
   pose_ = reg.pose;
   out.pose = pose_;
 
-  // The landmark check: every few frames, and on every frame that matched less well or turned
-  // far since the last check (where wrong locks start), the rotation the face's own points
-  // give must agree with this pose's.
+  // The landmark check: every few frames, and on every frame that matched less well, that the
+  // key frame doubts, or that turned far since the last check (where wrong locks start), the
+  // rotation the face's own points give must agree with this pose's.
   bool verified = false;
-  if (checking() && (++sinceCheck_ >= check_.everyFrames || out.occluded || reg.quality < check_.checkBelowQuality ||
+  if (checking() && (++sinceCheck_ >= check_.everyFrames || out.occluded || doubted || reg.quality < check_.checkBelowQuality ||
                      rotationErrorDeg(pose_, verifiedPose_) > check_.checkAfterTurnDeg)) {
     sinceCheck_ = 0;
     const LandmarkVerdict v = checkLandmarks(check_, checkState_, pose_, camera_, frame);
@@ -155,10 +159,10 @@ TrackResult CylinderHeadTracker::track(const cv::Mat& frame, const cv::Mat& grey
     }
     // Only a frame that matched cleanly confirms a pose: under a hand sliding in the
     // measurement itself is unreliable, so there it may only raise the alarm.
-    verified = !out.occluded && reg.quality >= check_.checkBelowQuality && v.measured.has_value();
+    verified = !out.occluded && !doubted && reg.quality >= check_.checkBelowQuality && v.measured.has_value();
   }
 
-  if (out.occluded) {
+  if (out.occluded || doubted) {
     current_ = lastGood_;  // the paper's rollback: this frame's region contains the occluder
     ++rollbacks_;
   } else if (opt_.dynamicTemplate) {

@@ -87,6 +87,19 @@ struct ChmOptions {
   // 15–17°) and loosens the occluder (occluder70 0.55 → 0.81° at 0.03). Half of it (the blur ×
   // 0.6 subtracted) keeps yaw60 (1.03°) and loses the lighting gain (2.85°). docs/population.md.
   double highPassFaceShare = 0;
+  // The key frame's doubt (issue 16): a frame the nearest key frame matches worse than this at
+  // the tracked pose does not become the template, and it is checked against the landmarks.
+  // A skin-coloured hand sliding over the face changes it a little each frame, so the dynamic
+  // template adopts it frame by frame and keeps matching well (0.89–1.0) while it follows the
+  // hand away from the head; the key frames were taken before the hand came, and they stop
+  // matching (0.46 at 41 % hidden on training face bald_a_2, which then tracked 13° wrong for
+  // 19 frames). 0 = off. Chosen on the training faces (lighting, occluder, occluder70, both
+  // renderers, 640×480; 0.55 / 0.65 / 0.75 / 0.80 / 0.85): occluder70 frames tracked > 10°
+  // wrong 2 + 27 → 1 + 0 / 0 / 0 / 0 / 2 + 1, and the swinging light, whose key frames match
+  // 0.58–0.75 on its strongest frames, tracked better with its template held (1.10 / 1.44° →
+  // 0.94 / 1.28° at 0.80). The key frames match ≥ 0.87 on every frame of every other case.
+  // 0.80 = occludedBelow: the key frame is held to the template's own standard.
+  double keyFrameDoubtBelow = 0.80;
 };
 
 class CylinderHeadTracker : public HeadTracker {

@@ -32,6 +32,9 @@ struct TrackResult {
   double quality = 0;     // 0..1: robust inlier fraction (CHM) or PnP inlier ratio (features)
   bool occluded = false;  // CHM: frame judged occluded, template rolled back (still tracked)
   bool reregistered = false;  // CHM: pose corrected against the reference key frame this frame
+  // CHM: how well the nearest key frame matched this frame at its pose (NaN: not tried, the
+  // pose was too far from every key frame): a diagnostic for per-frame reports.
+  double keyFrameQuality = std::numeric_limits<double>::quiet_NaN();
   // CHM with a LandmarkCheck: the check's rotation disagreement on this frame and the measured
   // rotation's angle from the first frame, degrees (NaN: not checked).
   double landmarkDisagreement = std::numeric_limits<double>::quiet_NaN();

@@ -153,5 +153,42 @@ TEST(PopulationPose, TheFaceReliefReadsATestFacesTurnsBetterThanTheBareCylinder)
   EXPECT_EQ(relief.silentFailures, 0);
 }
 
+// The key frame's doubt (ChmOptions::keyFrameDoubtBelow) on the scene it was chosen on: training
+// face bald_a_2 under occluder70 as `facecloner evaluate-pose --split train --faces bald_a_2
+// --renderers raster --sizes 640x480 --motions occluder70,…` renders it (7th training face:
+// light elevation 35°, azimuth −25°, seed 1 + 7·6). The hand slides in while the dynamic
+// template keeps matching 0.89–1.0 and adopts it; without the doubt the pose follows the hand
+// 13° away and 19 frames are reported tracked so (measured), with it none.
+TEST(PopulationPose, ASlidingHandDoesNotBecomeTheTemplateWhileTheKeyFrameDoubtsIt) {
+  const std::vector<PopulationFace> train = split("train");
+  const auto at = std::find_if(train.begin(), train.end(), [](const PopulationFace& f) { return f.id == "bald_a_2"; });
+  ASSERT_NE(at, train.end());
+  const size_t si = size_t(at - train.begin());
+  ASSERT_EQ(si, 6u) << "the scene below is the 7th training face's";
+  const AvatarMesh mesh = loadAvatarMesh(at->mesh);
+  RasterSyntheticRenderer renderer(mesh);
+  SceneOptions scene;
+  scene.camera = PinholeCamera::forImage(640, 480);
+  scene.lightElevationDeg = 35;
+  MotionScript script = MotionScript::builtin("occluder70");
+  std::vector<MotionKey> keys = script.keys();
+  for (MotionKey& k : keys) k.lightAzimuth = -25;
+  script = MotionScript(script.name(), keys, script.frameCount());
+  const ScriptedScene scripted(renderer, script, scene, int(1 + 7 * si));
+  PoseRunOptions o;
+  o.sensorNoiseGrey = 2;
+  const PoseRunResult doubt = runRenderedPoseCase(scripted, o);
+  o.keyFrameDoubtBelow = 0;
+  const PoseRunResult trusting = runRenderedPoseCase(scripted, o);
+  std::cout << "bald_a_2 occluder70: tracked > 10° with the doubt " << doubt.silentFailures << ", without "
+            << trusting.silentFailures << "; lost while ≥ 70 % hidden " << doubt.heavyOccludedLost << "/"
+            << doubt.heavyOccludedFrames << "\n";
+  EXPECT_GE(trusting.silentFailures, 10) << "the scene no longer shows the template following the hand";
+  EXPECT_EQ(doubt.silentFailures, 0);
+  EXPECT_EQ(doubt.heavyOccludedLost, doubt.heavyOccludedFrames);
+  EXPECT_GE(doubt.framesToRecover, 0);
+  EXPECT_LE(doubt.framesToRecover, 5);
+}
+
 }  // namespace
 }  // namespace fc
