@@ -119,8 +119,15 @@ TrackResult CylinderHeadTracker::track(const cv::Mat& frame, const cv::Mat& grey
     ro.coarsestLevel = 1;
     const RegistrationResult kr = registerTemplate(*key, pyr, reg.pose, ro);
     out.keyFrameQuality = kr.quality;
-    // The key frame does not recognise the face here (ChmOptions::keyFrameDoubtBelow).
-    doubted = opt_.rollback && kr.visibleFraction >= opt_.minVisible && kr.quality < opt_.keyFrameDoubtBelow;
+    out.keyFrameAngle = keyAngle;
+    // The key frame does not recognise the face here (ChmOptions::keyFrameDoubtBelow). Only
+    // within the key frames' spacing: where the chain of key frames holds, every pose is that
+    // near one; beyond it the chain has broken because the surface fits the face badly at that
+    // turn, and the key frame's match falls with the turn itself (the bare cylinder on the
+    // astronaut: 0.61 at 27° of yaw), where only the dynamic template carries the tracking.
+    const double doubtWithin = opt_.keyFrameSpacingDeg > 0 ? opt_.keyFrameSpacingDeg : opt_.keyFrameMaxAngleDeg;
+    doubted = opt_.rollback && keyAngle <= doubtWithin && kr.visibleFraction >= opt_.minVisible &&
+              kr.quality < opt_.keyFrameDoubtBelow;
     if (kr.visibleFraction >= opt_.minVisible &&
         kr.quality >= std::max(opt_.keyFrameMinQuality, reg.quality - opt_.keyFrameMaxQualityDrop)) {
       reg.pose = kr.pose;
@@ -169,7 +176,7 @@ TrackResult CylinderHeadTracker::track(const cv::Mat& frame, const cv::Mat& grey
     adoptTemplate(pyr, pose_, opt_.excludeOutliers ? reg.outlierPixels : std::vector<cv::Point2f>{});
     ++updates_;
   }
-  if (out.reregistered && !out.occluded && opt_.keyFrameSpacingDeg > 0 && int(keyFrames_.size()) < opt_.maxKeyFrames) {
+  if (out.reregistered && !out.occluded && !doubted && opt_.keyFrameSpacingDeg > 0 && int(keyFrames_.size()) < opt_.maxKeyFrames) {
     double nearest = 1e9;
     for (const auto& k : keyFrames_) nearest = std::min(nearest, rotationErrorDeg(pose_, k.pose));
     if (nearest >= opt_.keyFrameSpacingDeg) keyFrames_.push_back(sampleCylinderTemplate(pyr, cylinder_, pose_, opt_.templ));

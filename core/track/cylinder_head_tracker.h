@@ -98,7 +98,8 @@ struct ChmOptions {
   // wrong 2 + 27 → 1 + 0 / 0 / 0 / 0 / 2 + 1, and the swinging light, whose key frames match
   // 0.58–0.75 on its strongest frames, tracked better with its template held (1.10 / 1.44° →
   // 0.94 / 1.28° at 0.80). The key frames match ≥ 0.87 on every frame of every other case.
-  // 0.80 = occludedBelow: the key frame is held to the template's own standard.
+  // 0.80 = occludedBelow: the key frame is held to the template's own standard. Only within
+  // keyFrameSpacingDeg of the key frame (cylinder_head_tracker.cpp says why).
   double keyFrameDoubtBelow = 0.80;
 };
 

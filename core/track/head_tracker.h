@@ -35,6 +35,7 @@ struct TrackResult {
   // CHM: how well the nearest key frame matched this frame at its pose (NaN: not tried, the
   // pose was too far from every key frame): a diagnostic for per-frame reports.
   double keyFrameQuality = std::numeric_limits<double>::quiet_NaN();
+  double keyFrameAngle = std::numeric_limits<double>::quiet_NaN();  // CHM: degrees to that key frame
   // CHM with a LandmarkCheck: the check's rotation disagreement on this frame and the measured
   // rotation's angle from the first frame, degrees (NaN: not checked).
   double landmarkDisagreement = std::numeric_limits<double>::quiet_NaN();
