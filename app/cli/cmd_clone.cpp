@@ -584,6 +584,7 @@ int runPopulationSoakCommand(const Args& a) {
   o.lossEvery = int(a.number("--loss-every", 150));
   o.lossFrames = int(a.number("--loss-frames", 10));
   o.recoveryPerTurnDeg = a.number("--recovery-slope", -1);
+  o.suspectPerTurnDeg = a.number("--suspect-slope", -2);
   if (auto m = a.value("--motions")) {
     o.motions.clear();
     std::stringstream ss(*m);
@@ -642,7 +643,7 @@ int runPopulationSoakCommand(const Args& a) {
 
 int runSoakCommand(const std::vector<std::string>& argv) {
   Args a(argv, {"--frames", "--loss-every", "--loss-frames", "--recover-within", "--tracker", "--size", "--json",
-                "--population-dir", "--split", "--case-frames", "--motions", "--recovery-slope", "--per-frame"},
+                "--population-dir", "--split", "--case-frames", "--motions", "--recovery-slope", "--suspect-slope", "--per-frame"},
          {"--population"});
   if (a.has("--population")) return runPopulationSoakCommand(a);
   SoakOptions o;

@@ -111,7 +111,7 @@ std::unique_ptr<SyntheticRenderer> makeRenderer(const std::string& kind, const A
 int runEvaluatePose(const std::vector<std::string>& argv) {
   Args args(argv, {"--population", "--split", "--faces", "--renderers", "--sizes", "--motions", "--methods",
                    "--variations", "--frames", "--noise", "--face-width", "--csv", "--per-frame", "--max-disagreement", "--disagreement-slope", "--write-landmark-model",
-                   "--write-face-relief", "--write-face-shape-model", "--check-every", "--shading-basis", "--high-pass-share", "--key-frame-doubt"},
+                   "--write-face-relief", "--write-face-shape-model", "--check-every", "--shading-basis", "--high-pass-share", "--key-frame-doubt", "--suspect-slope"},
             {"--no-landmark-check", "--landmark-pose-error", "--no-face-relief"});
   if (!args.positional().empty()) throw UsageError("unexpected argument '" + args.positional()[0] + "'");
   const std::filesystem::path dir = args.value("--population") ? std::filesystem::path(*args.value("--population"))
@@ -199,6 +199,7 @@ int runEvaluatePose(const std::vector<std::string>& argv) {
   opt.shadingBasis = int(args.number("--shading-basis", -1));
   opt.highPassFaceShare = args.number("--high-pass-share", -1);
   opt.keyFrameDoubtBelow = args.number("--key-frame-doubt", -1);
+  opt.suspectPerTurnDeg = args.number("--suspect-slope", -2);
   if (frames < 0 || opt.sensorNoiseGrey < 0 || opt.faceWidthMm <= 0)
     throw UsageError("--frames, --noise and --face-width must be positive");
 

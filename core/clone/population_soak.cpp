@@ -58,6 +58,7 @@ PopulationSoakReport runPopulationSoak(const std::vector<PopulationFace>& faces,
   po.silentErrorDeg = o.silentErrorDeg;
   po.sensorNoiseGrey = o.noiseGrey;
   po.recoveryPerTurnDeg = o.recoveryPerTurnDeg;
+  po.suspectPerTurnDeg = o.suspectPerTurnDeg;
   const auto perturb = [&](int k, cv::Mat& bgr) {
     if (isBlack(k)) bgr.setTo(cv::Scalar::all(0));
     else if (const double g = lightGain(k); g != 1.0) bgr.convertTo(bgr, -1, g, 0);

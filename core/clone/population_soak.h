@@ -27,6 +27,7 @@ struct PopulationSoakOptions {
   double silentErrorDeg = 10;
   double noiseGrey = 2;                 // camera noise, as evaluate-pose
   double recoveryPerTurnDeg = -1;       // ≥ 0: overrides LandmarkCheck::recoveryPerTurnDeg (tuning runs)
+  double suspectPerTurnDeg = -2;        // ≥ -1: overrides LandmarkCheck::suspectPerTurnDeg (tuning runs)
   int warmupCases = 5;                  // RSS is taken again after these (the first face under every motion:
                                         // its allocations are not a leak)
   // Called after each case with its per-frame result (`soak --per-frame`: to find the frames

@@ -72,6 +72,7 @@ PoseRunResult runRenderedPoseCase(const ScriptedScene& scene, const PoseRunOptio
         if (o.landmarkCheck) {
           LandmarkCheck check = landmarkNetworkCheck(faces[0], cam);
           if (o.maxDisagreementDeg > 0) check.maxDisagreementDeg = o.maxDisagreementDeg;
+          if (o.suspectPerTurnDeg >= -1) check.suspectPerTurnDeg = o.suspectPerTurnDeg;
           if (o.disagreementPerTurnDeg >= 0) check.disagreementPerTurnDeg = o.disagreementPerTurnDeg;
           if (o.checkEveryFrames > 0) check.everyFrames = o.checkEveryFrames;
           if (o.recoveryPerTurnDeg >= 0) check.recoveryPerTurnDeg = o.recoveryPerTurnDeg;

@@ -27,6 +27,7 @@ struct PoseRunOptions {
   double disagreementPerTurnDeg = -1;  // ≥ 0: overrides LandmarkCheck::disagreementPerTurnDeg
   int checkEveryFrames = 0;     // > 0: overrides LandmarkCheck::everyFrames
   double recoveryPerTurnDeg = -1;  // ≥ 0: overrides LandmarkCheck::recoveryPerTurnDeg
+  double suspectPerTurnDeg = -2;   // ≥ -1: overrides LandmarkCheck::suspectPerTurnDeg
   int shadingBasis = -1;        // ≥ 0: overrides the registration's ShadingFieldOptions::basis
   double highPassFaceShare = -1;  // ≥ 0: overrides ChmOptions::highPassFaceShare
   double keyFrameDoubtBelow = -1;  // ≥ 0: overrides ChmOptions::keyFrameDoubtBelow (0 = off)

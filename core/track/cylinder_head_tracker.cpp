@@ -154,7 +154,8 @@ TrackResult CylinderHeadTracker::track(const cv::Mat& frame, const cv::Mat& grey
     const bool noFace = v.checked && !v.faceFound &&
                         (out.occluded || (noFaceChecks_ >= check_.noFaceChecks &&
                                           rotationErrorDeg(pose_, checkState_.firstTracked) < check_.noFaceTurnDeg));
-    if (noFace || (v.checked && v.wrong(check_))) {
+    const bool suspect = doubted || reg.quality < check_.checkBelowQuality;
+    if (noFace || (v.checked && v.wrong(check_, false, suspect))) {
       // The pose no longer explains the image: back to the last confirmed state, and lost
       // (recovery registers the key frames again and is checked too).
       lost_ = true;

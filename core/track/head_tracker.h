@@ -88,8 +88,19 @@ struct LandmarkCheck {
   // on): 1.0 → 51 frames tracked > 10° wrong in the first 3 900 frames, 0 → none in all 9 600,
   // for ≈ 2 % more frames reported lost (docs/population.md, "Recoveries").
   double recoveryPerTurnDeg = 0;
-  bool judgesWrong(double disagreementDeg, double measuredTurnDeg, double trackedTurnDeg, bool recovery = false) const {
-    const double perTurn = recovery ? recoveryPerTurnDeg : disagreementPerTurnDeg;
+  // The same on a suspect frame (one that matched below checkBelowQuality or that the key
+  // frame doubts, ChmOptions::keyFrameDoubtBelow: a hand may be sliding over it, and its
+  // measured turn must not widen the margin either); < 0: disagreementPerTurnDeg, as any frame.
+  // Off: tried at 0 on the training faces (session 11, docs/population.md): the soak's
+  // occluder70 frames tracked > 10° wrong on training faces 12 → 12 in 20 100 frames (moved
+  // between cases of the same face), and frames reported lost under the small occluder (face
+  // mostly visible) 0 → 32 (raster) and 15 → 50 (VTK).
+  double suspectPerTurnDeg = -1;
+  bool judgesWrong(double disagreementDeg, double measuredTurnDeg, double trackedTurnDeg, bool recovery = false,
+                   bool suspect = false) const {
+    const double perTurn = recovery                          ? recoveryPerTurnDeg
+                           : suspect && suspectPerTurnDeg >= 0 ? suspectPerTurnDeg
+                                                               : disagreementPerTurnDeg;
     return disagreementDeg > maxDisagreementDeg + perTurn * std::min(measuredTurnDeg, trackedTurnDeg);
   }
 };

@@ -50,8 +50,8 @@ struct LandmarkVerdict {
   double disagreementDeg = std::numeric_limits<double>::quiet_NaN();  // tracker vs measured rotation
   double measuredAngleDeg = std::numeric_limits<double>::quiet_NaN(); // measured rotation from the first frame
   double trackedAngleDeg = std::numeric_limits<double>::quiet_NaN();  // the tracker's, the same way
-  bool wrong(const LandmarkCheck& c, bool recovery = false) const {
-    return c.judgesWrong(disagreementDeg, measuredAngleDeg, trackedAngleDeg, recovery);
+  bool wrong(const LandmarkCheck& c, bool recovery = false, bool suspect = false) const {
+    return c.judgesWrong(disagreementDeg, measuredAngleDeg, trackedAngleDeg, recovery, suspect);
   }
   std::optional<HeadPose> measured;  // rebased (see rebasedPose), when measured
 };
