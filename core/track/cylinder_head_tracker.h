@@ -100,7 +100,12 @@ struct ChmOptions {
   // 0.94 / 1.28° at 0.80). The key frames match ≥ 0.87 on every frame of every other case.
   // 0.80 = occludedBelow: the key frame is held to the template's own standard. Only within
   // keyFrameSpacingDeg of the key frame (cylinder_head_tracker.cpp says why).
-  double keyFrameDoubtBelow = 0.80;
+  // OFF by default (0): the key frames are neutral faces, and an expression is not one. On the
+  // astronaut's rig-made expressions (`facecloner bench --accuracy`) 0.80 doubted a fifth of the
+  // frames: pose error 0.66 → 1.13°, δv error 0.65 → 1.09 % IOD, and a landmark check on each
+  // (pipeline 163 → 140 fps per core). On the population's expression field it changed nothing
+  // (docs/population.md, "Session 11"). `evaluate-pose --key-frame-doubt 0.8` runs it.
+  double keyFrameDoubtBelow = 0;
 };
 
 class CylinderHeadTracker : public HeadTracker {

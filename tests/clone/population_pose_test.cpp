@@ -177,6 +177,7 @@ TEST(PopulationPose, ASlidingHandDoesNotBecomeTheTemplateWhileTheKeyFrameDoubtsI
   const ScriptedScene scripted(renderer, script, scene, int(1 + 7 * si));
   PoseRunOptions o;
   o.sensorNoiseGrey = 2;
+  o.keyFrameDoubtBelow = 0.8;  // off by default (ChmOptions::keyFrameDoubtBelow says why)
   const PoseRunResult doubt = runRenderedPoseCase(scripted, o);
   o.keyFrameDoubtBelow = 0;
   const PoseRunResult trusting = runRenderedPoseCase(scripted, o);
