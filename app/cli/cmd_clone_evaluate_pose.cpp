@@ -68,6 +68,10 @@ const char* kUsage =
     "  --shading-basis N       the registration's shading field: 0 none, 3 {1,nx,ny}, 4 {1,nx,ny,nz}\n"
     "  --high-pass-share S     register on a high-passed image, σ = S × the face's width (0 = off)\n"
     "  --key-frame-doubt Q     hold the template on frames the key frame matches below Q (0 = off)\n"
+    "  --unrecognised-below Q  a frame the key frame matches below Q confirms no pose, is lost when\n"
+    "                          the check finds no face, and is checked with the flat margin (default 0.6, 0 = off)\n"
+    "  --recover-template-jump DEG  recoveries further than DEG need the key frame (default 20, 0 = off)\n"
+    "  --suspect-slope K       the check's margin per degree of turn on suspect frames (< 0: as any frame)\n"
     "  --no-face-relief        track with the bare cylinder instead of the mean face's relief on it\n"
     "  --write-face-relief FILE  write the face relief (core/track/face_relief.h): the mean of the\n"
     "                selected faces, which must be the training split; no evaluation\n"
@@ -111,7 +115,8 @@ std::unique_ptr<SyntheticRenderer> makeRenderer(const std::string& kind, const A
 int runEvaluatePose(const std::vector<std::string>& argv) {
   Args args(argv, {"--population", "--split", "--faces", "--renderers", "--sizes", "--motions", "--methods",
                    "--variations", "--frames", "--noise", "--face-width", "--csv", "--per-frame", "--max-disagreement", "--disagreement-slope", "--write-landmark-model",
-                   "--write-face-relief", "--write-face-shape-model", "--check-every", "--shading-basis", "--high-pass-share", "--key-frame-doubt", "--suspect-slope"},
+                   "--write-face-relief", "--write-face-shape-model", "--check-every", "--shading-basis", "--high-pass-share", "--key-frame-doubt", "--suspect-slope",
+                   "--unrecognised-below", "--recover-template-jump"},
             {"--no-landmark-check", "--landmark-pose-error", "--no-face-relief"});
   if (!args.positional().empty()) throw UsageError("unexpected argument '" + args.positional()[0] + "'");
   const std::filesystem::path dir = args.value("--population") ? std::filesystem::path(*args.value("--population"))
@@ -199,6 +204,8 @@ int runEvaluatePose(const std::vector<std::string>& argv) {
   opt.shadingBasis = int(args.number("--shading-basis", -1));
   opt.highPassFaceShare = args.number("--high-pass-share", -1);
   opt.keyFrameDoubtBelow = args.number("--key-frame-doubt", -1);
+  opt.unrecognisedBelow = args.number("--unrecognised-below", -1);
+  opt.recoverFromTemplateMaxJumpDeg = args.number("--recover-template-jump", -1);
   opt.suspectPerTurnDeg = args.number("--suspect-slope", -2);
   if (frames < 0 || opt.sensorNoiseGrey < 0 || opt.faceWidthMm <= 0)
     throw UsageError("--frames, --noise and --face-width must be positive");
@@ -306,7 +313,8 @@ int runEvaluatePose(const std::vector<std::string>& argv) {
     std::ofstream out(*file);
     if (!out) throw std::runtime_error("cannot write '" + *file + "'");
     out << "face,variation,renderer,size,motion,method,frame,rotation_error,status,disagreement,occluded,"
-           "yaw,pitch,roll,true_yaw,true_pitch,true_roll,landmark_pose_error,landmark_pose_angle,quality,key_frame_quality\n";
+           "yaw,pitch,roll,true_yaw,true_pitch,true_roll,landmark_pose_error,landmark_pose_angle,quality,key_frame_quality,"
+           "from_verified,judged_occluded\n";
     for (const Row& row : rows)
       for (size_t k = 0; k < row.r.status.size(); ++k)
         out << row.face << ',' << row.variation << ',' << row.renderer << ',' << row.size << ',' << row.motion << ','
@@ -316,7 +324,8 @@ int runEvaluatePose(const std::vector<std::string>& argv) {
             << row.r.truth[k].pitch << ',' << row.r.truth[k].roll << ','
             << (k < row.r.landmarkPoseError.size() ? row.r.landmarkPoseError[k] : std::nan("")) << ','
             << (k < row.r.landmarkPoseAngle.size() ? row.r.landmarkPoseAngle[k] : std::nan("")) << ','
-            << row.r.quality[k] << ',' << row.r.keyFrameQuality[k] << '\n';
+            << row.r.quality[k] << ',' << row.r.keyFrameQuality[k] << ',' << row.r.fromVerifiedDeg[k] << ','
+            << int(row.r.judgedOccluded[k]) << '\n';
   }
   if (const auto csv = args.value("--csv")) {
     std::ofstream out(*csv);

@@ -26,6 +26,8 @@ PoseRunResult runRenderedPoseCase(const ScriptedScene& scene, const PoseRunOptio
     if (o.shadingBasis >= 0) c.registration.shading.basis = o.shadingBasis;
     if (o.highPassFaceShare >= 0) c.highPassFaceShare = o.highPassFaceShare;
     if (o.keyFrameDoubtBelow >= 0) c.keyFrameDoubtBelow = o.keyFrameDoubtBelow;
+    if (o.unrecognisedBelow >= 0) c.unrecognisedBelow = o.unrecognisedBelow;
+    if (o.recoverFromTemplateMaxJumpDeg >= 0) c.recoverFromTemplateMaxJumpDeg = o.recoverFromTemplateMaxJumpDeg;
     tracker = std::make_unique<CylinderHeadTracker>(cam, c);
   } else if (o.method == "features") {
     FeatureOptions f;
@@ -122,6 +124,8 @@ PoseRunResult runRenderedPoseCase(const ScriptedScene& scene, const PoseRunOptio
     out.disagreement.push_back(r.landmarkDisagreement);
     out.quality.push_back(r.quality);
     out.keyFrameQuality.push_back(r.keyFrameQuality);
+    out.fromVerifiedDeg.push_back(r.fromVerifiedDeg);
+    out.judgedOccluded.push_back(r.occluded);
     out.occludedFraction.push_back(f.occludedFraction);
     lost.push_back(isLost);
     occluded.push_back(f.occludedFraction > 0);

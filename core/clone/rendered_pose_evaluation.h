@@ -31,6 +31,8 @@ struct PoseRunOptions {
   int shadingBasis = -1;        // ≥ 0: overrides the registration's ShadingFieldOptions::basis
   double highPassFaceShare = -1;  // ≥ 0: overrides ChmOptions::highPassFaceShare
   double keyFrameDoubtBelow = -1;  // ≥ 0: overrides ChmOptions::keyFrameDoubtBelow (0 = off)
+  double unrecognisedBelow = -1;   // ≥ 0: overrides ChmOptions::unrecognisedBelow (0 = off)
+  double recoverFromTemplateMaxJumpDeg = -1;  // ≥ 0: overrides ChmOptions::recoverFromTemplateMaxJumpDeg
   // Also measure the landmark pose alone on every frame (as the check does, around the
   // tracker's pose) and record its own error: to judge the check's measurement itself.
   bool landmarkPoseError = false;
@@ -55,6 +57,8 @@ struct PoseRunResult {
   std::vector<double> occludedFraction;  // per frame, the share of the face the hand hid
   std::vector<double> quality;           // per frame, the tracker's match quality (TrackResult::quality)
   std::vector<double> keyFrameQuality;   // per frame, TrackResult::keyFrameQuality (NaN: not tried)
+  std::vector<double> fromVerifiedDeg;   // per frame, TrackResult::fromVerifiedDeg
+  std::vector<char> judgedOccluded;      // per frame, TrackResult::occluded
   std::vector<EulerDeg> estimated, truth;  // per frame, relative to frame 0
   std::vector<double> landmarkPoseError;   // with options.landmarkPoseError: per frame, degrees (NaN: none)
   std::vector<double> landmarkPoseAngle;   // ... and the measured rotation's angle from the first frame

@@ -107,13 +107,10 @@ TrackResult CylinderHeadTracker::track(const cv::Mat& frame, const cv::Mat& grey
   // Re-registration against the key frame: its appearance carries no accumulated error,
   // so near its pose the pose is taken from it when it matches at least as well. Only the
   // finer levels: the frame-to-frame result is already within a pixel or two.
-  const CylinderTemplate* key = nullptr;
-  double keyAngle = 1e9;
-  for (const auto& k : keyFrames_) {
-    const double a = rotationErrorDeg(reg.pose, k.pose);
-    if (a < keyAngle) keyAngle = a, key = &k;
-  }
+  double keyAngle = 0;
+  const CylinderTemplate* key = &nearestKeyFrame(reg.pose, keyAngle);
   bool doubted = false;
+  bool unrecognised = false;
   if (opt_.reregister && keyAngle < opt_.keyFrameMaxAngleDeg) {
     RegistrationOptions ro = opt_.registration;
     ro.coarsestLevel = 1;
@@ -128,6 +125,7 @@ TrackResult CylinderHeadTracker::track(const cv::Mat& frame, const cv::Mat& grey
     const double doubtWithin = opt_.keyFrameSpacingDeg > 0 ? opt_.keyFrameSpacingDeg : opt_.keyFrameMaxAngleDeg;
     doubted = opt_.rollback && keyAngle <= doubtWithin && kr.visibleFraction >= opt_.minVisible &&
               kr.quality < opt_.keyFrameDoubtBelow;
+    unrecognised = kr.visibleFraction >= opt_.minVisible && kr.quality < opt_.unrecognisedBelow;
     if (kr.visibleFraction >= opt_.minVisible &&
         kr.quality >= std::max(opt_.keyFrameMinQuality, reg.quality - opt_.keyFrameMaxQualityDrop)) {
       reg.pose = kr.pose;
@@ -136,6 +134,7 @@ TrackResult CylinderHeadTracker::track(const cv::Mat& frame, const cv::Mat& grey
   }
   pose_ = reg.pose;
   out.pose = pose_;
+  if (checking()) out.fromVerifiedDeg = rotationErrorDeg(pose_, verifiedPose_);
 
   // The landmark check: every few frames, and on every frame that matched less well, that the
   // key frame doubts, or that turned far since the last check (where wrong locks start), the
@@ -152,22 +151,17 @@ TrackResult CylinderHeadTracker::track(const cv::Mat& frame, const cv::Mat& grey
     // there check after check while the pose says it faces the camera.
     noFaceChecks_ = v.checked && !v.faceFound ? noFaceChecks_ + 1 : 0;
     const bool noFace = v.checked && !v.faceFound &&
-                        (out.occluded || (noFaceChecks_ >= check_.noFaceChecks &&
+                        (out.occluded || unrecognised || (noFaceChecks_ >= check_.noFaceChecks &&
                                           rotationErrorDeg(pose_, checkState_.firstTracked) < check_.noFaceTurnDeg));
     const bool suspect = doubted || reg.quality < check_.checkBelowQuality;
-    if (noFace || (v.checked && v.wrong(check_, false, suspect))) {
-      // The pose no longer explains the image: back to the last confirmed state, and lost
-      // (recovery registers the key frames again and is checked too).
-      lost_ = true;
-      pose_ = verifiedPose_;
-      current_ = lastGood_ = verifiedTemplate_;
-      out.pose = pose_;
-      out.status = TrackStatus::Lost;
-      return out;
-    }
+    // The pose no longer explains the image: back to the last confirmed state, and lost
+    // (recovery registers the key frames again and is checked too).
+    // A face the key frame does not recognise (ChmOptions::unrecognisedBelow) is judged as a
+    // recovery is: the turn does not widen the margin (the template may follow a hand).
+    if (noFace || (v.checked && v.wrong(check_, /*recovery=*/unrecognised, suspect))) return loseToVerified(out);
     // Only a frame that matched cleanly confirms a pose: under a hand sliding in the
     // measurement itself is unreliable, so there it may only raise the alarm.
-    verified = !out.occluded && !doubted && reg.quality >= check_.checkBelowQuality && v.measured.has_value();
+    verified = !out.occluded && !doubted && !unrecognised && reg.quality >= check_.checkBelowQuality && v.measured.has_value();
   }
 
   if (out.occluded || doubted) {
@@ -186,6 +180,25 @@ TrackResult CylinderHeadTracker::track(const cv::Mat& frame, const cv::Mat& grey
     verifiedPose_ = pose_;
     verifiedTemplate_ = current_;
   }
+  return out;
+}
+
+const CylinderTemplate& CylinderHeadTracker::nearestKeyFrame(const HeadPose& pose, double& angleDeg) const {
+  const CylinderTemplate* key = &keyFrames_.front();
+  angleDeg = 1e9;
+  for (const auto& k : keyFrames_) {
+    const double a = rotationErrorDeg(pose, k.pose);
+    if (a < angleDeg) angleDeg = a, key = &k;
+  }
+  return *key;
+}
+
+TrackResult CylinderHeadTracker::loseToVerified(TrackResult& out) {
+  lost_ = true;
+  pose_ = verifiedPose_;
+  current_ = lastGood_ = verifiedTemplate_;
+  out.pose = pose_;
+  out.status = TrackStatus::Lost;
   return out;
 }
 
@@ -217,6 +230,11 @@ TrackResult CylinderHeadTracker::tryRecover(const cv::Mat& frame, const cv::Mat&
   for (const HeadPose& s : seeds) {
     for (const CylinderTemplate* t : {&keyFrames_.front(), &lastGood_}) {
       const RegistrationResult r = registerTemplate(*t, pyr, s, opt_.registration);
+      // Far from the last good pose only the clean key frame may vouch for the face
+      // (ChmOptions::recoverFromTemplateMaxJumpDeg).
+      if (t == &lastGood_ && opt_.recoverFromTemplateMaxJumpDeg > 0 &&
+          rotationErrorDeg(r.pose, pose_) > opt_.recoverFromTemplateMaxJumpDeg)
+        continue;
       if (r.visibleFraction >= opt_.minVisible && r.quality > best.quality) best = r;
     }
   }

@@ -106,6 +106,25 @@ struct ChmOptions {
   // (pipeline 163 → 140 fps per core). On the population's expression field it changed nothing
   // (docs/population.md, "Session 11"). `evaluate-pose --key-frame-doubt 0.8` runs it.
   double keyFrameDoubtBelow = 0;
+  // The face the key frame does not recognise (issue 16, session 12): a frame the nearest key
+  // frame within keyFrameMaxAngleDeg matches below this at the tracked pose cannot confirm a
+  // pose for the landmark check; a check that finds no face under it loses it, as for a frame
+  // judged occluded; and the check judges it with the recoveries' flat margin (the turn does
+  // not widen it). Why: a hand that slides in slowly is adopted by the dynamic template frame by
+  // frame, so the template keeps matching (0.93–0.97) while the pose slides with the hand, and
+  // a frame half under the hand could confirm the template that holds it; the key frames, taken
+  // before the hand came, stop matching (0.41–0.55 on the training faces' wrong frames). Unlike
+  // keyFrameDoubtBelow the template is still adopted: an expression keeps its own. Chosen on the
+  // training faces (docs/population.md, "Session 12"): the key frames match ≥ 0.87 on every
+  // frame of the head motions and ≥ 0.56 under the swinging light. 0 = off.
+  double unrecognisedBelow = 0.6;
+  // A recovery further than this from the last good rotation must be matched by the first key
+  // frame, not by the last good template: that template was sampled while the face was still
+  // tracked, and a hand that was sliding in is in it. On the training faces (VTK occluder70,
+  // bald_a_1) the landmark pose measured under the hand seeded a recovery 62° off that the
+  // last good template, hand and all, matched at 0.86 (and the check, measuring the same
+  // frame, agreed with its own seed); it then tracked the hand for 27 frames. 0 = off.
+  double recoverFromTemplateMaxJumpDeg = 20;
 };
 
 class CylinderHeadTracker : public HeadTracker {
@@ -132,6 +151,8 @@ class CylinderHeadTracker : public HeadTracker {
 
  private:
   TrackResult tryRecover(const cv::Mat& frame, const cv::Mat& grey);
+  TrackResult loseToVerified(TrackResult& out);  // lost, back to the last confirmed pose and template
+  const CylinderTemplate& nearestKeyFrame(const HeadPose& pose, double& angleDeg) const;
   bool checking() const { return check_.measurePose && checkState_.active(); }
   double highPassPx() const;  // the pyramid's high-pass σ at the current pose (level-0 pixels)
   void adoptTemplate(const TrackingPyramid& pyr, const HeadPose& pose,

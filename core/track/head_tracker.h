@@ -36,6 +36,8 @@ struct TrackResult {
   // pose was too far from every key frame): a diagnostic for per-frame reports.
   double keyFrameQuality = std::numeric_limits<double>::quiet_NaN();
   double keyFrameAngle = std::numeric_limits<double>::quiet_NaN();  // CHM: degrees to that key frame
+  // CHM: degrees from the last pose a clean, landmark-checked frame confirmed (NaN: no check).
+  double fromVerifiedDeg = std::numeric_limits<double>::quiet_NaN();
   // CHM with a LandmarkCheck: the check's rotation disagreement on this frame and the measured
   // rotation's angle from the first frame, degrees (NaN: not checked).
   double landmarkDisagreement = std::numeric_limits<double>::quiet_NaN();

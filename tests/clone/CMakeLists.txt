@@ -10,7 +10,7 @@ target_compile_definitions(fc_clone_tests PRIVATE FC_PROGRESS_CORPUS_DIR="${PROJ
 
 if(TARGET fc_render)
   fc_add_gtest(fc_clone_render_tests
-    SOURCES clone_accuracy_test.cpp expression_field_evaluation_test.cpp
+    SOURCES clone_accuracy_test.cpp expression_field_evaluation_test.cpp population_recovery_vtk_test.cpp
     LIBS fc_clone fc_render)
   vtk_module_autoinit(TARGETS fc_clone_render_tests MODULES ${VTK_LIBRARIES})
   # The program behind the accuracy tables of docs/cloning.md (not a test).

@@ -153,13 +153,16 @@ TEST(PopulationPose, TheFaceReliefReadsATestFacesTurnsBetterThanTheBareCylinder)
   EXPECT_EQ(relief.silentFailures, 0);
 }
 
-// The key frame's doubt (ChmOptions::keyFrameDoubtBelow) on the scene it was chosen on: training
-// face bald_a_2 under occluder70 as `facecloner evaluate-pose --split train --faces bald_a_2
-// --renderers raster --sizes 640x480 --motions occluder70,…` renders it (7th training face:
-// light elevation 35°, azimuth −25°, seed 1 + 7·6). The hand slides in while the dynamic
-// template keeps matching 0.89–1.0 and adopts it; without the doubt the pose follows the hand
-// 13° away and 19 frames are reported tracked so (measured), with it none.
-TEST(PopulationPose, ASlidingHandDoesNotBecomeTheTemplateWhileTheKeyFrameDoubtsIt) {
+// A hand sliding in slowly on the scene the key frame's rules were chosen on: training face
+// bald_a_2 under occluder70 as `facecloner evaluate-pose --split train --faces bald_a_2
+// --renderers raster --sizes 640x480 --motions occluder70` renders it (7th training face: light
+// elevation 35°, azimuth −25°, seed 1 + 7·6). The dynamic template keeps matching 0.89–1.0 and
+// adopts the hand; without a key frame's say the pose follows the hand 13° away and 19 frames
+// are reported tracked so (measured). The default rule (ChmOptions::unrecognisedBelow: the key
+// frame no longer recognises the face, and the pose has turned from the last confirmed one)
+// loses it instead; so does the key frame's doubt (keyFrameDoubtBelow, off by default), which
+// holds the template as well.
+TEST(PopulationPose, ASlidingHandIsNotFollowedOnceTheKeyFrameNoLongerRecognisesTheFace) {
   const std::vector<PopulationFace> train = split("train");
   const auto at = std::find_if(train.begin(), train.end(), [](const PopulationFace& f) { return f.id == "bald_a_2"; });
   ASSERT_NE(at, train.end());
@@ -177,18 +180,23 @@ TEST(PopulationPose, ASlidingHandDoesNotBecomeTheTemplateWhileTheKeyFrameDoubtsI
   const ScriptedScene scripted(renderer, script, scene, int(1 + 7 * si));
   PoseRunOptions o;
   o.sensorNoiseGrey = 2;
-  o.keyFrameDoubtBelow = 0.8;  // off by default (ChmOptions::keyFrameDoubtBelow says why)
+  const PoseRunResult defaults = runRenderedPoseCase(scripted, o);
+  o.unrecognisedBelow = 0;
+  o.keyFrameDoubtBelow = 0.8;
   const PoseRunResult doubt = runRenderedPoseCase(scripted, o);
   o.keyFrameDoubtBelow = 0;
   const PoseRunResult trusting = runRenderedPoseCase(scripted, o);
-  std::cout << "bald_a_2 occluder70: tracked > 10° with the doubt " << doubt.silentFailures << ", without "
-            << trusting.silentFailures << "; lost while ≥ 70 % hidden " << doubt.heavyOccludedLost << "/"
-            << doubt.heavyOccludedFrames << "\n";
+  std::cout << "bald_a_2 occluder70: tracked > 10° with the defaults " << defaults.silentFailures << ", with the doubt "
+            << doubt.silentFailures << ", trusting the template " << trusting.silentFailures
+            << "; lost while ≥ 70 % hidden " << defaults.heavyOccludedLost << "/" << defaults.heavyOccludedFrames
+            << " (trusting " << trusting.heavyOccludedLost << ")\n";
   EXPECT_GE(trusting.silentFailures, 10) << "the scene no longer shows the template following the hand";
-  EXPECT_EQ(doubt.silentFailures, 0);
-  EXPECT_EQ(doubt.heavyOccludedLost, doubt.heavyOccludedFrames);
-  EXPECT_GE(doubt.framesToRecover, 0);
-  EXPECT_LE(doubt.framesToRecover, 5);
+  for (const PoseRunResult* r : {&defaults, &doubt}) {
+    EXPECT_EQ(r->silentFailures, 0);
+    EXPECT_EQ(r->heavyOccludedLost, r->heavyOccludedFrames);
+    EXPECT_GE(r->framesToRecover, 0);
+    EXPECT_LE(r->framesToRecover, 5);
+  }
 }
 
 }  // namespace
