@@ -601,13 +601,16 @@ int runPopulationSoakCommand(const Args& a) {
   if (auto path = a.value("--per-frame")) {
     perFrame.open(*path);
     if (!perFrame) throw UsageError("cannot write " + *path);
-    perFrame << "case,face,motion,frame,status,rotation_error_deg,disagreement_deg,occluded_fraction,quality\n";
+    perFrame << "case,face,motion,frame,status,rotation_error_deg,disagreement_deg,occluded_fraction,quality,"
+                "key_frame_quality,from_verified_deg\n";
     o.onCaseFrames = [&perFrame, caseNo = 0](const PopulationSoakCase& c, const PoseRunResult& res) mutable {
       for (size_t k = 0; k < res.status.size(); ++k)
         perFrame << caseNo << ',' << c.face << ',' << c.motion << ',' << k << ',' << res.status[k] << ','
                  << res.rotationError[k] << ',' << (k < res.disagreement.size() ? res.disagreement[k] : NAN) << ','
                  << (k < res.occludedFraction.size() ? res.occludedFraction[k] : NAN) << ','
-                 << (k < res.quality.size() ? res.quality[k] : NAN) << '\n';
+                 << (k < res.quality.size() ? res.quality[k] : NAN) << ','
+                 << (k < res.keyFrameQuality.size() ? res.keyFrameQuality[k] : NAN) << ','
+                 << (k < res.fromVerifiedDeg.size() ? res.fromVerifiedDeg[k] : NAN) << '\n';
       ++caseNo;
     };
   }

@@ -69,7 +69,7 @@ const char* kUsage =
     "  --high-pass-share S     register on a high-passed image, σ = S × the face's width (0 = off)\n"
     "  --key-frame-doubt Q     hold the template on frames the key frame matches below Q (0 = off)\n"
     "  --unrecognised-below Q  a frame the key frame matches below Q confirms no pose, is lost when\n"
-    "                          the check finds no face, and is checked with the flat margin (default 0.6, 0 = off)\n"
+    "                          the check finds no face, and is checked with the flat margin (default 0.7, 0 = off)\n"
     "  --recover-template-jump DEG  recoveries further than DEG need the key frame (default 20, 0 = off)\n"
     "  --suspect-slope K       the check's margin per degree of turn on suspect frames (< 0: as any frame)\n"
     "  --no-face-relief        track with the bare cylinder instead of the mean face's relief on it\n"

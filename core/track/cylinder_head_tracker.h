@@ -116,8 +116,13 @@ struct ChmOptions {
   // before the hand came, stop matching (0.41–0.55 on the training faces' wrong frames). Unlike
   // keyFrameDoubtBelow the template is still adopted: an expression keeps its own. Chosen on the
   // training faces (docs/population.md, "Session 12"): the key frames match ≥ 0.87 on every
-  // frame of the head motions and ≥ 0.56 under the swinging light. 0 = off.
-  double unrecognisedBelow = 0.6;
+  // frame of the head motions and ≥ 0.56 under the swinging light (whose frames then only stop
+  // confirming: lighting figures unchanged at 0.6 and 0.7). 0.6 → 0.7 for the soak's training
+  // face voc007676_blonde, where the key frame fell 0.91 → 0.62 as the hand came and a check 19°
+  // off (inside the turn-widened margin) confirmed a pose 12.7° wrong: 5 → 0 wrong frames.
+  // The astronaut's rig-made expressions (`bench --accuracy`) and the population's expression
+  // field read the same to every digit at 0.6 and 0.7. 0 = off.
+  double unrecognisedBelow = 0.7;
   // A recovery further than this from the last good rotation must be matched by the first key
   // frame, not by the last good template: that template was sampled while the face was still
   // tracked, and a hand that was sliding in is in it. On the training faces (VTK occluder70,
