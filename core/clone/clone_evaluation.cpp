@@ -10,6 +10,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
 #include <optional>
 
 namespace fc {
@@ -215,6 +216,7 @@ EvaluationResult evaluateCloning(SyntheticRenderer& renderer, const Rig& rig, co
   std::vector<std::pair<std::string, Slope>> slopes;
   Slope allSlope;
   std::vector<Slope> featureSlopes(extendedFeaturePoints().size());
+  std::map<std::string, std::vector<Slope>> kindFeatureSlopes;
   OneEuroSettings filter;
   cv::RNG noise(12345);
   while (auto f = source.next()) {
@@ -281,6 +283,10 @@ EvaluationResult evaluateCloning(SyntheticRenderer& renderer, const Rig& rig, co
         if (slope != slopes.end()) {
           slope->second.num += got.dot(truth);
           slope->second.den += truth.squaredNorm();
+          auto& kf = kindFeatureSlopes[active];
+          kf.resize(extendedFeaturePoints().size());
+          kf[size_t(cr.feature)].num += got.dot(truth);
+          kf[size_t(cr.feature)].den += truth.squaredNorm();
         }
       }
       if (100 * truth.norm() < 0.5) cross.push_back(100 * got.norm());
@@ -301,7 +307,12 @@ EvaluationResult evaluateCloning(SyntheticRenderer& renderer, const Rig& rig, co
   r.maxCrossTalkPct = cross.empty() ? 0 : *std::max_element(cross.begin(), cross.end());
   r.meanPoseErrorDeg = mean(poseErr);
   for (const auto& v : perFeature) r.meanErrorPerFeaturePct.push_back(mean(v));
-  for (const auto& [name, sl] : slopes) r.gainPerExpression.push_back({name, sl.value()});
+  for (const auto& [name, sl] : slopes) {
+    r.gainPerExpression.push_back({name, sl.value()});
+    std::vector<double> perFeatureGain;
+    for (const Slope& fs : kindFeatureSlopes[name]) perFeatureGain.push_back(fs.value());
+    r.gainPerExpressionFeature.push_back({name, perFeatureGain});
+  }
   r.gain = allSlope.value();
   for (const Slope& sl : featureSlopes) r.gainPerFeature.push_back(sl.value());
   return r;

@@ -97,6 +97,9 @@ struct EvaluationResult {
   double gain = 0;
   // The same slope per extendedFeaturePoints() entry over every frame that moves it (0 if none).
   std::vector<double> gainPerFeature;
+  // Per expression kind (as gainPerExpression), the slope per extendedFeaturePoints() entry
+  // (0 where the kind does not move that point): which points under-read an expression.
+  std::vector<std::pair<std::string, std::vector<double>>> gainPerExpressionFeature;
 };
 
 // Renders the case frame by frame and runs the analysis stage on it (single thread, so the

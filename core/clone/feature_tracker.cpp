@@ -17,7 +17,7 @@ bool present(const cv::Point2f& p) { return std::isfinite(p.x) && std::isfinite(
 }  // namespace
 
 void FeatureTracker::buildPyramid(const cv::Mat& grey, std::vector<cv::Mat>& pyr) const {
-  const int side = std::max({opt_.window, opt_.eyelidWindow, opt_.browWindow});  // the pyramid's border serves the larger window
+  const int side = std::max({opt_.window, opt_.eyelidWindow, opt_.browWindow, opt_.mouthCornerExtrapolationWindow});  // the pyramid's border serves the larger window
   const cv::Size win(side, side);
   if (opt_.highPassSigma <= 0) {
     cv::buildOpticalFlowPyramid(grey, pyr, win, opt_.pyramidLevels);
@@ -96,8 +96,35 @@ const std::vector<TrackedPoint>& FeatureTracker::track(const cv::Mat& stabilised
   for (size_t i = 0; i < neutral_.size(); ++i)
     if (std::find(windows.begin(), windows.end(), windowOf(i)) == windows.end()) windows.push_back(windowOf(i));
   for (int w : windows) trackGroup(pyr, w);
+  if (opt_.mouthCornerExtrapolationWindow > 0) extrapolateMouthCorners(pyr);
   prevPyr_ = std::move(pyr);
   return points_;
+}
+
+void FeatureTracker::extrapolateMouthCorners(const std::vector<cv::Mat>& pyr) {
+  std::vector<size_t> idx;
+  std::vector<cv::Point2f> from, seed;
+  const int wide = opt_.mouthCornerExtrapolationWindow;
+  for (size_t i : {size_t(kMouthCornerRight), size_t(kMouthCornerLeft)})
+    // Only a match that came home from the neutral template: a frame-to-frame or held point
+    // has no neutral-anchored motion to extrapolate.
+    if (i < neutral_.size() && present(neutral_[i]) && points_[i].source == TrackedPoint::Source::Anchored &&
+        windowOf(i) < wide) {
+      idx.push_back(i);
+      from.push_back(neutral_[i]);
+      seed.push_back(points_[i].position);
+    }
+  if (idx.empty()) return;
+  std::vector<float> fb;
+  trackFb(neutralPyr_, pyr, from, seed, fb, wide);
+  for (size_t j = 0; j < idx.size(); ++j) {
+    if (!(fb[j] <= float(opt_.fbThresholdPx))) continue;  // the wide match is not trusted: keep the narrow one
+    TrackedPoint& p = points_[idx[j]];
+    const double w1 = windowOf(idx[j]), w2 = wide;
+    const float a = float(w2 * w2 / (w2 * w2 - w1 * w1));  // d0 = a·d1 + (1 − a)·d2
+    const cv::Point2f d1 = p.position - from[j], d2 = seed[j] - from[j];
+    p.position = from[j] + a * d1 + (1 - a) * d2;
+  }
 }
 
 void FeatureTracker::trackGroup(const std::vector<cv::Mat>& pyr, int window) {

@@ -60,6 +60,16 @@ struct FeatureTrackOptions {
   // lowers the error on moving points, but the moving head's false δv rises 0.91 → 0.98 % IOD
   // and its brow lowering falls 0.64 → 0.46 (docs/cloning.md, session 10).
   bool maskNoSurface = false;
+  // The mouth corners' motion, extrapolated from a second anchored match with this larger
+  // window (0 = off). LK's translation is the mean motion of all its window covers, weighted by
+  // the texture; a smile's or pucker's motion peaks at the corner and falls off along the lips
+  // and the cheek, so a 9 px window reads ≈ 0.85 of it even with true poses. The window's mean
+  // of a smooth peak is ≈ peak − k·side², so two sides give the peak (Richardson
+  // extrapolation); a motion that is the same across both windows (a pose error, the rigid
+  // motion) comes out unchanged. Chosen on the training faces (CHM, still head): 13 lifts the
+  // smile 0.82 → 0.88 and the pucker 0.88 → 0.94 with the error and the false δv unchanged; 17
+  // less (0.87); on the brows and lips it added more noise than gain (docs/cloning.md, session 13).
+  int mouthCornerExtrapolationWindow = 13;
 };
 
 struct TrackedPoint {
@@ -92,6 +102,8 @@ class FeatureTracker {
   // One frame's matching of the points whose window is `window`, into points_.
   void trackGroup(const std::vector<cv::Mat>& pyr, int window);
   int windowOf(size_t point) const;
+  // The mouth corners' Richardson step (mouthCornerExtrapolationWindow), after trackGroup.
+  void extrapolateMouthCorners(const std::vector<cv::Mat>& pyr);
 
   // LK's pyramid of `grey`, high-passed first (see "Shading" above).
   void buildPyramid(const cv::Mat& grey, std::vector<cv::Mat>& pyr) const;

@@ -34,5 +34,8 @@ std::optional<int> findFeaturePoint(const std::string& nameOrMpeg4Id);
 // Indices of the eye corners used for inter-ocular normalisation (outer corners 3.12, 3.7).
 constexpr int kRightEyeOuter = 4;
 constexpr int kLeftEyeOuter = 7;
+// The mouth corners (8.4, 8.3).
+constexpr int kMouthCornerRight = 8;
+constexpr int kMouthCornerLeft = 10;
 
 }  // namespace fc

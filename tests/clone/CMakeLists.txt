@@ -41,7 +41,8 @@ endif()
 fc_add_gtest(fc_clone_shape_model_tests SOURCES face_shape_model_test.cpp LIBS fc_clone)
 # Issue 17: the LK / landmark-network fusion rule on hand-made points; the eyelid profile on drawn eyes;
 # LK blind to the stabilised frame's pixels without a surface (maskNoSurface) on a drawn border.
-fc_add_gtest(fc_clone_fusion_tests SOURCES landmark_fusion_test.cpp eyelid_profile_test.cpp feature_tracker_mask_test.cpp LIBS fc_clone)
+fc_add_gtest(fc_clone_fusion_tests SOURCES landmark_fusion_test.cpp eyelid_profile_test.cpp feature_tracker_mask_test.cpp
+              feature_tracker_extrapolation_test.cpp LIBS fc_clone)
 
 # `facecloner evaluate-pose` end to end on one test face, small and short: the table is printed
 # and the population summary line names the method.

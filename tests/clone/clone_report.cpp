@@ -153,6 +153,7 @@ int main(int argc, char** argv) {
     if (const char* e = std::getenv("FC_BORDER")) o.analyser.stabilised.extendBorder = std::atoi(e) != 0;
     if (const char* e = std::getenv("FC_BORDER_PX")) o.analyser.stabilised.extendBorderPx = std::atof(e);
     if (const char* e = std::getenv("FC_BROWWIN")) o.analyser.lk.browWindow = std::atoi(e);
+    if (const char* e = std::getenv("FC_XW")) o.analyser.lk.mouthCornerExtrapolationWindow = std::atoi(e);
     if (const char* e = std::getenv("FC_LK_MASK")) o.analyser.lk.maskNoSurface = std::atoi(e) != 0;
     if (const char* e = std::getenv("FC_SURFACE_W")) o.analyser.stabilised.surfaceWidth = std::atof(e);
     if (const char* e = std::getenv("FC_NOSURF_NEUTRAL")) {  // 1: every pixel without a surface; 2: above the eyes only
@@ -185,6 +186,10 @@ int main(int argc, char** argv) {
     for (const auto& [name, g] : r.gainPerExpression) std::cout << " " << name << "=" << g;
     std::cout << "\n  gain per feature:";
     for (double g : r.gainPerFeature) std::cout << " " << g;
+    for (const auto& [name, gains] : r.gainPerExpressionFeature) {
+      std::cout << "\n  gain per feature of " << name << ":";
+      for (double g : gains) std::cout << " " << g;
+    }
     std::cout << "\n";
     if (frames) {
       std::cout << "  tracker scale " << r.trackerScale << "\n  frame yawErr pitchErr rollErr shiftX shiftY shiftZ(mm) reproj%IOD cross%IOD\n";
