@@ -10,6 +10,7 @@
 #include "core/mesh/load_avatar_mesh.h"
 #include "core/synth/face_population.h"
 #include "core/synth/face_variation.h"
+#include "core/synth/population_scene.h"
 #include "core/synth/raster_synthetic_renderer.h"
 #include "core/track/face_relief.h"
 #include "core/track/landmark_pose.h"
@@ -229,20 +230,11 @@ int runEvaluatePose(const std::vector<std::string>& argv) {
               throw UsageError(e.what());
             }
             if (frames >= 2) script = script.resampled(int(frames));
-            // Lighting and background vary with the face, so no face sees only one room.
-            SceneOptions scene;
-            scene.camera = PinholeCamera::forImage(size.width, size.height, focalFor(size));
-            static const double kAzimuths[] = {-50, -25, 0, 25, 50};
-            static const double kElevations[] = {35, 15, 25};
-            const size_t si = splitIndex[fi];
-            scene.lightElevationDeg = kElevations[si % 3];
-            if (motions[mi] != "lighting") {
-              // The lighting motion scripts its own azimuth; every other motion keeps this one.
-              std::vector<MotionKey> keys = script.keys();
-              for (MotionKey& k : keys) k.lightAzimuth = kAzimuths[si % 5];
-              script = MotionScript(script.name(), keys, script.frameCount());
-            }
-            const ScriptedScene scripted(*renderer, script, scene, 1 + 7 * si + mi);
+            // Lighting and noise vary with the face, so no face sees only one room.
+            const PopulationScene room = populationScene(
+                script, splitIndex[fi], mi, PinholeCamera::forImage(size.width, size.height, focalFor(size)));
+            script = room.script;
+            const ScriptedScene scripted(*renderer, room.script, room.scene, room.seed);
             for (const std::string& method : methods) {
               opt.method = method;
               Row row{faces[fi].id, var.name, rk, std::to_string(size.width) + "x" + std::to_string(size.height),

@@ -15,6 +15,7 @@ fc_core_module(synth
   face_variation.cpp
   face_mesh_groups.cpp
   expression_field.cpp
-  mouth_cavity.cpp)
+  mouth_cavity.cpp
+  population_scene.cpp)
 target_link_libraries(fc_synth PUBLIC fc_mesh fc_pose fc_features opencv_core opencv_imgproc opencv_imgcodecs opencv_videoio PRIVATE nlohmann_json::nlohmann_json)
 target_compile_definitions(fc_synth PRIVATE FC_SOURCE_POPULATION_DIR="${PROJECT_SOURCE_DIR}/tests/data/population")

@@ -7,6 +7,7 @@
 #include "core/detect/face_detector.h"
 #include "core/mesh/load_avatar_mesh.h"
 #include "core/synth/face_population.h"
+#include "core/synth/population_scene.h"
 #include "core/synth/raster_synthetic_renderer.h"
 #include "core/track/face_relief.h"
 #include "core/track/landmark_pose.h"
@@ -170,14 +171,10 @@ TEST(PopulationPose, ASlidingHandIsNotFollowedOnceTheKeyFrameNoLongerRecognisesT
   ASSERT_EQ(si, 6u) << "the scene below is the 7th training face's";
   const AvatarMesh mesh = loadAvatarMesh(at->mesh);
   RasterSyntheticRenderer renderer(mesh);
-  SceneOptions scene;
-  scene.camera = PinholeCamera::forImage(640, 480);
-  scene.lightElevationDeg = 35;
-  MotionScript script = MotionScript::builtin("occluder70");
-  std::vector<MotionKey> keys = script.keys();
-  for (MotionKey& k : keys) k.lightAzimuth = -25;
-  script = MotionScript(script.name(), keys, script.frameCount());
-  const ScriptedScene scripted(renderer, script, scene, int(1 + 7 * si));
+  const PopulationScene room =
+      populationScene(MotionScript::builtin("occluder70"), si, 0, PinholeCamera::forImage(640, 480));
+  ASSERT_EQ(room.scene.lightElevationDeg, 35);
+  const ScriptedScene scripted(renderer, room.script, room.scene, room.seed);
   PoseRunOptions o;
   o.sensorNoiseGrey = 2;
   const PoseRunResult defaults = runRenderedPoseCase(scripted, o);

@@ -6,6 +6,7 @@
 #include "core/clone/rendered_pose_evaluation.h"
 #include "core/mesh/load_avatar_mesh.h"
 #include "core/synth/face_population.h"
+#include "core/synth/population_scene.h"
 #include "ui/render/vtk_synthetic_renderer.h"
 
 #include <gtest/gtest.h>
@@ -32,14 +33,11 @@ TEST(PopulationRecovery, ARecoveryUnderTheHandNeedsTheKeyFrameNotTheTemplateThat
   ASSERT_EQ(si, 5u) << "the scene below is the 6th training face's";
   const AvatarMesh mesh = loadAvatarMesh(at->mesh);
   VtkSyntheticRenderer renderer(mesh);
-  SceneOptions scene;
-  scene.camera = PinholeCamera::forImage(640, 480);
-  scene.lightElevationDeg = 25;
-  MotionScript script = MotionScript::builtin("occluder70");
-  std::vector<MotionKey> keys = script.keys();
-  for (MotionKey& k : keys) k.lightAzimuth = -50;
-  script = MotionScript(script.name(), keys, script.frameCount());
-  const ScriptedScene scripted(renderer, script, scene, int(1 + 7 * si + 2));
+  // Its place in the evaluation's list `lighting,occluder,occluder70` is 2.
+  const PopulationScene room =
+      populationScene(MotionScript::builtin("occluder70"), si, 2, PinholeCamera::forImage(640, 480));
+  ASSERT_EQ(room.scene.lightElevationDeg, 25);
+  const ScriptedScene scripted(renderer, room.script, room.scene, room.seed);
 
   PoseRunOptions o;
   o.sensorNoiseGrey = 2;
