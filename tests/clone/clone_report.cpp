@@ -3,6 +3,7 @@
 #include "core/mesh/load_avatar_mesh.h"
 #include "core/rig/seed_correspondences.h"
 #include "core/rig/update_rig.h"
+#include "core/synth/raster_synthetic_renderer.h"
 #include "ui/render/vtk_synthetic_renderer.h"
 #include "core/clone/clone_pipeline.h"
 #include "core/clone/video_frame_source.h"
@@ -16,6 +17,7 @@
 
 #include <iostream>
 #include <map>
+#include <memory>
 #include <set>
 using namespace fc;
 // clone_report side <video> <out-prefix> <frame>...: the source frame beside the cloned
@@ -110,7 +112,14 @@ int main(int argc, char** argv) {
     corr = seedCorrespondences(mesh.vertexCount(), landmarksPathFor(path));
   }
   Rig rig = makeRig(mesh, path.string(), corr, WidthRule::Constant);
-  VtkSyntheticRenderer renderer(withCavity ? MouthCavity().addTo(mesh) : mesh);
+  // FC_RASTER=1: core's software renderer instead of VTK (the second renderer).
+  const AvatarMesh drawn = withCavity ? MouthCavity().addTo(mesh) : mesh;
+  std::unique_ptr<SyntheticRenderer> rendererPtr;
+  if (std::getenv("FC_RASTER") && std::atoi(std::getenv("FC_RASTER")))
+    rendererPtr = std::make_unique<RasterSyntheticRenderer>(drawn);
+  else
+    rendererPtr = std::make_unique<VtkSyntheticRenderer>(drawn);
+  SyntheticRenderer& renderer = *rendererPtr;
   for (const auto& c : field ? fieldEvaluationCases() : standardEvaluationCases()) {
     if (!only.empty() && !only.count(c.name)) continue;
     EvaluationOptions o; o.poseFromTruth = truth;
