@@ -72,6 +72,8 @@ const char* kUsage =
     "  --unrecognised-below Q  a frame the key frame matches below Q confirms no pose, is lost when\n"
     "                          the check finds no face, and is checked with the flat margin (default 0.7, 0 = off)\n"
     "  --recover-template-jump DEG  recoveries further than DEG need the key frame (default 20, 0 = off)\n"
+    "  --no-recovery-reregistration  take a recovered pose as the recovery found it, not re-registered\n"
+    "                          against its nearest key frame (ChmOptions::reregisterRecovery)\n"
     "  --suspect-slope K       the check's margin per degree of turn on suspect frames (< 0: as any frame)\n"
     "  --no-face-relief        track with the bare cylinder instead of the mean face's relief on it\n"
     "  --write-face-relief FILE  write the face relief (core/track/face_relief.h): the mean of the\n"
@@ -118,7 +120,7 @@ int runEvaluatePose(const std::vector<std::string>& argv) {
                    "--variations", "--frames", "--noise", "--face-width", "--csv", "--per-frame", "--max-disagreement", "--disagreement-slope", "--write-landmark-model",
                    "--write-face-relief", "--write-face-shape-model", "--check-every", "--shading-basis", "--high-pass-share", "--key-frame-doubt", "--suspect-slope",
                    "--unrecognised-below", "--recover-template-jump"},
-            {"--no-landmark-check", "--landmark-pose-error", "--no-face-relief"});
+            {"--no-landmark-check", "--landmark-pose-error", "--no-face-relief", "--no-recovery-reregistration"});
   if (!args.positional().empty()) throw UsageError("unexpected argument '" + args.positional()[0] + "'");
   const std::filesystem::path dir = args.value("--population") ? std::filesystem::path(*args.value("--population"))
                                                                : defaultPopulationDir();
@@ -207,6 +209,7 @@ int runEvaluatePose(const std::vector<std::string>& argv) {
   opt.keyFrameDoubtBelow = args.number("--key-frame-doubt", -1);
   opt.unrecognisedBelow = args.number("--unrecognised-below", -1);
   opt.recoverFromTemplateMaxJumpDeg = args.number("--recover-template-jump", -1);
+  opt.reregisterRecovery = !args.has("--no-recovery-reregistration");
   opt.suspectPerTurnDeg = args.number("--suspect-slope", -2);
   if (frames < 0 || opt.sensorNoiseGrey < 0 || opt.faceWidthMm <= 0)
     throw UsageError("--frames, --noise and --face-width must be positive");

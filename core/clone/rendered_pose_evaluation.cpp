@@ -28,6 +28,7 @@ PoseRunResult runRenderedPoseCase(const ScriptedScene& scene, const PoseRunOptio
     if (o.keyFrameDoubtBelow >= 0) c.keyFrameDoubtBelow = o.keyFrameDoubtBelow;
     if (o.unrecognisedBelow >= 0) c.unrecognisedBelow = o.unrecognisedBelow;
     if (o.recoverFromTemplateMaxJumpDeg >= 0) c.recoverFromTemplateMaxJumpDeg = o.recoverFromTemplateMaxJumpDeg;
+    c.reregisterRecovery = o.reregisterRecovery;
     tracker = std::make_unique<CylinderHeadTracker>(cam, c);
   } else if (o.method == "features") {
     FeatureOptions f;

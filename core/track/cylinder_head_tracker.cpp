@@ -242,6 +242,23 @@ TrackResult CylinderHeadTracker::tryRecover(const cv::Mat& frame, const cv::Mat&
   ++lostFrames_;
   if (rotationErrorDeg(best.pose, pose_) > opt_.recoverMaxJumpDeg + opt_.maxTurnPerFrameDeg * lostFrames_) best.quality = 0;
   out.quality = best.quality;
+  if (best.quality >= opt_.recoverAbove && opt_.reregister && opt_.reregisterRecovery) {
+    // Before the check, so the check judges the pose that is reported.
+    double keyAngle = 0;
+    const CylinderTemplate& key = nearestKeyFrame(best.pose, keyAngle);
+    if (keyAngle < opt_.keyFrameMaxAngleDeg) {
+      RegistrationOptions ro = opt_.registration;
+      ro.coarsestLevel = 1;
+      const RegistrationResult kr = registerTemplate(key, pyr, best.pose, ro);
+      out.keyFrameQuality = kr.quality;
+      out.keyFrameAngle = keyAngle;
+      if (kr.visibleFraction >= opt_.minVisible &&
+          kr.quality >= std::max(opt_.keyFrameMinQuality, best.quality - opt_.keyFrameMaxQualityDrop)) {
+        best.pose = kr.pose;
+        out.reregistered = true;
+      }
+    }
+  }
   if (best.quality >= opt_.recoverAbove && checking()) {
     // A template can match a wrong pose well (a face-like hand, a turned face): recover
     // only to a pose the face's own points confirm.

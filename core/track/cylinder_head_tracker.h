@@ -130,6 +130,13 @@ struct ChmOptions {
   // last good template, hand and all, matched at 0.86 (and the check, measuring the same
   // frame, agreed with its own seed); it then tracked the hand for 27 frames. 0 = off.
   double recoverFromTemplateMaxJumpDeg = 20;
+  // A recovered pose is re-registered against its nearest key frame on the fine levels, as every
+  // tracked frame is (reregister): the recovery's own registration starts from a seed, often
+  // the landmark pose, and may stop short. A test face's recovery as a hand left (VTK
+  // voc001009_woman, occluder70) matched at 0.94 but 10.1° off; the next frame's key-frame
+  // re-registration took it to 0.5°. No new threshold: the key frame's pose is taken on the
+  // same terms as in tracking (keyFrameMinQuality, keyFrameMaxQualityDrop).
+  bool reregisterRecovery = true;
 };
 
 class CylinderHeadTracker : public HeadTracker {

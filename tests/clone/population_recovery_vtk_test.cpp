@@ -1,11 +1,13 @@
-// Issue 16, the recovery under a hand, on the scene it was found on (a TRAINING face: this
-// guards the rule, it does not measure the population). Rendered by VTK, as `facecloner
+// Issue 16, the recovery under a hand, on the scenes it was found on: a TRAINING face (guards
+// that rule, it does not measure the population) and a test face (the recovery's
+// re-registration, found on it as the one frame the test population still had wrong). Rendered by VTK, as `facecloner
 // evaluate-pose --split train --faces bald_a_1 --renderers vtk --sizes 640x480 --motions
 // lighting,occluder,occluder70` renders it: 6th training face, light elevation 25°, azimuth
 // −50°, seed 1 + 7·5 + 2. Needs an X display (CI runs `xvfb-run -a ctest`).
 #include "core/clone/rendered_pose_evaluation.h"
 #include "core/mesh/load_avatar_mesh.h"
 #include "core/synth/face_population.h"
+#include "core/synth/motion_script.h"
 #include "core/synth/population_scene.h"
 #include "ui/render/vtk_synthetic_renderer.h"
 
@@ -57,6 +59,48 @@ TEST(PopulationRecovery, ARecoveryUnderTheHandNeedsTheKeyFrameNotTheTemplateThat
     EXPECT_GE(r->framesToRecover, 0);
     EXPECT_LE(r->framesToRecover, 5);
   }
+}
+
+// Test face voc001009_woman (1st of the test split), occluder70 in the full motion list (its
+// 12th), as `facecloner evaluate-pose --split test --faces voc001009_woman --renderers vtk
+// --sizes 640x480` renders it. As the hand leaves (26 % still hidden) the recovery matches at
+// 0.94 at a yaw 10° off (measured 10.1°): its registration started from a seed and stopped
+// short. Re-registered against the nearest key frame, as every tracked frame is
+// (ChmOptions::reregisterRecovery), that frame is 0.6° off (measured).
+TEST(PopulationRecovery, ARecoveredPoseIsReregisteredAgainstItsKeyFrameOnATestFace) {
+  const auto dir = defaultPopulationDir();
+  ASSERT_FALSE(dir.empty());
+  const std::vector<PopulationFace> test = populationSplit(readPopulation(dir), "test");
+  ASSERT_FALSE(test.empty());
+  ASSERT_EQ(test.front().id, "voc001009_woman");
+  const auto& names = MotionScript::builtinNames();
+  const size_t mi = size_t(std::find(names.begin(), names.end(), "occluder70") - names.begin());
+  ASSERT_EQ(mi, 11u) << "the scene below is occluder70's place in the full list";
+  const AvatarMesh mesh = loadAvatarMesh(test.front().mesh);
+  VtkSyntheticRenderer renderer(mesh);
+  const PopulationScene room = populationScene(MotionScript::builtin("occluder70"), 0, mi, PinholeCamera::forImage(640, 480));
+  const ScriptedScene scripted(renderer, room.script, room.scene, room.seed);
+
+  PoseRunOptions o;
+  o.sensorNoiseGrey = 2;
+  const PoseRunResult defaults = runRenderedPoseCase(scripted, o);
+  o.reregisterRecovery = false;
+  const PoseRunResult asFound = runRenderedPoseCase(scripted, o);
+  auto worstRecovery = [](const PoseRunResult& r) {
+    double worst = 0;
+    for (size_t f = 0; f < r.status.size(); ++f)
+      if (r.status[f] == "recovered") worst = std::max(worst, r.rotationError[f]);
+    return worst;
+  };
+  std::cout << "voc001009_woman occluder70 (VTK): worst recovered frame " << worstRecovery(defaults) << "° re-registered, "
+            << worstRecovery(asFound) << "° as found; tracked > 10°: " << defaults.silentFailures << " / "
+            << asFound.silentFailures << "\n";
+  EXPECT_GE(worstRecovery(asFound), 5) << "the scene no longer shows a recovery that stops short";
+  EXPECT_LT(worstRecovery(defaults), 2);
+  EXPECT_EQ(defaults.silentFailures, 0);
+  EXPECT_GE(defaults.heavyOccludedLost, defaults.heavyOccludedFrames - 1);
+  EXPECT_GE(defaults.framesToRecover, 0);
+  EXPECT_LE(defaults.framesToRecover, 5);
 }
 
 }  // namespace
