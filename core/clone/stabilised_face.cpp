@@ -65,7 +65,13 @@ StabilisedFace::StabilisedFace(const CylinderModel& cylinder, const HeadPose& ne
   origin_ = {box.x - mx, box.y - my};
   const double w = box.width + 2 * mx, h = box.height + 2 * my;
   scale_ = double(std::max(16, opt.width)) / w;
-  size_ = cv::Size(std::max(16, opt.width), std::max(16, int(std::lround(h * scale_))));
+  if (opt.iodPx > 0 && neutralPoints.size() > size_t(std::max(kRightEyeOuter, kLeftEyeOuter))) {
+    const double iod = cv::norm(neutralPoints[size_t(kRightEyeOuter)] - neutralPoints[size_t(kLeftEyeOuter)]);
+    // Bounded to half / twice the width rule's frame: eye corners found far too close or too
+    // far apart for the box (a bad start) must not make a frame of a few or a million pixels.
+    if (std::isfinite(iod) && iod > 1) scale_ = std::clamp(opt.iodPx / iod, 0.5 * scale_, 2.0 * scale_);
+  }
+  size_ = cv::Size(std::max(16, int(std::lround(w * scale_))), std::max(16, int(std::lround(h * scale_))));
 
   // Camera-frame points at the neutral frame: prior first, cylinder where the prior is absent.
   cv::Mat camPts(size_, CV_32FC3, cv::Scalar(kNaN, kNaN, kNaN));

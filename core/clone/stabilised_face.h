@@ -21,7 +21,22 @@
 namespace fc {
 
 struct StabilisedFaceOptions {
-  int width = 192;       // stabilised image width in pixels (the face box plus margins is scaled to it)
+  // When > 0, the scale: the neutral outer eye corners are iodPx stabilised pixels apart (the
+  // frame spans the face box plus margins at that scale, within ½–2× the width rule's). Every
+  // pixel size of the feature stage (LK's window, the high pass, the eyelid profile) is in these
+  // pixels. With the width rule (0, the default) the eye distance follows the detector's box:
+  // 106 px on the built-in astronaut the feature stage was developed on, 71–88 px on the
+  // population's faces, where a 9 px window covers up to 1.5× more of the face and an outer
+  // brow's window reaches the black border beside the face prior. Off: chosen on the 16
+  // training faces (78 / 90 / 95 / 100 / 105 / 120 px), 105 lowered the error on moving points
+  // (still 1.58 → 1.40 % IOD, moving 2.38 → 2.17 %) and the false δv (0.231 → 0.198 %, 0.908 →
+  // 0.810 %); on the test faces the error fell too (1.88 → 1.54 %, 2.51 → 2.38 %) and every
+  // still-head gain rose, but the upper lids were read worse (0.42 → 0.73 % IOD), the false δv
+  // rose (0.196 → 0.230 %, 0.987 → 1.015 %) and a brow raise fired eyeBlinkLeft at 0.96 on test
+  // face voc001009_woman (its left upper lid read shut); the drawn face's pure turn read
+  // 1.91 → 2.10 % (docs/cloning.md, session 14).
+  double iodPx = 0;
+  int width = 192;  // the width the face box plus margins is scaled to (iodPx = 0, or no eye corners)
   double margin = 0.15;  // box grown by this fraction on every side, so LK windows near the edge see texture
   bool useShapePrior = true;
   // Pixels where no surface was hit show the nearest surface pixel's value (sampled afresh each

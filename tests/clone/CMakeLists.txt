@@ -40,9 +40,10 @@ endif()
 # Issue 17: the face prior fitted to the user (the shipped shape model on the test faces).
 fc_add_gtest(fc_clone_shape_model_tests SOURCES face_shape_model_test.cpp LIBS fc_clone)
 # Issue 17: the LK / landmark-network fusion rule on hand-made points; the eyelid profile on drawn eyes;
-# LK blind to the stabilised frame's pixels without a surface (maskNoSurface) on a drawn border.
+# LK blind to the stabilised frame's pixels without a surface (maskNoSurface) on a drawn border;
+# the stabilised frame's scale by the eye distance (StabilisedFaceOptions::iodPx).
 fc_add_gtest(fc_clone_fusion_tests SOURCES landmark_fusion_test.cpp eyelid_profile_test.cpp feature_tracker_mask_test.cpp
-              feature_tracker_extrapolation_test.cpp LIBS fc_clone)
+              feature_tracker_extrapolation_test.cpp stabilised_face_scale_test.cpp LIBS fc_clone)
 
 # `facecloner evaluate-pose` end to end on one test face, small and short: the table is printed
 # and the population summary line names the method.

@@ -163,6 +163,9 @@ int main(int argc, char** argv) {
     if (const char* e = std::getenv("FC_BORDER_PX")) o.analyser.stabilised.extendBorderPx = std::atof(e);
     if (const char* e = std::getenv("FC_BROWWIN")) o.analyser.lk.browWindow = std::atoi(e);
     if (const char* e = std::getenv("FC_XW")) o.analyser.lk.mouthCornerExtrapolationWindow = std::atoi(e);
+    // FC_STAB_IOD=N: the stabilised frame's eye distance in pixels (0: the width rule, FC_STAB_W).
+    if (const char* e = std::getenv("FC_STAB_IOD")) o.analyser.stabilised.iodPx = std::atof(e);
+    if (const char* e = std::getenv("FC_STAB_W")) o.analyser.stabilised.width = std::atoi(e);
     if (const char* e = std::getenv("FC_LK_MASK")) o.analyser.lk.maskNoSurface = std::atoi(e) != 0;
     if (const char* e = std::getenv("FC_SURFACE_W")) o.analyser.stabilised.surfaceWidth = std::atof(e);
     if (const char* e = std::getenv("FC_NOSURF_NEUTRAL")) {  // 1: every pixel without a surface; 2: above the eyes only
