@@ -74,6 +74,7 @@ const char* kUsage =
     "  --recover-template-jump DEG  recoveries further than DEG need the key frame (default 20, 0 = off)\n"
     "  --no-recovery-reregistration  take a recovered pose as the recovery found it, not re-registered\n"
     "                          against its nearest key frame (ChmOptions::reregisterRecovery)\n"
+    "  --recovery-passes N     at most N re-registrations of a recovery (ChmOptions::recoveryReregistrationPasses)\n"
     "  --suspect-slope K       the check's margin per degree of turn on suspect frames (< 0: as any frame)\n"
     "  --no-face-relief        track with the bare cylinder instead of the mean face's relief on it\n"
     "  --write-face-relief FILE  write the face relief (core/track/face_relief.h): the mean of the\n"
@@ -119,7 +120,7 @@ int runEvaluatePose(const std::vector<std::string>& argv) {
   Args args(argv, {"--population", "--split", "--faces", "--renderers", "--sizes", "--motions", "--methods",
                    "--variations", "--frames", "--noise", "--face-width", "--csv", "--per-frame", "--max-disagreement", "--disagreement-slope", "--write-landmark-model",
                    "--write-face-relief", "--write-face-shape-model", "--check-every", "--shading-basis", "--high-pass-share", "--key-frame-doubt", "--suspect-slope",
-                   "--unrecognised-below", "--recover-template-jump"},
+                   "--unrecognised-below", "--recover-template-jump", "--recovery-passes"},
             {"--no-landmark-check", "--landmark-pose-error", "--no-face-relief", "--no-recovery-reregistration"});
   if (!args.positional().empty()) throw UsageError("unexpected argument '" + args.positional()[0] + "'");
   const std::filesystem::path dir = args.value("--population") ? std::filesystem::path(*args.value("--population"))
@@ -210,6 +211,7 @@ int runEvaluatePose(const std::vector<std::string>& argv) {
   opt.unrecognisedBelow = args.number("--unrecognised-below", -1);
   opt.recoverFromTemplateMaxJumpDeg = args.number("--recover-template-jump", -1);
   opt.reregisterRecovery = !args.has("--no-recovery-reregistration");
+  opt.recoveryReregistrationPasses = int(args.number("--recovery-passes", -1));
   opt.suspectPerTurnDeg = args.number("--suspect-slope", -2);
   if (frames < 0 || opt.sensorNoiseGrey < 0 || opt.faceWidthMm <= 0)
     throw UsageError("--frames, --noise and --face-width must be positive");

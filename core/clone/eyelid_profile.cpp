@@ -44,6 +44,9 @@ void EyelidProfile::reset(const cv::Mat& neutral, const std::vector<cv::Point2f>
     e.lowerEdge = edge(p, y0, mid, e.lowerY + opt_.marginPx, +1);
     e.usable = e.upperEdge.found && e.lowerEdge.found && e.upperEdge.strength >= opt_.minContrast &&
                e.lowerEdge.strength >= opt_.minContrast && e.lowerEdge.row > e.upperEdge.row;
+    if (e.usable)
+      e.openingMeasured = meanOver(p, y0, y0, e.upperEdge.row - 1, e.skin) &&
+                          meanOver(p, y0, e.upperEdge.row + 1, e.lowerEdge.row - 1, e.opening) && e.skin > e.opening;
   }
 }
 
@@ -61,6 +64,15 @@ bool EyelidProfile::profile(const cv::Mat& grey, const Eye& eye, double columnSh
   cv::getRectSubPix(grey, cv::Size(cols, rows), centre, strip, CV_32F);
   cv::reduce(strip, prof, 1, cv::REDUCE_AVG);
   out.assign(prof.ptr<float>(), prof.ptr<float>() + rows);
+  return true;
+}
+
+bool EyelidProfile::meanOver(const std::vector<float>& p, double y0, double from, double to, double& mean) {
+  const int i0 = std::max(0, int(std::ceil(from - y0))), i1 = std::min(int(p.size()) - 1, int(std::floor(to - y0)));
+  if (i1 < i0) return false;
+  double sum = 0;
+  for (int i = i0; i <= i1; ++i) sum += p[size_t(i)];
+  mean = sum / double(i1 - i0 + 1);
   return true;
 }
 
@@ -112,6 +124,16 @@ EyelidProfile::Reading EyelidProfile::read(const cv::Mat& grey, int k, double co
   r.valid = true;
   r.lowerShiftPx = lower - e.lowerEdge.row;
   r.upperShiftPx = (open ? up.row : lower) - e.upperEdge.row;  // shut: the upper lid on the lower
+  // A faded upper step, read by the dark band instead (EyelidOptions::darkBandWhenFaded): the
+  // share of the neutral opening still as dark as at neutral, above shutDarkShare, is the share
+  // the lid left open.
+  double opening = 0;
+  if (!open && opt_.darkBandWhenFaded && e.openingMeasured &&
+      meanOver(p, y0, e.upperEdge.row + 1, e.lowerEdge.row - 1, opening)) {
+    const double share = (e.skin - opening) / (e.skin - e.opening);
+    const double dark = std::clamp((share - opt_.shutDarkShare) / std::max(1e-6, 1 - opt_.shutDarkShare), 0.0, 1.0);
+    r.upperShiftPx = lower - dark * (e.lowerEdge.row - e.upperEdge.row) - e.upperEdge.row;
+  }
   return r;
 }
 

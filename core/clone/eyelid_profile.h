@@ -39,6 +39,22 @@ struct EyelidOptions {
   // An upper edge weaker than this share of its neutral strength (relative to the lower edge's
   // share: see read() in the .cpp) is gone: the eye is shut.
   double shutShare = 0.8;
+  // A closing lid covers the eye's dark opening with its skin, so the share of the opening (the
+  // rows between the neutral lid edges) still as dark as at neutral, measured from the skin above
+  // the upper lid, tells how far the lid has come down. When the upper step fades (shutShare),
+  // the lid is put there, (share − shutDarkShare) / (1 − shutDarkShare) of the neutral opening
+  // above the lower lid, instead of on the lower lid: a brow raise stretches the lid and moves
+  // its margin, the step fades with the eye open, and the old rule read the eye shut (training
+  // faces, held raise: 1–2 % IOD of false δv on voc007676_blonde, kpa_wayne, bald_b_2, bald_d_1;
+  // a test face's avatar shut an eye when the brows rose). Chosen on the 16 training faces
+  // (docs/cloning.md, session 14): the held raise's false δv 0.62 → 0.17 % IOD, the upper lids'
+  // error 0.64 / 0.91 → 0.41 / 0.42 % (still), 1.60 / 1.38 → 0.77 / 0.85 % (moving), false δv
+  // 0.231 → 0.174 % / 0.908 → 0.801 %; the blink reads smaller (0.81 → 0.73 still, 0.85 → 0.75
+  // moving): a shut lid's lashes and fold keep part of the opening dark. shutDarkShare 0 / 0.3 /
+  // 0.5 / 0.7 / 0.85: blink 0.65 / 0.71 / 0.73 / 0.75 / 0.75, error on moving points 1.587 /
+  // 1.576 / 1.576 / 1.581 / 1.582 %.
+  bool darkBandWhenFaded = true;
+  double shutDarkShare = 0.5;  // the dark share read as shut (a closed eye stays this dark)
 };
 
 class EyelidProfile {
@@ -70,7 +86,11 @@ class EyelidProfile {
     int upper = 0, lower = 0, outer = 0, inner = 0;  // extendedFeaturePoints() indices
     double x = 0, upperY = 0, lowerY = 0;              // the lid points at neutral
     Edge upperEdge, lowerEdge;                         // at neutral
+    double skin = 0, opening = 0;  // at neutral: mean grey above the upper edge, between the edges
+    bool openingMeasured = false;  // both means were measured (the opening is ≥ 2 rows tall)
   };
+  // The profile's mean over rows [from, to] (stabilised rows); false when fewer than 1 row.
+  static bool meanOver(const std::vector<float>& profile, double firstRow, double from, double to, double& mean);
   // The strip's profile, one value per row from firstRow; false if the strip is off the image.
   bool profile(const cv::Mat& grey, const Eye& eye, double columnShiftPx, std::vector<float>& out,
                double& firstRow) const;

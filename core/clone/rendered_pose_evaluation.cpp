@@ -29,6 +29,7 @@ PoseRunResult runRenderedPoseCase(const ScriptedScene& scene, const PoseRunOptio
     if (o.unrecognisedBelow >= 0) c.unrecognisedBelow = o.unrecognisedBelow;
     if (o.recoverFromTemplateMaxJumpDeg >= 0) c.recoverFromTemplateMaxJumpDeg = o.recoverFromTemplateMaxJumpDeg;
     c.reregisterRecovery = o.reregisterRecovery;
+    if (o.recoveryReregistrationPasses >= 1) c.recoveryReregistrationPasses = o.recoveryReregistrationPasses;
     tracker = std::make_unique<CylinderHeadTracker>(cam, c);
   } else if (o.method == "features") {
     FeatureOptions f;

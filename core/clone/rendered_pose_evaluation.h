@@ -34,6 +34,7 @@ struct PoseRunOptions {
   double unrecognisedBelow = -1;   // ≥ 0: overrides ChmOptions::unrecognisedBelow (0 = off)
   double recoverFromTemplateMaxJumpDeg = -1;  // ≥ 0: overrides ChmOptions::recoverFromTemplateMaxJumpDeg
   bool reregisterRecovery = true;  // ChmOptions::reregisterRecovery
+  int recoveryReregistrationPasses = -1;  // ≥ 1: overrides ChmOptions::recoveryReregistrationPasses
   // Also measure the landmark pose alone on every frame (as the check does, around the
   // tracker's pose) and record its own error: to judge the check's measurement itself.
   bool landmarkPoseError = false;

@@ -244,19 +244,24 @@ TrackResult CylinderHeadTracker::tryRecover(const cv::Mat& frame, const cv::Mat&
   out.quality = best.quality;
   if (best.quality >= opt_.recoverAbove && opt_.reregister && opt_.reregisterRecovery) {
     // Before the check, so the check judges the pose that is reported.
-    double keyAngle = 0;
-    const CylinderTemplate& key = nearestKeyFrame(best.pose, keyAngle);
-    if (keyAngle < opt_.keyFrameMaxAngleDeg) {
+    // Repeated while it still moves the pose: a recovery far off comes back a few degrees per
+    // pass (the fine levels' reach), and one pass left a test face's recovery 14° off.
+    for (int pass = 0; pass < std::max(1, opt_.recoveryReregistrationPasses); ++pass) {
+      double keyAngle = 0;
+      const CylinderTemplate& key = nearestKeyFrame(best.pose, keyAngle);
+      if (!(keyAngle < opt_.keyFrameMaxAngleDeg)) break;
       RegistrationOptions ro = opt_.registration;
       ro.coarsestLevel = 1;
       const RegistrationResult kr = registerTemplate(key, pyr, best.pose, ro);
       out.keyFrameQuality = kr.quality;
       out.keyFrameAngle = keyAngle;
-      if (kr.visibleFraction >= opt_.minVisible &&
-          kr.quality >= std::max(opt_.keyFrameMinQuality, best.quality - opt_.keyFrameMaxQualityDrop)) {
-        best.pose = kr.pose;
-        out.reregistered = true;
-      }
+      if (!(kr.visibleFraction >= opt_.minVisible &&
+            kr.quality >= std::max(opt_.keyFrameMinQuality, best.quality - opt_.keyFrameMaxQualityDrop)))
+        break;
+      const double moved = rotationErrorDeg(kr.pose, best.pose);
+      best.pose = kr.pose;
+      out.reregistered = true;
+      if (moved < 0.5) break;
     }
   }
   if (best.quality >= opt_.recoverAbove && checking()) {

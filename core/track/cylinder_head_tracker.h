@@ -137,6 +137,11 @@ struct ChmOptions {
   // re-registration took it to 0.5°. No new threshold: the key frame's pose is taken on the
   // same terms as in tracking (keyFrameMinQuality, keyFrameMaxQualityDrop).
   bool reregisterRecovery = true;
+  // At most this many passes, each while the last still turned the pose by ≥ 0.5°: a recovery far
+  // off comes back a few degrees a pass (the fine levels' reach). One pass left a test face's
+  // recovery 14.1° off (raster voc001009_woman, 1280×720, occluder: the old code locked there,
+  // 35 frames > 10°); 3 passes 0.8°, 6 passes 0.6° (docs/population.md, session 14).
+  int recoveryReregistrationPasses = 5;
 };
 
 class CylinderHeadTracker : public HeadTracker {

@@ -158,6 +158,8 @@ int main(int argc, char** argv) {
     if (const char* e = std::getenv("FC_LID_HW")) o.analyser.eyelids.halfWidthPx = std::atoi(e);
     if (const char* e = std::getenv("FC_LID_MARGIN")) o.analyser.eyelids.marginPx = std::atof(e);
     if (const char* e = std::getenv("FC_LID_MIN")) o.analyser.eyelids.minContrast = std::atof(e);
+    if (const char* e = std::getenv("FC_LID_SHUT_DARK")) o.analyser.eyelids.shutDarkShare = std::atof(e);
+    if (const char* e = std::getenv("FC_LID_DARK")) o.analyser.eyelids.darkBandWhenFaded = std::atoi(e) != 0;
     if (const char* e = std::getenv("FC_LID_SHUT")) o.analyser.eyelids.shutShare = std::atof(e);
     if (const char* e = std::getenv("FC_BORDER")) o.analyser.stabilised.extendBorder = std::atoi(e) != 0;
     if (const char* e = std::getenv("FC_BORDER_PX")) o.analyser.stabilised.extendBorderPx = std::atof(e);
