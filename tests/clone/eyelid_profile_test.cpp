@@ -87,6 +87,30 @@ TEST(EyelidProfile, CoveredEyeClosingReadsTheUpperLidAndAShutEyeLidOnLid) {
   EXPECT_NEAR(shut.upperShiftPx, kLower - kUpper, 1.0);
 }
 
+// A brow raise stretches the lid: its margin blurs and the upper step fades, while the eye
+// stays open and dark. Drawn: the skin just above the upper lid darkened to 105 (the step 170 →
+// 60 becomes 170 → 105 → 60, each part under 0.8 of the neutral step). The fading alone read the
+// eye shut (the whole gap); the dark band between the lids says it is open.
+TEST(EyelidProfile, AFadedUpperStepOverADarkOpeningIsNotReadShut) {
+  const cv::Mat neutral = drawEyes(0, 0, Closing::Cover);
+  cv::Mat stretched = neutral.clone();
+  stretched.rowRange(int(kUpper) - 3, int(kUpper)).setTo(cv::Scalar(105));
+  EyelidOptions old;
+  old.darkBandWhenFaded = false;
+  EyelidProfile before(old), now;
+  before.reset(neutral, neutralPoints());
+  now.reset(neutral, neutralPoints());
+  const auto r0 = before.read(stretched, 1), r1 = now.read(stretched, 1);
+  ASSERT_TRUE(r0.valid && r1.valid);
+  EXPECT_GT(r0.upperShiftPx, 0.8 * (kLower - kUpper)) << "the drawing no longer fades the step";
+  EXPECT_NEAR(r1.upperShiftPx, 0, 1.0);
+  EXPECT_NEAR(r1.lowerShiftPx, 0, 0.25);
+  // Shut by covering, the opening is skin: still read lid on lid.
+  const auto shut = now.read(drawEyes(kLower - kUpper, 0, Closing::Cover), 1);
+  ASSERT_TRUE(shut.valid);
+  EXPECT_NEAR(shut.upperShiftPx, kLower - kUpper, 1.0);
+}
+
 TEST(EyelidProfile, MeasureMovesOnlyTheLidPointsAndFollowsTheCornersSideways) {
   EyelidProfile lids;
   const auto neutral = neutralPoints();
