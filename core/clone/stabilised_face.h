@@ -34,7 +34,11 @@ struct StabilisedFaceOptions {
   // still-head gain rose, but the upper lids were read worse (0.42 → 0.73 % IOD), the false δv
   // rose (0.196 → 0.230 %, 0.987 → 1.015 %) and a brow raise fired eyeBlinkLeft at 0.96 on test
   // face voc001009_woman (its left upper lid read shut); the drawn face's pure turn read
-  // 1.91 → 2.10 % (docs/cloning.md, session 14).
+  // 1.91 → 2.10 %. With the eyelids' dark band (eyelid_profile.h) the lids and the false δv are
+  // better at 105 on both splits, but on the test face a brow lowering then fires
+  // browOuterUpLeft at 0.25 / 0.31 (generic / own patterns; ArkitTracked's bounds 0.2 / 0.1),
+  // its left outer brow now read (gain 0.50 → 0.90), and the drawn face's turn stays 2.09 %
+  // (docs/cloning.md, session 14).
   double iodPx = 0;
   int width = 192;  // the width the face box plus margins is scaled to (iodPx = 0, or no eye corners)
   double margin = 0.15;  // box grown by this fraction on every side, so LK windows near the edge see texture
