@@ -87,9 +87,7 @@ TrackResult CylinderHeadTracker::track(const cv::Mat& frame, const cv::Mat& grey
     // A bad match: often an occluder, which blurred into its surroundings at the coarse
     // levels pulls hardest there. Try again from the last pose on the fine levels only and
     // keep the better match.
-    RegistrationOptions fine = opt_.registration;
-    fine.coarsestLevel = 1;
-    const RegistrationResult again = registerTemplate(current_, pyr, pose_, fine);
+    const RegistrationResult again = registerOnFineLevels(current_, pyr, pose_);
     if (again.quality > reg.quality) reg = again;
   }
   TrackResult out;
@@ -112,9 +110,7 @@ TrackResult CylinderHeadTracker::track(const cv::Mat& frame, const cv::Mat& grey
   bool doubted = false;
   bool unrecognised = false;
   if (opt_.reregister && keyAngle < opt_.keyFrameMaxAngleDeg) {
-    RegistrationOptions ro = opt_.registration;
-    ro.coarsestLevel = 1;
-    const RegistrationResult kr = registerTemplate(*key, pyr, reg.pose, ro);
+    const RegistrationResult kr = registerOnFineLevels(*key, pyr, reg.pose);
     out.keyFrameQuality = kr.quality;
     out.keyFrameAngle = keyAngle;
     // The key frame does not recognise the face here (ChmOptions::keyFrameDoubtBelow). Only
@@ -126,8 +122,7 @@ TrackResult CylinderHeadTracker::track(const cv::Mat& frame, const cv::Mat& grey
     doubted = opt_.rollback && keyAngle <= doubtWithin && kr.visibleFraction >= opt_.minVisible &&
               kr.quality < opt_.keyFrameDoubtBelow;
     unrecognised = kr.visibleFraction >= opt_.minVisible && kr.quality < opt_.unrecognisedBelow;
-    if (kr.visibleFraction >= opt_.minVisible &&
-        kr.quality >= std::max(opt_.keyFrameMinQuality, reg.quality - opt_.keyFrameMaxQualityDrop)) {
+    if (keyFrameTakesOver(kr, reg.quality)) {
       reg.pose = kr.pose;
       out.reregistered = true;
     }
@@ -193,6 +188,18 @@ const CylinderTemplate& CylinderHeadTracker::nearestKeyFrame(const HeadPose& pos
   return *key;
 }
 
+RegistrationResult CylinderHeadTracker::registerOnFineLevels(const CylinderTemplate& templ, const TrackingPyramid& pyr,
+                                                             const HeadPose& from) const {
+  RegistrationOptions ro = opt_.registration;
+  ro.coarsestLevel = 1;
+  return registerTemplate(templ, pyr, from, ro);
+}
+
+bool CylinderHeadTracker::keyFrameTakesOver(const RegistrationResult& keyMatch, double quality) const {
+  return keyMatch.visibleFraction >= opt_.minVisible &&
+         keyMatch.quality >= std::max(opt_.keyFrameMinQuality, quality - opt_.keyFrameMaxQualityDrop);
+}
+
 TrackResult CylinderHeadTracker::loseToVerified(TrackResult& out) {
   lost_ = true;
   pose_ = verifiedPose_;
@@ -250,14 +257,10 @@ TrackResult CylinderHeadTracker::tryRecover(const cv::Mat& frame, const cv::Mat&
       double keyAngle = 0;
       const CylinderTemplate& key = nearestKeyFrame(best.pose, keyAngle);
       if (!(keyAngle < opt_.keyFrameMaxAngleDeg)) break;
-      RegistrationOptions ro = opt_.registration;
-      ro.coarsestLevel = 1;
-      const RegistrationResult kr = registerTemplate(key, pyr, best.pose, ro);
+      const RegistrationResult kr = registerOnFineLevels(key, pyr, best.pose);
       out.keyFrameQuality = kr.quality;
       out.keyFrameAngle = keyAngle;
-      if (!(kr.visibleFraction >= opt_.minVisible &&
-            kr.quality >= std::max(opt_.keyFrameMinQuality, best.quality - opt_.keyFrameMaxQualityDrop)))
-        break;
+      if (!keyFrameTakesOver(kr, best.quality)) break;
       const double moved = rotationErrorDeg(kr.pose, best.pose);
       best.pose = kr.pose;
       out.reregistered = true;

@@ -170,6 +170,11 @@ class CylinderHeadTracker : public HeadTracker {
   TrackResult tryRecover(const cv::Mat& frame, const cv::Mat& grey);
   TrackResult loseToVerified(TrackResult& out);  // lost, back to the last confirmed pose and template
   const CylinderTemplate& nearestKeyFrame(const HeadPose& pose, double& angleDeg) const;
+  // A registration from a pose already within a pixel or two: the fine levels only.
+  RegistrationResult registerOnFineLevels(const CylinderTemplate& templ, const TrackingPyramid& pyr, const HeadPose& from) const;
+  // The key-frame re-registration's terms (reregister): the key frame's pose is taken when it
+  // matches well and not much worse than `quality`.
+  bool keyFrameTakesOver(const RegistrationResult& keyMatch, double quality) const;
   bool checking() const { return check_.measurePose && checkState_.active(); }
   double highPassPx() const;  // the pyramid's high-pass σ at the current pose (level-0 pixels)
   void adoptTemplate(const TrackingPyramid& pyr, const HeadPose& pose,

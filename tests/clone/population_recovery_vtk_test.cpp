@@ -66,7 +66,8 @@ TEST(PopulationRecovery, ARecoveryUnderTheHandNeedsTheKeyFrameNotTheTemplateThat
 // --sizes 640x480` renders it. As the hand leaves (26 % still hidden) the recovery matches at
 // 0.94 at a yaw 10° off (measured 10.1°): its registration started from a seed and stopped
 // short. Re-registered against the nearest key frame, as every tracked frame is
-// (ChmOptions::reregisterRecovery), that frame is 0.6° off (measured).
+// (ChmOptions::reregisterRecovery) until it stops turning, that frame is 0.4° off (measured; one
+// pass: 0.6°).
 TEST(PopulationRecovery, ARecoveredPoseIsReregisteredAgainstItsKeyFrameOnATestFace) {
   const auto dir = defaultPopulationDir();
   ASSERT_FALSE(dir.empty());
