@@ -87,7 +87,7 @@ class EyelidProfile {
     double x = 0, upperY = 0, lowerY = 0;              // the lid points at neutral
     Edge upperEdge, lowerEdge;                         // at neutral
     double skin = 0, opening = 0;  // at neutral: mean grey above the upper edge, between the edges
-    bool openingMeasured = false;  // both means were measured (the opening is ≥ 2 rows tall)
+    bool openingMeasured = false;  // both means were measured (≥ 1 row each) and the opening is darker
   };
   // The profile's mean over rows [from, to] (stabilised rows); false when fewer than 1 row.
   static bool meanOver(const std::vector<float>& profile, double firstRow, double from, double to, double& mean);
